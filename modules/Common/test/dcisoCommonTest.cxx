@@ -1,0 +1,88 @@
+#include "dcisoAtomicOutput.h"
+#include "dcisoConnectednessPair.h"
+#include "dcisoResourceChecks.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+TEST(ConnectednessPair, ParsesExactlyTheFourValidPairs)
+{
+  EXPECT_EQ(dciso::ParseConnectednessPair("6,18"), dciso::ConnectednessPair::Pair6_18);
+  EXPECT_EQ(dciso::ParseConnectednessPair("6,26"), dciso::ConnectednessPair::Pair6_26);
+  EXPECT_EQ(dciso::ParseConnectednessPair("18,6"), dciso::ConnectednessPair::Pair18_6);
+  EXPECT_EQ(dciso::ParseConnectednessPair("26,6"), dciso::ConnectednessPair::Pair26_6);
+  for (const char * bad : { "6,6", "18,18", "26,26", "6, 18", "6;18", "", "6", "18,26", "26,18" })
+  {
+    EXPECT_THROW(dciso::ParseConnectednessPair(bad), std::invalid_argument) << bad;
+  }
+  for (const auto pair : dciso::AllConnectednessPairs)
+  {
+    EXPECT_EQ(dciso::ParseConnectednessPair(dciso::ToString(pair)), pair);
+    EXPECT_TRUE(dciso::InnerAdjacency(pair) == 6 || dciso::OuterAdjacency(pair) == 6);
+    EXPECT_NE(dciso::InnerAdjacency(pair), dciso::OuterAdjacency(pair));
+  }
+}
+
+TEST(AtomicOutput, CommitMovesAllFilesAndAbandonLeavesNothing)
+{
+  const fs::path folder = fs::temp_directory_path() / "dciso-atomic-test";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  {
+    dciso::AtomicOutput output((folder / "a.mhd").string());
+    std::ofstream((fs::path(output.TemporaryPath()).parent_path() / "a.raw").string()) << "data";
+    std::ofstream(output.TemporaryPath()) << "header";
+    EXPECT_FALSE(fs::exists(folder / "a.mhd"));
+    output.Commit();
+  }
+  EXPECT_TRUE(fs::exists(folder / "a.mhd"));
+  EXPECT_TRUE(fs::exists(folder / "a.raw"));
+  {
+    dciso::AtomicOutput output((folder / "b.vtp").string());
+    std::ofstream(output.TemporaryPath()) << "half written";
+    // no Commit: an error happened
+  }
+  EXPECT_FALSE(fs::exists(folder / "b.vtp"));
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto & e : fs::directory_iterator(folder))
+  {
+    ++entries;
+  }
+  EXPECT_EQ(entries, 2u) << "no temporary folder may remain";
+  EXPECT_THROW(dciso::AtomicOutput((folder / "missing-dir" / "c.vtp").string()), std::runtime_error);
+  fs::remove_all(folder);
+}
+
+TEST(AtomicOutput, Extensions)
+{
+  EXPECT_EQ(dciso::LowerCaseExtension("/a/b/Head.NII.GZ"), ".nii.gz");
+  EXPECT_EQ(dciso::LowerCaseExtension("e.nrrd"), ".nrrd");
+  EXPECT_EQ(dciso::LowerCaseExtension("noext"), "");
+  EXPECT_EQ(dciso::StripExtension("/x/e.nii.gz"), "/x/e");
+}
+
+TEST(ResourceChecks, MemoryAndOverflow)
+{
+  EXPECT_GT(dciso::AvailableMemoryBytes(), 0u);
+  EXPECT_THROW(dciso::CheckedByteCount({ 1u << 30, 1u << 30, 1u << 30 }, 8, "image"), std::length_error);
+  EXPECT_EQ(dciso::CheckedByteCount({ 2, 3, 4 }, 8, "image"), 192u);
+  EXPECT_THROW(dciso::CheckAllocationFits(dciso::CheckedByteCount({ 100000, 100000, 100000 }, 1, "x"), "image"),
+               std::length_error);
+  EXPECT_NO_THROW(dciso::CheckAllocationFits(1024, "small"));
+}
+
+TEST(ResourceChecks, DirectionMustBeARotationPossiblyFlipped)
+{
+  const std::array<std::array<double, 3>, 3> identity{ { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } };
+  const std::array<std::array<double, 3>, 3> flipped{ { { 0, 1, 0 }, { 1, 0, 0 }, { 0, 0, 1 } } };
+  const std::array<std::array<double, 3>, 3> sheared{ { { 1, 0.5, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } };
+  EXPECT_NO_THROW(dciso::CheckDirectionIsOrthogonal(identity));
+  EXPECT_NO_THROW(dciso::CheckDirectionIsOrthogonal(flipped));
+  EXPECT_DOUBLE_EQ(dciso::Determinant(flipped), -1.0);
+  EXPECT_THROW(dciso::CheckDirectionIsOrthogonal(sheared), std::invalid_argument);
+}

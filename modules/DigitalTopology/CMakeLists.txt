@@ -1,0 +1,2 @@
+dciso_add_module(NAME DcisoDigitalTopology SOURCES src/dcisoDigitalTopology.cxx DEPENDS DcisoCommon)
+dciso_add_test(NAME DcisoDigitalTopologyTests SOURCES test/dcisoDigitalTopologyTest.cxx DEPENDS DcisoDigitalTopology)

@@ -1,0 +1,21 @@
+dciso_add_module(NAME DcisoIsoSurface
+  SOURCES
+    src/dcisoCubeConfigurationTable.cxx
+    src/dcisoLoopTriangulation.cxx
+    src/dcisoIsoSurfaceExtractor.cxx
+    src/itkDelaunayConformingIsoSurfaceFilter.cxx
+  DEPENDS DcisoCommon ${ITK_LIBRARIES}
+  PRIVATE_DEPENDS CGAL::CGAL)
+
+# Prints the generated configuration table (docs/cube-configuration-table-*.txt come from it).
+add_executable(dciso-print-cube-table tools/PrintCubeConfigurationTable.cxx)
+target_link_libraries(dciso-print-cube-table PRIVATE DcisoIsoSurface dciso_warnings)
+
+dciso_add_test(NAME DcisoIsoSurfaceTableTests
+  SOURCES test/dcisoCubeConfigurationTableTest.cxx
+  DEPENDS DcisoIsoSurface DcisoDigitalTopology DcisoMeshAnalysis CGAL::CGAL)
+if(TARGET DcisoSyntheticDatasets)
+dciso_add_test(NAME DcisoIsoSurfaceFilterTests
+  SOURCES test/itkDelaunayConformingIsoSurfaceFilterTest.cxx test/dcisoIsoSurfaceTestSupport.cxx
+  DEPENDS DcisoIsoSurface DcisoDigitalTopology DcisoMeshAnalysis DcisoSyntheticDatasets)
+endif()

@@ -1,0 +1,86 @@
+#ifndef dcisoIsoSurfaceExtractor_h
+#define dcisoIsoSurfaceExtractor_h
+
+#include "dcisoConnectednessPair.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace itk
+{
+class MultiThreaderBase;
+class ProcessObject;
+} // namespace itk
+
+namespace dciso
+{
+/** How the C-loops are triangulated. */
+enum class TriangulationMode
+{
+  /** The paper's rule: each loop on its local C-convex hull, decided by exact orientation tests. */
+  Hull,
+  /** Every triangle a facet of the 3D Delaunay triangulation of the C-vertices (not built yet). */
+  Conforming
+};
+
+/** A C-vertex never sits on a voxel: the edge parameter t is clamped into [eps, 1 - eps]. */
+constexpr double EdgeParameterEpsilon = 1.0 / 1024.0;
+
+struct IsoSurfaceParameters
+{
+  /** Inner voxels: value >= Level. */
+  double            level{ 0.0 };
+  ConnectednessPair pair{ ConnectednessPair::Pair6_18 };
+  TriangulationMode mode{ TriangulationMode::Hull };
+  /** When true, inner voxels are those with value == Label, and C-vertices sit at edge midpoints. */
+  bool              selectLabel{ false };
+  double            label{ 1.0 };
+};
+
+/** A triangle surface in continuous index coordinates (voxel centres at integers). */
+struct IsoSurfaceMesh
+{
+  /** x, y, z per C-vertex. One vertex per grid edge, numbered by (z, y, x, axis) of its edge. */
+  std::vector<double>        points;
+  /** Three vertex ids per triangle, oriented outward in index space. */
+  std::vector<std::uint32_t> triangles;
+  std::uint64_t              surfaceCubes{ 0 };
+  std::uint64_t              loopsOfFourOrMore{ 0 };
+  std::uint64_t              tubes{ 0 };
+  /** Triangles chosen through an exact tie of the hull test (coplanar C-vertices). */
+  std::uint64_t              tieTriangles{ 0 };
+  /** Loops for which no hull triangulation passed (never observed; a fan was used). */
+  std::uint64_t              triangulationFailures{ 0 };
+
+  std::size_t
+  NumberOfPoints() const
+  {
+    return points.size() / 3;
+  }
+  std::size_t
+  NumberOfTriangles() const
+  {
+    return triangles.size() / 3;
+  }
+};
+
+/** \brief The iso-surface of section 3 over a whole image.
+ *
+ * `buffer` holds size[0] * size[1] * size[2] voxels, x fastest. Voxels outside the image are
+ * outer, so the surface is always closed; a C-vertex between a border voxel and the outside sits
+ * half a voxel out. The work runs in slabs of z on `threader` (may be null: one thread); the
+ * result is the same for any number of threads. `progress` (may be null) receives ITK progress
+ * events. Throws std::invalid_argument on NaN voxels. */
+template <typename TPixel>
+IsoSurfaceMesh
+ExtractIsoSurface(const TPixel *                      buffer,
+                  const std::array<std::size_t, 3> & size,
+                  const IsoSurfaceParameters &        parameters,
+                  itk::MultiThreaderBase *            threader,
+                  itk::ProcessObject *                progress);
+
+} // namespace dciso
+
+#endif

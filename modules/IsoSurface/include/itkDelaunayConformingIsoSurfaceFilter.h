@@ -1,0 +1,120 @@
+#ifndef itkDelaunayConformingIsoSurfaceFilter_h
+#define itkDelaunayConformingIsoSurfaceFilter_h
+
+#include "dcisoIsoSurfaceExtractor.h"
+
+#include <itkImageToMeshFilter.h>
+#include <itkMesh.h>
+
+#include <ostream>
+#include <string>
+
+namespace dciso
+{
+std::ostream &
+operator<<(std::ostream & os, ConnectednessPair pair);
+std::ostream &
+operator<<(std::ostream & os, TriangulationMode mode);
+/** "hull" or "conforming"; throws std::invalid_argument otherwise. */
+TriangulationMode
+ParseTriangulationMode(const std::string & text);
+} // namespace dciso
+
+namespace itk
+{
+/** \class DelaunayConformingIsoSurfaceFilter
+ * \brief The iso-surface of Attali & Lachaud (ICIAP 1999) as a closed, oriented triangle mesh.
+ *
+ * Inner voxels are those with value >= Level (or == Label with SelectLabel on); voxels outside
+ * the image are outer, so the surface is always closed. Within each 8-cube, C-vertices sit on the
+ * edges between inner and outer voxels (linear interpolation, t clamped into
+ * [dciso::EdgeParameterEpsilon, 1 - eps]), C-edges follow the ConnectednessPair (6,18), (6,26),
+ * (18,6) or (26,6), and each C-loop is triangulated on its local C-convex hull with exact
+ * predicates (TriangulationMode Hull). The topology of the surface follows the pair.
+ *
+ * The output is in physical coordinates (spacing, origin, direction); with a flipped direction
+ * matrix the triangles are reversed so that they keep pointing outward. Vertices are shared: one
+ * per grid edge. The result does not depend on the number of work units.
+ *
+ * Supported pixel types (explicitly instantiated): unsigned char, short, unsigned short, float,
+ * double. A non-orthogonal direction matrix or a NaN voxel raises an itk::ExceptionObject.
+ *
+ * \ingroup DcisoIsoSurface
+ */
+template <typename TInputImage, typename TOutputMesh = Mesh<double, 3>>
+class ITK_TEMPLATE_EXPORT DelaunayConformingIsoSurfaceFilter : public ImageToMeshFilter<TInputImage, TOutputMesh>
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(DelaunayConformingIsoSurfaceFilter);
+
+  using Self = DelaunayConformingIsoSurfaceFilter;
+  using Superclass = ImageToMeshFilter<TInputImage, TOutputMesh>;
+  using Pointer = SmartPointer<Self>;
+  using ConstPointer = SmartPointer<const Self>;
+
+  itkNewMacro(Self);
+  itkTypeMacro(DelaunayConformingIsoSurfaceFilter, ImageToMeshFilter);
+
+  using InputImageType = TInputImage;
+  using InputPixelType = typename InputImageType::PixelType;
+  using OutputMeshType = TOutputMesh;
+  using ConnectednessPairType = dciso::ConnectednessPair;
+  using TriangulationModeType = dciso::TriangulationMode;
+
+  static_assert(TInputImage::ImageDimension == 3, "DelaunayConformingIsoSurfaceFilter needs a 3D image");
+  static_assert(TOutputMesh::PointDimension == 3, "DelaunayConformingIsoSurfaceFilter needs a 3D mesh");
+
+  /** The level C: inner voxels have value >= C. */
+  itkSetMacro(Level, double);
+  itkGetConstMacro(Level, double);
+
+  itkSetMacro(ConnectednessPair, ConnectednessPairType);
+  itkGetConstMacro(ConnectednessPair, ConnectednessPairType);
+  /** "6,18", "6,26", "18,6" or "26,6"; anything else throws itk::ExceptionObject. */
+  void
+  SetConnectednessPair(const std::string & pair);
+
+  itkSetMacro(TriangulationMode, TriangulationModeType);
+  itkGetConstMacro(TriangulationMode, TriangulationModeType);
+
+  /** Select one label of a label map: inner voxels are those with value == Label. */
+  itkSetMacro(SelectLabel, bool);
+  itkGetConstMacro(SelectLabel, bool);
+  itkBooleanMacro(SelectLabel);
+  itkSetMacro(Label, double);
+  itkGetConstMacro(Label, double);
+
+  /** Statistics of the last update. */
+  itkGetConstMacro(NumberOfSurfaceCubes, SizeValueType);
+  itkGetConstMacro(NumberOfTubes, SizeValueType);
+  itkGetConstMacro(NumberOfTieTriangles, SizeValueType);
+  itkGetConstMacro(NumberOfTriangulationFailures, SizeValueType);
+
+protected:
+  DelaunayConformingIsoSurfaceFilter();
+  ~DelaunayConformingIsoSurfaceFilter() override = default;
+
+  void
+  GenerateData() override;
+
+  void
+  PrintSelf(std::ostream & os, Indent indent) const override;
+
+private:
+  double                m_Level{ 0.0 };
+  ConnectednessPairType m_ConnectednessPair{ ConnectednessPairType::Pair6_18 };
+  TriangulationModeType m_TriangulationMode{ TriangulationModeType::Hull };
+  bool                  m_SelectLabel{ false };
+  double                m_Label{ 1.0 };
+  SizeValueType         m_NumberOfSurfaceCubes{ 0 };
+  SizeValueType         m_NumberOfTubes{ 0 };
+  SizeValueType         m_NumberOfTieTriangles{ 0 };
+  SizeValueType         m_NumberOfTriangulationFailures{ 0 };
+};
+} // namespace itk
+
+#ifndef ITK_MANUAL_INSTANTIATION
+#  include "itkDelaunayConformingIsoSurfaceFilter.hxx"
+#endif
+
+#endif

@@ -1,0 +1,147 @@
+#ifndef itkDelaunayConformingIsoSurfaceFilter_hxx
+#define itkDelaunayConformingIsoSurfaceFilter_hxx
+
+#include "itkDelaunayConformingIsoSurfaceFilter.h"
+
+#include "dcisoResourceChecks.h"
+
+#include <itkMultiThreaderBase.h>
+#include <itkTriangleCell.h>
+
+#include <stdexcept>
+
+namespace itk
+{
+template <typename TInputImage, typename TOutputMesh>
+DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::DelaunayConformingIsoSurfaceFilter()
+{
+  this->SetNumberOfRequiredInputs(1);
+}
+
+template <typename TInputImage, typename TOutputMesh>
+void
+DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::SetConnectednessPair(const std::string & pair)
+{
+  try
+  {
+    this->SetConnectednessPair(dciso::ParseConnectednessPair(pair));
+  }
+  catch (const std::invalid_argument & e)
+  {
+    itkExceptionMacro(<< e.what());
+  }
+}
+
+template <typename TInputImage, typename TOutputMesh>
+void
+DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData()
+{
+  const InputImageType * input = this->GetInput();
+  OutputMeshType *       output = this->GetOutput();
+  if (input == nullptr)
+  {
+    itkExceptionMacro(<< "no input image");
+  }
+  const auto region = input->GetBufferedRegion();
+  if (region != input->GetLargestPossibleRegion())
+  {
+    itkExceptionMacro(<< "the whole image must be buffered");
+  }
+
+  // Index -> physical: p = origin + D * diag(spacing) * index.
+  std::array<std::array<double, 3>, 3> direction;
+  for (unsigned i = 0; i < 3; ++i)
+  {
+    for (unsigned j = 0; j < 3; ++j)
+    {
+      direction[i][j] = input->GetDirection()[i][j];
+    }
+  }
+  dciso::IsoSurfaceMesh surface;
+  try
+  {
+    dciso::CheckDirectionIsOrthogonal(direction);
+    dciso::IsoSurfaceParameters parameters;
+    parameters.level = m_Level;
+    parameters.pair = m_ConnectednessPair;
+    parameters.mode = m_TriangulationMode;
+    parameters.selectLabel = m_SelectLabel;
+    parameters.label = m_Label;
+    const auto                       size = region.GetSize();
+    const std::array<std::size_t, 3> dimensions{ size[0], size[1], size[2] };
+    this->GetMultiThreader()->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
+    surface = dciso::ExtractIsoSurface<InputPixelType>(
+      input->GetBufferPointer(), dimensions, parameters, this->GetMultiThreader(), this);
+  }
+  catch (const std::exception & e)
+  {
+    itkExceptionMacro(<< e.what());
+  }
+  m_NumberOfSurfaceCubes = surface.surfaceCubes;
+  m_NumberOfTubes = surface.tubes;
+  m_NumberOfTieTriangles = surface.tieTriangles;
+  m_NumberOfTriangulationFailures = surface.triangulationFailures;
+
+  const auto &                         spacing = input->GetSpacing();
+  const auto &                         origin = input->GetOrigin();
+  std::array<std::array<double, 3>, 3> m;
+  for (unsigned i = 0; i < 3; ++i)
+  {
+    for (unsigned j = 0; j < 3; ++j)
+    {
+      m[i][j] = direction[i][j] * spacing[j];
+    }
+  }
+  const bool flipped = dciso::Determinant(direction) < 0;
+
+  using PointType = typename OutputMeshType::PointType;
+  using CellType = typename OutputMeshType::CellType;
+  using TriangleType = TriangleCell<CellType>;
+  const std::size_t numberOfPoints = surface.NumberOfPoints();
+  const std::size_t numberOfTriangles = surface.NumberOfTriangles();
+
+  output->Initialize();
+  auto points = output->GetPoints();
+  points->Reserve(numberOfPoints);
+  for (std::size_t v = 0; v < numberOfPoints; ++v)
+  {
+    const double * q = &surface.points[3 * v];
+    PointType      p;
+    for (unsigned i = 0; i < 3; ++i)
+    {
+      p[i] = origin[i] + m[i][0] * q[0] + m[i][1] * q[1] + m[i][2] * q[2];
+    }
+    points->SetElement(v, p);
+  }
+  surface.points = {};
+  output->GetCells()->Reserve(numberOfTriangles);
+  for (std::size_t t = 0; t < numberOfTriangles; ++t)
+  {
+    typename CellType::CellAutoPointer cell;
+    cell.TakeOwnership(new TriangleType);
+    const std::uint32_t * ids = &surface.triangles[3 * t];
+    cell->SetPointId(0, ids[0]);
+    cell->SetPointId(1, flipped ? ids[2] : ids[1]);
+    cell->SetPointId(2, flipped ? ids[1] : ids[2]);
+    output->SetCell(t, cell);
+  }
+}
+
+template <typename TInputImage, typename TOutputMesh>
+void
+DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::PrintSelf(std::ostream & os, Indent indent) const
+{
+  Superclass::PrintSelf(os, indent);
+  os << indent << "Level: " << m_Level << std::endl;
+  os << indent << "ConnectednessPair: " << m_ConnectednessPair << std::endl;
+  os << indent << "TriangulationMode: " << m_TriangulationMode << std::endl;
+  os << indent << "SelectLabel: " << m_SelectLabel << std::endl;
+  os << indent << "Label: " << m_Label << std::endl;
+  os << indent << "NumberOfSurfaceCubes: " << m_NumberOfSurfaceCubes << std::endl;
+  os << indent << "NumberOfTubes: " << m_NumberOfTubes << std::endl;
+  os << indent << "NumberOfTieTriangles: " << m_NumberOfTieTriangles << std::endl;
+  os << indent << "NumberOfTriangulationFailures: " << m_NumberOfTriangulationFailures << std::endl;
+}
+} // namespace itk
+
+#endif

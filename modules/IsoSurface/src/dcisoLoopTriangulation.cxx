@@ -1,0 +1,254 @@
+#include "dcisoLoopTriangulation.h"
+#include "dcisoPolygonTriangulationDP.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+namespace dciso
+{
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+
+Point
+ToPoint(const LocalPoint & p)
+{
+  return Point(p[0], p[1], p[2]);
+}
+
+/** +1 when `other` lies on the fat side of the outward triangle (a, b, c), 0 on its plane, -1 otherwise. */
+int
+FatSide(const Point & a, const Point & b, const Point & c, const Point & other, bool innerIsFat)
+{
+  const int o = static_cast<int>(CGAL::orientation(a, b, c, other));
+  return innerIsFat ? -o : o;
+}
+} // namespace
+
+LoopTriangulationOutcome
+TriangulateLoopOnHull(const LocalPoint * points, int size, bool innerIsFat, LoopTriangle * triangles)
+{
+  LoopTriangulationOutcome outcome;
+  outcome.numberOfTriangles = size - 2;
+  if (size == 3)
+  {
+    triangles[0] = { 0, 1, 2 };
+    return outcome;
+  }
+  std::array<Point, MaximumLoopSize> p;
+  for (int i = 0; i < size; ++i)
+  {
+    p[i] = ToPoint(points[i]);
+  }
+  if (size == 4)
+  {
+    // Lemma 1 for a quadrilateral: one orientation decides the diagonal.
+    const int side = FatSide(p[0], p[1], p[2], p[3], innerIsFat);
+    if (side >= 0)
+    {
+      triangles[0] = { 0, 1, 2 };
+      triangles[1] = { 0, 2, 3 };
+    }
+    else
+    {
+      triangles[0] = { 0, 1, 3 };
+      triangles[1] = { 1, 2, 3 };
+    }
+    outcome.ties = side == 0 ? 2 : 0;
+    return outcome;
+  }
+  auto verdict = [&](int i, int j, int m) {
+    bool tie = false;
+    for (int x = 0; x < size; ++x)
+    {
+      if (x == i || x == j || x == m)
+      {
+        continue;
+      }
+      const int side = FatSide(p[i], p[j], p[m], p[x], innerIsFat);
+      if (side < 0)
+      {
+        return TriangleVerdict::Invalid;
+      }
+      tie = tie || side == 0;
+    }
+    return tie ? TriangleVerdict::Tie : TriangleVerdict::Strict;
+  };
+  if (!TriangulatePolygonByChords(size, verdict, triangles, outcome.ties))
+  {
+    outcome.failed = true;
+    for (int i = 1; i + 1 < size; ++i)
+    {
+      triangles[i - 1] = { 0, static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(i + 1) };
+    }
+  }
+  return outcome;
+}
+
+LoopTriangulationOutcome
+TriangulateTubeOnHull(const LocalPoint * loopA,
+                      const LocalPoint * loopB,
+                      const LocalPoint & fatCornerA,
+                      const LocalPoint & fatCornerB,
+                      bool               innerIsFat,
+                      LoopTriangle *     triangles)
+{
+  // Vertices 0-2: loop A, 3-5: loop B, 6-7: the two fat corners.
+  std::array<Point, 8> p;
+  for (int i = 0; i < 3; ++i)
+  {
+    p[i] = ToPoint(loopA[i]);
+    p[3 + i] = ToPoint(loopB[i]);
+  }
+  p[6] = ToPoint(fatCornerA);
+  p[7] = ToPoint(fatCornerB);
+  auto verdict = [&](const LoopTriangle & t) {
+    bool tie = false;
+    for (int x = 0; x < 8; ++x)
+    {
+      if (x == t[0] || x == t[1] || x == t[2])
+      {
+        continue;
+      }
+      const int side = FatSide(p[t[0]], p[t[1]], p[t[2]], p[x], innerIsFat);
+      if (side < 0)
+      {
+        return TriangleVerdict::Invalid;
+      }
+      tie = tie || side == 0;
+    }
+    return tie ? TriangleVerdict::Tie : TriangleVerdict::Strict;
+  };
+  // A band between two 3-cycles is a closed path of rungs (a_i, b_j): an A-step adds the triangle
+  // (a_i, a_i+1, b_j), a B-step the triangle (b_j-1, b_j, a_i), so that shared rungs are traversed
+  // in opposite directions. Enumerate the 3 starting rungs at a_0 and the 20 step orders.
+  LoopTriangulationOutcome best;
+  best.numberOfTriangles = 6;
+  int                         bestTies = 7;
+  for (int startB = 0; startB < 3; ++startB)
+  {
+    for (unsigned steps = 0; steps < 64; ++steps)
+    {
+      if (__builtin_popcount(steps) != 3)
+      {
+        continue;
+      }
+      std::array<LoopTriangle, 6> band;
+      int                         i = 0, j = startB, ties = 0;
+      bool                        valid = true;
+      for (int s = 0; s < 6 && valid; ++s)
+      {
+        LoopTriangle t;
+        if ((steps >> s) & 1u)
+        {
+          t = { static_cast<std::uint8_t>(i), static_cast<std::uint8_t>((i + 1) % 3), static_cast<std::uint8_t>(3 + j) };
+          i = (i + 1) % 3;
+        }
+        else
+        {
+          const int previous = (j + 2) % 3;
+          t = { static_cast<std::uint8_t>(3 + previous), static_cast<std::uint8_t>(3 + j), static_cast<std::uint8_t>(i) };
+          j = previous;
+        }
+        const TriangleVerdict v = verdict(t);
+        valid = v != TriangleVerdict::Invalid;
+        ties += v == TriangleVerdict::Tie ? 1 : 0;
+        band[s] = t;
+      }
+      if (valid && ties < bestTies)
+      {
+        bestTies = ties;
+        std::copy(band.begin(), band.end(), triangles);
+      }
+    }
+  }
+  if (bestTies > 6)
+  {
+    // Never observed: fall back to the alternating band (A, B, A, B, A, B steps from rung (a0, b0)),
+    // which is still a closed annulus, so the surface stays a closed manifold.
+    best.failed = true;
+    int i = 0, j = 0;
+    for (int s = 0; s < 6; ++s)
+    {
+      if (s % 2 == 0)
+      {
+        triangles[s] = { static_cast<std::uint8_t>(i), static_cast<std::uint8_t>((i + 1) % 3), static_cast<std::uint8_t>(3 + j) };
+        i = (i + 1) % 3;
+      }
+      else
+      {
+        const int previous = (j + 2) % 3;
+        triangles[s] = { static_cast<std::uint8_t>(3 + previous), static_cast<std::uint8_t>(3 + j), static_cast<std::uint8_t>(i) };
+        j = previous;
+      }
+    }
+    bestTies = 0;
+  }
+  best.ties = bestTies;
+  return best;
+}
+
+CubeTriangulationOutcome
+TriangulateCube(unsigned                       configuration,
+                const CubeConfigurationTable & table,
+                const LocalPoint *             edgePoints,
+                LoopTriangle *                 triangles)
+{
+  const CubeConfiguration & conf = table[configuration];
+  const bool                innerIsFat = InnerIsFat(table.Pair());
+  CubeTriangulationOutcome  outcome;
+  std::array<std::array<LocalPoint, MaximumLoopSize>, MaximumLoopsPerCube> local;
+  for (int l = 0; l < conf.numberOfLoops; ++l)
+  {
+    for (int i = 0; i < conf.loops[l].size; ++i)
+    {
+      local[l][i] = edgePoints[conf.loops[l].edges[i]];
+    }
+  }
+  if (conf.tube)
+  {
+    // Each edge of a tube loop joins the fat corner it surrounds to a thin corner.
+    auto fatCorner = [&](int edgeId) {
+      const CubeEdge & e = CubeEdges()[edgeId];
+      const int        c = (((configuration >> e.corner0) & 1u) != 0) == innerIsFat ? e.corner0 : e.corner1;
+      return LocalPoint{ double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1) };
+    };
+    const LoopTriangulationOutcome o = TriangulateTubeOnHull(local[0].data(),
+                                                             local[1].data(),
+                                                             fatCorner(conf.loops[0].edges[0]),
+                                                             fatCorner(conf.loops[1].edges[0]),
+                                                             innerIsFat,
+                                                             triangles);
+    for (int t = 0; t < 6; ++t)
+    {
+      for (auto & v : triangles[t])
+      {
+        v = v < 3 ? conf.loops[0].edges[v] : conf.loops[1].edges[v - 3];
+      }
+    }
+    outcome.numberOfTriangles = 6;
+    outcome.ties = o.ties;
+    outcome.failures = o.failed;
+    return outcome;
+  }
+  for (int l = 0; l < conf.numberOfLoops; ++l)
+  {
+    const int                      k = conf.loops[l].size;
+    LoopTriangle *                 out = triangles + outcome.numberOfTriangles;
+    const LoopTriangulationOutcome o = TriangulateLoopOnHull(local[l].data(), k, innerIsFat, out);
+    for (int t = 0; t < o.numberOfTriangles; ++t)
+    {
+      for (auto & v : out[t])
+      {
+        v = conf.loops[l].edges[v];
+      }
+    }
+    outcome.numberOfTriangles += o.numberOfTriangles;
+    outcome.ties += o.ties;
+    outcome.failures += o.failed;
+    outcome.loopsOfFourOrMore += k >= 4;
+  }
+  return outcome;
+}
+
+} // namespace dciso

@@ -1,0 +1,2 @@
+dciso_add_module(NAME DcisoMeshAnalysis SOURCES src/dcisoSurfaceMeshAnalysis.cxx)
+dciso_add_test(NAME DcisoMeshAnalysisTests SOURCES test/dcisoSurfaceMeshAnalysisTest.cxx DEPENDS DcisoMeshAnalysis)

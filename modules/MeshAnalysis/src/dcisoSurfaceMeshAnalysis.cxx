@@ -1,0 +1,228 @@
+#include "dcisoSurfaceMeshAnalysis.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace dciso
+{
+namespace
+{
+struct DisjointSets
+{
+  std::vector<std::uint32_t> parent;
+  explicit DisjointSets(std::size_t n)
+    : parent(n)
+  {
+    std::iota(parent.begin(), parent.end(), 0u);
+  }
+  std::uint32_t
+  Find(std::uint32_t a)
+  {
+    while (parent[a] != a)
+    {
+      parent[a] = parent[parent[a]];
+      a = parent[a];
+    }
+    return a;
+  }
+  void
+  Join(std::uint32_t a, std::uint32_t b)
+  {
+    parent[Find(a)] = Find(b);
+  }
+};
+} // namespace
+
+std::string
+SurfaceMeshReport::Summary() const
+{
+  std::ostringstream out;
+  bool               first = true;
+  auto               add = [&](std::size_t n, const char * what) {
+    if (n > 0)
+    {
+      out << (first ? "" : ", ") << n << " " << what;
+      first = false;
+    }
+  };
+  add(boundaryEdges, "boundary edges");
+  add(nonManifoldEdges, "non-manifold edges");
+  add(misorientedEdges, "misoriented edges");
+  add(nonManifoldVertices, "non-manifold vertices");
+  add(degenerateTriangles, "degenerate triangles");
+  add(duplicatePoints, "duplicate points");
+  if (first)
+  {
+    out << "closed oriented 2-manifold";
+  }
+  return out.str();
+}
+
+SurfaceMeshReport
+AnalyzeSurfaceMesh(const std::vector<double> & points, const std::vector<std::uint32_t> & triangles)
+{
+  if (points.size() % 3 != 0 || triangles.size() % 3 != 0)
+  {
+    throw std::invalid_argument("points and triangles must come in triples");
+  }
+  SurfaceMeshReport report;
+  const std::size_t nPoints = points.size() / 3;
+  const std::size_t nTriangles = triangles.size() / 3;
+  report.numberOfPoints = nPoints;
+  report.numberOfTriangles = nTriangles;
+  for (const std::uint32_t id : triangles)
+  {
+    if (id >= nPoints)
+    {
+      throw std::invalid_argument("a triangle refers to a point that does not exist");
+    }
+  }
+
+  // Area, volume, degenerate triangles.
+  for (std::size_t t = 0; t < nTriangles; ++t)
+  {
+    const std::uint32_t * v = &triangles[3 * t];
+    const double *        a = &points[3 * v[0]];
+    const double *        b = &points[3 * v[1]];
+    const double *        c = &points[3 * v[2]];
+    const double          u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double          w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
+    const double twiceArea = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    report.area += 0.5 * twiceArea;
+    report.volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                      a[2] * (b[0] * c[1] - b[1] * c[0])) /
+                     6.0;
+    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2] || twiceArea == 0.0)
+    {
+      ++report.degenerateTriangles;
+    }
+  }
+
+  // Edges: each directed half-edge as (min, max, direction bit).
+  std::vector<std::uint64_t> halfEdges;
+  halfEdges.reserve(3 * nTriangles);
+  for (std::size_t t = 0; t < nTriangles; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint64_t a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
+      const std::uint64_t lo = std::min(a, b), hi = std::max(a, b);
+      halfEdges.push_back((lo << 33) | (hi << 1) | (a < b ? 0u : 1u));
+    }
+  }
+  std::sort(halfEdges.begin(), halfEdges.end());
+  for (std::size_t i = 0; i < halfEdges.size();)
+  {
+    std::size_t j = i;
+    while (j < halfEdges.size() && (halfEdges[j] >> 1) == (halfEdges[i] >> 1))
+    {
+      ++j;
+    }
+    const std::size_t count = j - i;
+    ++report.numberOfEdges;
+    if (count == 1)
+    {
+      ++report.boundaryEdges;
+    }
+    else if (count > 2)
+    {
+      ++report.nonManifoldEdges;
+    }
+    else if ((halfEdges[i] & 1u) == (halfEdges[i + 1] & 1u))
+    {
+      ++report.misorientedEdges;
+    }
+    i = j;
+  }
+
+  // Vertex fans: the link of v is the set of directed edges (b -> c) of its triangles (v, b, c);
+  // a manifold vertex has them forming exactly one cycle.
+  std::vector<std::uint32_t> offsets(nPoints + 1, 0);
+  for (const std::uint32_t id : triangles)
+  {
+    ++offsets[id + 1];
+  }
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  std::vector<std::array<std::uint32_t, 2>> link(triangles.size());
+  {
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t t = 0; t < nTriangles; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::uint32_t v = triangles[3 * t + k];
+        link[fill[v]++] = { triangles[3 * t + (k + 1) % 3], triangles[3 * t + (k + 2) % 3] };
+      }
+    }
+  }
+  for (std::size_t v = 0; v < nPoints; ++v)
+  {
+    const std::uint32_t begin = offsets[v], end = offsets[v + 1];
+    if (begin == end)
+    {
+      continue;
+    }
+    ++report.numberOfReferencedPoints;
+    auto fan = std::vector<std::array<std::uint32_t, 2>>(link.begin() + begin, link.begin() + end);
+    std::sort(fan.begin(), fan.end());
+    bool ok = true;
+    for (std::size_t i = 1; i < fan.size() && ok; ++i)
+    {
+      ok = fan[i][0] != fan[i - 1][0]; // each link vertex starts one link edge
+    }
+    if (ok)
+    {
+      // Walk the cycle from the first link edge; it must visit every link edge.
+      std::size_t   steps = 0;
+      std::uint32_t current = fan[0][0];
+      do
+      {
+        const auto it = std::lower_bound(fan.begin(), fan.end(), std::array<std::uint32_t, 2>{ current, 0u });
+        if (it == fan.end() || (*it)[0] != current)
+        {
+          ok = false;
+          break;
+        }
+        current = (*it)[1];
+        ++steps;
+      } while (current != fan[0][0] && steps <= fan.size());
+      ok = ok && steps == fan.size();
+    }
+    report.nonManifoldVertices += ok ? 0 : 1;
+  }
+  report.eulerCharacteristic = static_cast<long long>(report.numberOfReferencedPoints) -
+                               static_cast<long long>(report.numberOfEdges) + static_cast<long long>(nTriangles);
+
+  // Duplicate points.
+  std::vector<std::uint32_t> order(nPoints);
+  std::iota(order.begin(), order.end(), 0u);
+  auto key = [&](std::uint32_t i) { return std::array<double, 3>{ points[3 * i], points[3 * i + 1], points[3 * i + 2] }; };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+  for (std::size_t i = 1; i < order.size(); ++i)
+  {
+    report.duplicatePoints += key(order[i]) == key(order[i - 1]) ? 1 : 0;
+  }
+
+  // Connected components of the triangles.
+  DisjointSets sets(nPoints);
+  for (std::size_t t = 0; t < nTriangles; ++t)
+  {
+    sets.Join(triangles[3 * t], triangles[3 * t + 1]);
+    sets.Join(triangles[3 * t], triangles[3 * t + 2]);
+  }
+  for (std::size_t v = 0; v < nPoints; ++v)
+  {
+    if (offsets[v] != offsets[v + 1] && sets.Find(static_cast<std::uint32_t>(v)) == v)
+    {
+      ++report.connectedComponents;
+    }
+  }
+  return report;
+}
+
+} // namespace dciso

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Command 1 of the README: install what is missing, build, and run the main job on the built-in
+# synthetic example. Output goes to the folder given as $1 (default: ./dciso-demo).
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+OUT_DIR="${1:-$PWD/dciso-demo}"
+install_missing_packages
+configure_and_build
+DCISO="$BUILD_DIR/bin/dciso"
+mkdir -p "$OUT_DIR"
+say "writing the demo into $OUT_DIR"
+
+say "1/3 phantom: grey ellipsoid 64x64x40, spacing 0.5x0.5x1.5 mm, semi-axes 12,8,5 mm"
+"$DCISO" phantom ellipsoid --size 64,64,40 --spacing 0.5,0.5,1.5 --semi-axes 12,8,5 \
+  -o "$OUT_DIR/ellipsoid.nrrd" || die "dciso phantom failed"
+say "2/3 info"
+"$DCISO" info "$OUT_DIR/ellipsoid.nrrd" || die "dciso info failed"
+say "3/3 surface (connectedness 6,18, hull triangulation)"
+"$DCISO" surface "$OUT_DIR/ellipsoid.nrrd" --level 100 --connectivity 6,18 --triangulation hull \
+  -o "$OUT_DIR/ellipsoid-surface.vtp" --report "$OUT_DIR/ellipsoid-surface.json" || die "dciso surface failed"
+say "analytic facts of the phantom: $OUT_DIR/ellipsoid.json"
+say "done: $(ls "$OUT_DIR" | tr '\n' ' ')"
