@@ -100,8 +100,7 @@ DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData()
   const std::size_t numberOfPoints = surface.NumberOfPoints();
   const std::size_t numberOfTriangles = surface.NumberOfTriangles();
 
-  output->Initialize();
-  auto points = output->GetPoints();
+  auto points = OutputMeshType::PointsContainer::New();
   points->Reserve(numberOfPoints);
   for (std::size_t v = 0; v < numberOfPoints; ++v)
   {
@@ -114,17 +113,21 @@ DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData()
     points->SetElement(v, p);
   }
   surface.points = {};
-  output->GetCells()->Reserve(numberOfTriangles);
+  auto cells = OutputMeshType::CellsContainer::New();
+  cells->Reserve(numberOfTriangles);
   for (std::size_t t = 0; t < numberOfTriangles; ++t)
   {
-    typename CellType::CellAutoPointer cell;
-    cell.TakeOwnership(new TriangleType);
+    auto *                triangle = new TriangleType;
     const std::uint32_t * ids = &surface.triangles[3 * t];
-    cell->SetPointId(0, ids[0]);
-    cell->SetPointId(1, flipped ? ids[2] : ids[1]);
-    cell->SetPointId(2, flipped ? ids[1] : ids[2]);
-    output->SetCell(t, cell);
+    triangle->SetPointId(0, ids[0]);
+    triangle->SetPointId(1, flipped ? ids[2] : ids[1]);
+    triangle->SetPointId(2, flipped ? ids[1] : ids[2]);
+    cells->SetElement(t, triangle);
   }
+  output->Initialize();
+  output->SetCellsAllocationMethod(MeshEnums::MeshClassCellsAllocationMethod::CellsAllocatedDynamicallyCellByCell);
+  output->SetPoints(points);
+  output->SetCells(cells);
 }
 
 template <typename TInputImage, typename TOutputMesh>

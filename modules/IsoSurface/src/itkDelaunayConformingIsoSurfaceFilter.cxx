@@ -1,8 +1,5 @@
 // Explicit instantiations for the supported pixel types, and the small non-template helpers.
-#define ITK_MANUAL_INSTANTIATION
 #include "itkDelaunayConformingIsoSurfaceFilter.h"
-#undef ITK_MANUAL_INSTANTIATION
-#include "itkDelaunayConformingIsoSurfaceFilter.hxx"
 
 #include <itkImage.h>
 
