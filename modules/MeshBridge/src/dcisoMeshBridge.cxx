@@ -1,0 +1,422 @@
+#include "dcisoMeshBridge.h"
+
+#include "dcisoAtomicOutput.h"
+
+#include <itkPolygonCell.h>
+#include <itkTetrahedronCell.h>
+#include <itkTriangleCell.h>
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataSetSurfaceFilter.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdList.h>
+#include <vtkOBJReader.h>
+#include <vtkOBJWriter.h>
+#include <vtkPLYReader.h>
+#include <vtkPLYWriter.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataReader.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkSTLReader.h>
+#include <vtkSTLWriter.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridReader.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace dciso
+{
+namespace
+{
+using CellType = OutputMesh::CellType;
+
+vtkSmartPointer<vtkPoints>
+ToVtkPoints(const OutputMesh * mesh)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh->GetNumberOfPoints()));
+  vtkIdType i = 0;
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it, ++i)
+  {
+    if (it.Index() != static_cast<OutputMesh::PointIdentifier>(i))
+    {
+      throw std::runtime_error("mesh point ids must be contiguous from 0");
+    }
+    const auto & p = it.Value();
+    points->SetPoint(i, p[0], p[1], p[2]);
+  }
+  return points;
+}
+
+void
+AddPointData(const OutputMesh * mesh, const std::string & name, vtkDataSet * data)
+{
+  const auto * pointData = mesh->GetPointData();
+  if (pointData == nullptr || pointData->Size() == 0)
+  {
+    return;
+  }
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name.c_str());
+  array->SetNumberOfTuples(static_cast<vtkIdType>(mesh->GetNumberOfPoints()));
+  array->Fill(0.0);
+  for (auto it = pointData->Begin(); it != pointData->End(); ++it)
+  {
+    array->SetValue(static_cast<vtkIdType>(it.Index()), it.Value());
+  }
+  data->GetPointData()->AddArray(array);
+  data->GetPointData()->SetActiveScalars(name.c_str());
+}
+
+std::runtime_error
+WriteError(const std::string & path, const std::string & why)
+{
+  return std::runtime_error("cannot write mesh '" + path + "': " + why);
+}
+
+void
+WriteOff(vtkPolyData * poly, const std::string & path)
+{
+  std::ofstream out(path);
+  out << std::setprecision(17) << "OFF\n" << poly->GetNumberOfPoints() << " " << poly->GetNumberOfPolys() << " 0\n";
+  for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    poly->GetPoint(i, p);
+    out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  }
+  auto ids = vtkSmartPointer<vtkIdList>::New();
+  auto polys = poly->GetPolys();
+  polys->InitTraversal();
+  while (polys->GetNextCell(ids))
+  {
+    out << ids->GetNumberOfIds();
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      out << " " << ids->GetId(k);
+    }
+    out << "\n";
+  }
+  out.close();
+  if (!out)
+  {
+    throw WriteError(path, "the file could not be written");
+  }
+}
+
+vtkSmartPointer<vtkPolyData>
+ReadOff(const std::string & path)
+{
+  std::ifstream in(path);
+  std::string   header;
+  in >> header;
+  if (header != "OFF")
+  {
+    throw std::runtime_error("cannot read mesh '" + path + "': not an OFF file");
+  }
+  long long nv = 0, nf = 0, ne = 0;
+  in >> nv >> nf >> ne;
+  if (!in || nv < 0 || nf < 0)
+  {
+    throw std::runtime_error("cannot read mesh '" + path + "': bad OFF header");
+  }
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  for (long long i = 0; i < nv; ++i)
+  {
+    double p[3];
+    in >> p[0] >> p[1] >> p[2];
+    points->InsertNextPoint(p);
+  }
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  for (long long f = 0; f < nf; ++f)
+  {
+    int n = 0;
+    in >> n;
+    std::vector<vtkIdType> ids(std::max(n, 0));
+    for (auto & id : ids)
+    {
+      in >> id;
+      if (id < 0 || id >= nv)
+      {
+        throw std::runtime_error("cannot read mesh '" + path + "': a face refers to a missing vertex");
+      }
+    }
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  if (!in)
+  {
+    throw std::runtime_error("cannot read mesh '" + path + "': truncated OFF file");
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetPolys(polys);
+  return poly;
+}
+
+template <typename TReader>
+vtkSmartPointer<vtkDataSet>
+ReadWith(const std::string & path)
+{
+  auto reader = vtkSmartPointer<TReader>::New();
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkDataSet * output = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  if (output == nullptr || output->GetNumberOfPoints() == 0)
+  {
+    throw std::runtime_error("cannot read mesh '" + path + "': no points were read");
+  }
+  return output;
+}
+} // namespace
+
+vtkSmartPointer<vtkPolyData>
+ToPolyData(const OutputMesh * mesh, const std::string & pointDataName)
+{
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(ToVtkPoints(mesh));
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->AllocateExact(static_cast<vtkIdType>(mesh->GetNumberOfCells()), 3 * mesh->GetNumberOfCells());
+  std::vector<vtkIdType> ids;
+  for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it)
+  {
+    const CellType * cell = it.Value();
+    if (cell->GetDimension() != 2)
+    {
+      throw std::runtime_error("vtkPolyData holds surface cells only; write volume meshes as .vtu");
+    }
+    ids.assign(cell->PointIdsBegin(), cell->PointIdsEnd());
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  poly->SetPolys(polys);
+  AddPointData(mesh, pointDataName, poly);
+  return poly;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid>
+ToUnstructuredGrid(const OutputMesh * mesh, const std::string & pointDataName)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(ToVtkPoints(mesh));
+  grid->Allocate(static_cast<vtkIdType>(mesh->GetNumberOfCells()));
+  std::vector<vtkIdType> ids;
+  for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it)
+  {
+    const CellType * cell = it.Value();
+    ids.assign(cell->PointIdsBegin(), cell->PointIdsEnd());
+    int type = VTK_POLYGON;
+    switch (cell->GetType())
+    {
+      case itk::CellGeometryEnum::TRIANGLE_CELL:
+        type = VTK_TRIANGLE;
+        break;
+      case itk::CellGeometryEnum::TETRAHEDRON_CELL:
+        type = VTK_TETRA;
+        break;
+      case itk::CellGeometryEnum::LINE_CELL:
+        type = VTK_LINE;
+        break;
+      case itk::CellGeometryEnum::VERTEX_CELL:
+        type = VTK_VERTEX;
+        break;
+      default:
+        type = VTK_POLYGON;
+    }
+    grid->InsertNextCell(type, static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  AddPointData(mesh, pointDataName, grid);
+  return grid;
+}
+
+OutputMesh::Pointer
+FromPolyData(vtkPolyData * poly)
+{
+  auto mesh = OutputMesh::New();
+  auto points = OutputMesh::PointsContainer::New();
+  points->Reserve(static_cast<OutputMesh::PointIdentifier>(poly->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i)
+  {
+    double               p[3];
+    OutputMesh::PointType q;
+    poly->GetPoint(i, p);
+    q[0] = p[0];
+    q[1] = p[1];
+    q[2] = p[2];
+    points->SetElement(static_cast<OutputMesh::PointIdentifier>(i), q);
+  }
+  mesh->SetPoints(points);
+  auto            ids = vtkSmartPointer<vtkIdList>::New();
+  vtkCellArray *  polys = poly->GetPolys();
+  OutputMesh::CellIdentifier cellId = 0;
+  polys->InitTraversal();
+  while (polys->GetNextCell(ids))
+  {
+    CellType::CellAutoPointer cell;
+    if (ids->GetNumberOfIds() == 3)
+    {
+      cell.TakeOwnership(new itk::TriangleCell<CellType>);
+    }
+    else
+    {
+      cell.TakeOwnership(new itk::PolygonCell<CellType>(static_cast<unsigned>(ids->GetNumberOfIds())));
+    }
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      cell->SetPointId(static_cast<int>(k), static_cast<OutputMesh::PointIdentifier>(ids->GetId(k)));
+    }
+    mesh->SetCell(cellId++, cell);
+  }
+  if (vtkDataArray * array = poly->GetPointData()->GetArray(0))
+  {
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+      mesh->SetPointData(static_cast<OutputMesh::PointIdentifier>(i), array->GetComponent(i, 0));
+    }
+  }
+  return mesh;
+}
+
+const std::vector<std::string> &
+SupportedMeshExtensions()
+{
+  static const std::vector<std::string> extensions{ ".vtp", ".vtu", ".vtk", ".obj", ".ply", ".stl", ".off" };
+  return extensions;
+}
+
+void
+WriteMesh(const OutputMesh * mesh, const std::string & path, const std::string & pointDataName)
+{
+  const std::string ext = LowerCaseExtension(path);
+  const auto &      known = SupportedMeshExtensions();
+  if (std::find(known.begin(), known.end(), ext) == known.end())
+  {
+    throw WriteError(path, "unknown mesh format '" + ext + "' (use .vtp, .vtu, .vtk, .obj, .ply, .stl or .off)");
+  }
+  AtomicOutput output(path);
+  const char * file = output.TemporaryPath().c_str();
+  int          ok = 1;
+  if (ext == ".vtu")
+  {
+    auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+    writer->SetInputData(ToUnstructuredGrid(mesh, pointDataName));
+    writer->SetFileName(file);
+    writer->SetDataModeToAppended();
+    ok = writer->Write();
+  }
+  else
+  {
+    auto poly = ToPolyData(mesh, pointDataName);
+    if (ext == ".vtp")
+    {
+      auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+      writer->SetInputData(poly);
+      writer->SetFileName(file);
+      writer->SetDataModeToAppended();
+      ok = writer->Write();
+    }
+    else if (ext == ".vtk")
+    {
+      auto writer = vtkSmartPointer<vtkPolyDataWriter>::New();
+      writer->SetInputData(poly);
+      writer->SetFileName(file);
+      writer->SetFileTypeToBinary();
+      ok = writer->Write();
+    }
+    else if (ext == ".obj")
+    {
+      auto writer = vtkSmartPointer<vtkOBJWriter>::New();
+      writer->SetInputData(poly);
+      writer->SetFileName(file);
+      ok = writer->Write();
+    }
+    else if (ext == ".ply")
+    {
+      auto writer = vtkSmartPointer<vtkPLYWriter>::New();
+      writer->SetInputData(poly);
+      writer->SetFileName(file);
+      writer->SetFileTypeToBinary();
+      ok = writer->Write();
+    }
+    else if (ext == ".stl")
+    {
+      auto writer = vtkSmartPointer<vtkSTLWriter>::New();
+      writer->SetInputData(poly);
+      writer->SetFileName(file);
+      writer->SetFileTypeToBinary();
+      ok = writer->Write();
+    }
+    else
+    {
+      WriteOff(poly, file);
+    }
+  }
+  if (ok != 1)
+  {
+    throw WriteError(path, "VTK could not write the file");
+  }
+  output.Commit();
+}
+
+OutputMesh::Pointer
+ReadMesh(const std::string & path)
+{
+  if (!std::filesystem::exists(path))
+  {
+    throw std::runtime_error("cannot read mesh '" + path + "': no such file");
+  }
+  const std::string            ext = LowerCaseExtension(path);
+  vtkSmartPointer<vtkPolyData> poly;
+  if (ext == ".off")
+  {
+    poly = ReadOff(path);
+  }
+  else if (ext == ".vtu")
+  {
+    auto grid = ReadWith<vtkXMLUnstructuredGridReader>(path);
+    // Surface cells only: keep cell order and point ids.
+    poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(vtkUnstructuredGrid::SafeDownCast(grid)->GetPoints());
+    auto polys = vtkSmartPointer<vtkCellArray>::New();
+    auto ids = vtkSmartPointer<vtkIdList>::New();
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+    {
+      grid->GetCellPoints(c, ids);
+      polys->InsertNextCell(ids);
+    }
+    poly->SetPolys(polys);
+    poly->GetPointData()->ShallowCopy(grid->GetPointData());
+  }
+  else
+  {
+    vtkSmartPointer<vtkDataSet> data;
+    if (ext == ".vtp")
+      data = ReadWith<vtkXMLPolyDataReader>(path);
+    else if (ext == ".vtk")
+      data = ReadWith<vtkPolyDataReader>(path);
+    else if (ext == ".obj")
+      data = ReadWith<vtkOBJReader>(path);
+    else if (ext == ".ply")
+      data = ReadWith<vtkPLYReader>(path);
+    else if (ext == ".stl")
+      data = ReadWith<vtkSTLReader>(path);
+    else
+      throw std::runtime_error("cannot read mesh '" + path + "': unknown mesh format '" + ext + "'");
+    poly = vtkPolyData::SafeDownCast(data);
+  }
+  return FromPolyData(poly);
+}
+
+} // namespace dciso

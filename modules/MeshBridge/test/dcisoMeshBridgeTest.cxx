@@ -1,0 +1,113 @@
+#include "dcisoMeshBridge.h"
+
+#include <itkTriangleCell.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+
+namespace fs = std::filesystem;
+using dciso::OutputMesh;
+
+namespace
+{
+/** An octahedron with irrational-looking coordinates and a point datum per vertex. */
+OutputMesh::Pointer
+Octahedron()
+{
+  auto         mesh = OutputMesh::New();
+  const double v[6][3] = { { 1.1234567891, 0, 0 }, { -1, 0.1, 0 }, { 0, 1.25, 0 }, { 0, -1, 0.3 },
+                           { 0, 0, 1.987654321 }, { 0.2, 0, -1 } };
+  for (int i = 0; i < 6; ++i)
+  {
+    OutputMesh::PointType p;
+    p[0] = v[i][0];
+    p[1] = v[i][1];
+    p[2] = v[i][2];
+    mesh->SetPoint(i, p);
+    mesh->SetPointData(i, 0.5 + i);
+  }
+  const int faces[8][3] = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 },
+                            { 2, 0, 5 }, { 1, 2, 5 }, { 3, 1, 5 }, { 0, 3, 5 } };
+  for (int f = 0; f < 8; ++f)
+  {
+    OutputMesh::CellType::CellAutoPointer cell;
+    cell.TakeOwnership(new itk::TriangleCell<OutputMesh::CellType>);
+    for (int k = 0; k < 3; ++k)
+    {
+      cell->SetPointId(k, faces[f][k]);
+    }
+    mesh->SetCell(f, cell);
+  }
+  return mesh;
+}
+
+/** Triangles as cyclically canonical triples of rounded coordinates: independent of point order. */
+std::multiset<std::vector<long long>>
+Geometry(const OutputMesh * mesh, double resolution)
+{
+  std::multiset<std::vector<long long>> triangles;
+  for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it)
+  {
+    std::vector<std::vector<long long>> corners;
+    for (auto id = it.Value()->PointIdsBegin(); id != it.Value()->PointIdsEnd(); ++id)
+    {
+      const auto p = mesh->GetPoint(*id);
+      corners.push_back({ std::llround(p[0] / resolution), std::llround(p[1] / resolution), std::llround(p[2] / resolution) });
+    }
+    const auto first = std::min_element(corners.begin(), corners.end()) - corners.begin();
+    std::vector<long long> key;
+    for (std::size_t k = 0; k < corners.size(); ++k)
+    {
+      const auto & c = corners[(first + k) % corners.size()];
+      key.insert(key.end(), c.begin(), c.end());
+    }
+    triangles.insert(key);
+  }
+  return triangles;
+}
+} // namespace
+
+TEST(MeshBridge, EveryFormatRoundTripsPointsAndCells)
+{
+  const fs::path dir = fs::temp_directory_path() / "dciso-meshbridge-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto mesh = Octahedron();
+  const std::map<std::string, double> resolution{ { ".vtp", 1e-12 }, { ".vtu", 1e-12 }, { ".vtk", 1e-12 },
+                                                  { ".off", 1e-12 }, { ".obj", 1e-5 },  { ".ply", 1e-6 },
+                                                  { ".stl", 1e-6 } };
+  for (const auto & ext : dciso::SupportedMeshExtensions())
+  {
+    const std::string path = (dir / ("octahedron" + ext)).string();
+    dciso::WriteMesh(mesh, path, "radius");
+    const auto back = dciso::ReadMesh(path);
+    EXPECT_EQ(back->GetNumberOfPoints(), 6u) << ext;
+    EXPECT_EQ(back->GetNumberOfCells(), 8u) << ext;
+    EXPECT_EQ(Geometry(back, resolution.at(ext)), Geometry(mesh, resolution.at(ext))) << ext;
+    if (ext == ".vtp" || ext == ".vtu" || ext == ".vtk")
+    {
+      double value = 0;
+      ASSERT_TRUE(back->GetPointData(3, &value)) << ext;
+      EXPECT_DOUBLE_EQ(value, 3.5) << ext;
+    }
+  }
+  EXPECT_EQ(dciso::ToUnstructuredGrid(mesh)->GetNumberOfCells(), 8);
+  EXPECT_EQ(dciso::ToPolyData(mesh)->GetNumberOfPolys(), 8);
+}
+
+TEST(MeshBridge, FailedWritesLeaveNoFile)
+{
+  const fs::path dir = fs::temp_directory_path() / "dciso-meshbridge-fail";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto mesh = Octahedron();
+  EXPECT_THROW(dciso::WriteMesh(mesh, (dir / "a.xyz").string()), std::runtime_error);
+  EXPECT_THROW(dciso::WriteMesh(mesh, (dir / "missing" / "a.vtp").string()), std::runtime_error);
+  EXPECT_THROW(dciso::ReadMesh((dir / "none.vtp").string()), std::runtime_error);
+  EXPECT_TRUE(fs::is_empty(dir));
+}
