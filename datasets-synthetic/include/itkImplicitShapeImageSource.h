@@ -344,4 +344,16 @@ private:
 #  include "itkImplicitShapeImageSource.hxx"
 #endif
 
+#include <itkImage.h>
+
+namespace itk
+{
+// Compiled once in the library for the supported pixel types.
+extern template class ImplicitShapeImageSource<Image<unsigned char, 3>>;
+extern template class ImplicitShapeImageSource<Image<short, 3>>;
+extern template class ImplicitShapeImageSource<Image<unsigned short, 3>>;
+extern template class ImplicitShapeImageSource<Image<float, 3>>;
+extern template class ImplicitShapeImageSource<Image<double, 3>>;
+} // namespace itk
+
 #endif

@@ -117,4 +117,16 @@ private:
 #  include "itkDelaunayConformingIsoSurfaceFilter.hxx"
 #endif
 
+#include <itkImage.h>
+
+namespace itk
+{
+// Compiled once in the library for the supported pixel types.
+extern template class DelaunayConformingIsoSurfaceFilter<Image<unsigned char, 3>>;
+extern template class DelaunayConformingIsoSurfaceFilter<Image<short, 3>>;
+extern template class DelaunayConformingIsoSurfaceFilter<Image<unsigned short, 3>>;
+extern template class DelaunayConformingIsoSurfaceFilter<Image<float, 3>>;
+extern template class DelaunayConformingIsoSurfaceFilter<Image<double, 3>>;
+} // namespace itk
+
 #endif

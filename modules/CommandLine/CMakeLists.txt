@@ -1,0 +1,14 @@
+add_executable(dciso
+  src/dciso.cxx src/dcisoArguments.cxx src/dcisoProgress.cxx
+  src/dcisoPhantomCommand.cxx src/dcisoInfoCommand.cxx src/dcisoSurfaceCommand.cxx)
+target_include_directories(dciso PRIVATE src)
+target_link_libraries(dciso PRIVATE
+  DcisoImageIO DcisoIsoSurface DcisoMeshBridge DcisoMeshAnalysis DcisoDigitalTopology DcisoSyntheticDatasets
+  nlohmann_json::nlohmann_json dciso_warnings)
+
+dciso_add_test(NAME DcisoCommandLineTests SOURCES test/dcisoCommandLineTest.cxx
+  DEPENDS nlohmann_json::nlohmann_json DcisoImageIO)
+if(TARGET DcisoCommandLineTests)
+  target_compile_definitions(DcisoCommandLineTests PRIVATE DCISO_EXECUTABLE="$<TARGET_FILE:dciso>")
+  add_dependencies(DcisoCommandLineTests dciso)
+endif()

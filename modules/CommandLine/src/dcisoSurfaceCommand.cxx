@@ -1,0 +1,223 @@
+#include "dcisoArguments.h"
+#include "dcisoAtomicOutput.h"
+#include "dcisoCommands.h"
+#include "dcisoDigitalTopology.h"
+#include "dcisoImageIO.h"
+#include "dcisoMeshBridge.h"
+#include "dcisoProgress.h"
+#include "dcisoResourceChecks.h"
+#include "dcisoSurfaceMeshAnalysis.h"
+#include "itkDelaunayConformingIsoSurfaceFilter.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+
+namespace dciso::cli
+{
+namespace
+{
+const char * const Summary =
+  "Extracts the iso-surface of Attali & Lachaud (1999): a closed, oriented triangle surface separating the\n"
+  "inner voxels (value >= C, or == N with --label) from the others, with the topology of the chosen\n"
+  "connectedness pair (inner,outer). Coordinates are physical (spacing, origin, direction).";
+
+Arguments
+MakeArguments()
+{
+  return Arguments("surface",
+                   { { "-o", "MESH", "output mesh: .vtp .vtu .vtk .obj .ply .stl .off" },
+                     { "--level", "C", "inner voxels have value >= C (required unless --label)" },
+                     { "--label", "N", "inner voxels have value == N (a label of a segmentation)" },
+                     { "--connectivity", "K,L", "connectedness pair: 6,18 6,26 18,6 26,6 (default 6,18)" },
+                     { "--triangulation", "MODE", "hull (the paper's rule; default) or conforming (not yet)" },
+                     { "--report", "FILE.json", "write counts, area, volume, topology and timings" },
+                     { "--threads", "N", "work units (default: all cores)" },
+                     { "--quiet", "", "no progress bar" } },
+                   { "IMAGE" });
+}
+
+double
+Seconds(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+struct SurfaceJob
+{
+  const Arguments &       args;
+  std::string             input;
+  std::string             output;
+  dciso::ConnectednessPair pair;
+  dciso::TriangulationMode mode;
+
+  template <typename TPixel>
+  int
+  operator()() const
+  {
+    using ImageType = itk::Image<TPixel, 3>;
+    auto       start = std::chrono::steady_clock::now();
+    const auto image = dciso::ReadScalarImage<TPixel>(input);
+    const auto stats = dciso::ComputeValueStatistics<TPixel>(image);
+    const double readSeconds = Seconds(start);
+    if (stats.nanVoxels > 0)
+    {
+      throw std::runtime_error("image '" + input + "' has " + std::to_string(stats.nanVoxels) +
+                               " NaN voxels; replace them (e.g. by the background value) first");
+    }
+    const bool   byLabel = args.Has("--label");
+    const double level = byLabel ? args.GetDouble("--label", 0) : args.GetDouble("--level", 0);
+    if (!(level >= stats.minimum && level <= stats.maximum))
+    {
+      std::ostringstream message;
+      message << (byLabel ? "label " : "level ") << level << " is outside the data range [" << stats.minimum << ", "
+              << stats.maximum << "] of '" << input << "': the surface would be "
+              << (level < stats.minimum && !byLabel ? "the image border" : "empty");
+      throw std::runtime_error(message.str());
+    }
+
+    start = std::chrono::steady_clock::now();
+    auto filter = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
+    filter->SetInput(image);
+    filter->SetLevel(level);
+    filter->SetSelectLabel(byLabel);
+    filter->SetLabel(level);
+    filter->SetConnectednessPair(pair);
+    filter->SetTriangulationMode(mode);
+    if (args.Has("--threads"))
+    {
+      filter->SetNumberOfWorkUnits(static_cast<unsigned>(args.GetInteger("--threads", 1, 1, 1024)));
+    }
+    auto progress = ProgressBar::Attach(filter, "surface", args.Has("--quiet"));
+    filter->Update();
+    const double surfaceSeconds = Seconds(start);
+    const auto * mesh = filter->GetOutput();
+    if (mesh->GetNumberOfCells() == 0)
+    {
+      throw std::runtime_error("the surface is empty: no voxel of '" + input + "' is inner at this level; nothing written");
+    }
+
+    start = std::chrono::steady_clock::now();
+    std::vector<double>        points;
+    std::vector<std::uint32_t> triangles;
+    points.reserve(3 * mesh->GetNumberOfPoints());
+    for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+    {
+      points.insert(points.end(), { it.Value()[0], it.Value()[1], it.Value()[2] });
+    }
+    triangles.reserve(3 * mesh->GetNumberOfCells());
+    for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it)
+    {
+      for (auto id = it.Value()->PointIdsBegin(); id != it.Value()->PointIdsEnd(); ++id)
+      {
+        triangles.push_back(static_cast<std::uint32_t>(*id));
+      }
+    }
+    const auto report = dciso::AnalyzeSurfaceMesh(points, triangles);
+    std::vector<std::uint8_t> inner(image->GetBufferedRegion().GetNumberOfPixels());
+    for (std::size_t i = 0; i < inner.size(); ++i)
+    {
+      const double v = static_cast<double>(image->GetBufferPointer()[i]);
+      inner[i] = byLabel ? v == level : v >= level;
+    }
+    const auto      size = image->GetLargestPossibleRegion().GetSize();
+    const long long digital = dciso::DigitalEulerCharacteristic(inner, { size[0], size[1], size[2] }, pair);
+    const double    analysisSeconds = Seconds(start);
+
+    start = std::chrono::steady_clock::now();
+    dciso::WriteMesh(mesh, output);
+    const double writeSeconds = Seconds(start);
+
+    std::cout << "wrote " << output << ": " << report.numberOfPoints << " vertices, " << report.numberOfTriangles
+              << " triangles, area " << report.area << " mm^2, volume " << report.volume << " mm^3, Euler "
+              << report.eulerCharacteristic << " (" << report.Summary() << "; digital topology predicts "
+              << 2 * digital << ")\n";
+    if (args.Has("--report"))
+    {
+      nlohmann::json j;
+      j["input"] = input;
+      j["output"] = output;
+      j[byLabel ? "label" : "level"] = level;
+      j["connectivity"] = dciso::ToString(pair);
+      j["triangulation"] = mode == dciso::TriangulationMode::Hull ? "hull" : "conforming";
+      j["vertices"] = report.numberOfPoints;
+      j["triangles"] = report.numberOfTriangles;
+      j["edges"] = report.numberOfEdges;
+      j["area_mm2"] = report.area;
+      j["enclosed_volume_mm3"] = report.volume;
+      j["euler_characteristic"] = report.eulerCharacteristic;
+      j["euler_characteristic_digital"] = 2 * digital;
+      j["connected_components"] = report.connectedComponents;
+      j["closed_oriented_manifold"] = report.IsClosedOrientedManifold();
+      j["defects"] = report.Summary();
+      j["degenerate_triangles"] = report.degenerateTriangles;
+      j["surface_cubes"] = filter->GetNumberOfSurfaceCubes();
+      j["tubes"] = filter->GetNumberOfTubes();
+      j["tie_triangles"] = filter->GetNumberOfTieTriangles();
+      j["triangulation_failures"] = filter->GetNumberOfTriangulationFailures();
+      j["timings_s"] = { { "read", readSeconds },
+                         { "surface", surfaceSeconds },
+                         { "analysis", analysisSeconds },
+                         { "write", writeSeconds } };
+      dciso::WriteTextFileAtomically(args.Get("--report"), j.dump(2) + "\n");
+      std::cout << "wrote " << args.Get("--report") << "\n";
+    }
+    return 0;
+  }
+};
+} // namespace
+
+int
+RunSurface(const std::vector<std::string> & argv)
+{
+  Arguments args = MakeArguments();
+  args.Parse(argv);
+  if (args.HelpRequested())
+  {
+    std::cout << args.Usage(Summary);
+    return 0;
+  }
+  if (!args.Has("-o"))
+  {
+    throw UsageError("'dciso surface' needs an output mesh: -o MESH");
+  }
+  if (args.Has("--level") == args.Has("--label"))
+  {
+    throw UsageError("'dciso surface' needs exactly one of --level C or --label N");
+  }
+  args.GetDouble(args.Has("--level") ? "--level" : "--label", 0); // usage check of the number
+  const std::string output = args.Get("-o");
+  const auto &      known = dciso::SupportedMeshExtensions();
+  if (std::find(known.begin(), known.end(), dciso::LowerCaseExtension(output)) == known.end())
+  {
+    throw UsageError("output mesh '" + output + "': use .vtp, .vtu, .vtk, .obj, .ply, .stl or .off");
+  }
+  SurfaceJob job{ args, args.Positionals()[0], output, {}, {} };
+  try
+  {
+    job.pair = dciso::ParseConnectednessPair(args.Get("--connectivity", "6,18"));
+    job.mode = dciso::ParseTriangulationMode(args.Get("--triangulation", "hull"));
+  }
+  catch (const std::invalid_argument & e)
+  {
+    throw UsageError(e.what());
+  }
+  if (job.mode == dciso::TriangulationMode::Conforming)
+  {
+    throw std::runtime_error("the conforming triangulation is not available yet in this release; use --triangulation hull");
+  }
+  const auto info = dciso::ReadImageInformation(job.input);
+  try
+  {
+    dciso::CheckDirectionIsOrthogonal(info.direction);
+  }
+  catch (const std::invalid_argument & e)
+  {
+    throw std::runtime_error("image '" + job.input + "': " + e.what());
+  }
+  return dciso::DispatchScalarPixelType(info.pixelType, job);
+}
+
+} // namespace dciso::cli

@@ -1,0 +1,228 @@
+// Runs the dciso executable as a user would, and checks exit codes, messages and outputs.
+#include "dcisoImageIO.h"
+
+#include <itkImageFileWriter.h>
+#include <itkVectorImage.h>
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+struct Result
+{
+  int         exitCode{ -1 };
+  std::string out;
+  std::string err;
+};
+
+fs::path
+Scratch()
+{
+  // One folder per test: ctest runs the tests of this file in parallel processes.
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / "dciso-cli-test" /
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string
+Slurp(const fs::path & path)
+{
+  std::ifstream      in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result
+RunDciso(const std::string & arguments)
+{
+  const fs::path out = Scratch() / "stdout.txt", err = Scratch() / "stderr.txt";
+  const std::string command = std::string(DCISO_EXECUTABLE) + " " + arguments + " > " + out.string() + " 2> " +
+                              err.string() + " < /dev/null";
+  const int status = std::system(command.c_str());
+  Result    r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = Slurp(out);
+  r.err = Slurp(err);
+  return r;
+}
+
+/** A bad input: non-zero exit, a message holding `fragment`, no crash, and `output` not written. */
+void
+ExpectRefused(const std::string & arguments, int exitCode, const std::string & fragment, const fs::path & output = {})
+{
+  const Result r = RunDciso(arguments);
+  SCOPED_TRACE(arguments);
+  EXPECT_EQ(r.exitCode, exitCode) << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << "stderr was: " << r.err;
+  if (!output.empty())
+  {
+    EXPECT_FALSE(fs::exists(output));
+  }
+  for (const auto & entry : fs::directory_iterator(Scratch()))
+  {
+    EXPECT_EQ(entry.path().filename().string().find(".dciso-partial"), std::string::npos) << "leftover temp file";
+  }
+}
+
+std::string
+P(const std::string & name)
+{
+  return (Scratch() / name).string();
+}
+} // namespace
+
+TEST(CommandLine, PhantomWritesTheImageAndItsAnalyticSidecar)
+{
+  const Result r =
+    RunDciso("phantom ellipsoid --size 64,64,40 --spacing 0.5,0.5,1.5 --semi-axes 12,8,5 -o " + P("e.nrrd"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_TRUE(fs::exists(P("e.nrrd")));
+  const auto facts = nlohmann::json::parse(Slurp(P("e.json")));
+  EXPECT_NEAR(facts["volume"].get<double>(), 4.0 / 3.0 * M_PI * 12 * 8 * 5, 1e-9);
+  EXPECT_EQ(facts["size"][2], 40);
+  EXPECT_DOUBLE_EQ(facts["spacing"][2].get<double>(), 1.5);
+  const Result info = RunDciso("info " + P("e.nrrd"));
+  EXPECT_EQ(info.exitCode, 0) << info.err;
+  EXPECT_NE(info.out.find("64 x 64 x 40 voxels"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("0.5 x 0.5 x 1.5 mm"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("(rotation)"), std::string::npos) << info.out;
+  for (const char * shape : { "sphere", "torus", "double-torus", "bone", "noise" })
+  {
+    const Result s = RunDciso(std::string("phantom ") + shape + " --size 24,24,24 --quiet -o " + P(std::string(shape) + ".nii.gz"));
+    EXPECT_EQ(s.exitCode, 0) << shape << ": " << s.err;
+    EXPECT_TRUE(fs::exists(P(std::string(shape) + ".json"))) << shape;
+  }
+}
+
+TEST(CommandLine, SurfaceWritesAMeshAndAReport)
+{
+  ASSERT_EQ(RunDciso("phantom torus --size 48,48,20 --radii 12,5 -o " + P("t.nrrd")).exitCode, 0);
+  const Result r = RunDciso("surface " + P("t.nrrd") + " --level 100 --connectivity 18,6 -o " + P("t.vtp") + " --report " +
+                       P("t-report.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto report = nlohmann::json::parse(Slurp(P("t-report.json")));
+  EXPECT_EQ(report["euler_characteristic"], 0);
+  EXPECT_EQ(report["euler_characteristic_digital"], 0);
+  EXPECT_TRUE(report["closed_oriented_manifold"].get<bool>());
+  const double volume = 2 * M_PI * M_PI * 12 * 25;
+  EXPECT_NEAR(report["enclosed_volume_mm3"].get<double>() / volume, 1.0, 0.03);
+  EXPECT_GT(fs::file_size(P("t.vtp")), 1000u);
+
+  ASSERT_EQ(RunDciso("phantom ellipsoid --size 30,30,30 --rendering binary -o " + P("lab.nrrd")).exitCode, 0);
+  const Result l = RunDciso("surface " + P("lab.nrrd") + " --label 1 -o " + P("lab.stl") + " --quiet");
+  EXPECT_EQ(l.exitCode, 0) << l.err;
+  EXPECT_TRUE(fs::exists(P("lab.stl")));
+}
+
+TEST(CommandLine, UsageErrorsExitTwoAndNameTheArgument)
+{
+  ExpectRefused("frobnicate", 2, "unknown command 'frobnicate'");
+  ExpectRefused("phantom ellipsoid --size 64,64 -o " + P("u.nrrd"), 2, "'--size' expects 3", P("u.nrrd"));
+  ExpectRefused("phantom ellipsoid --sise 4,4,4 -o " + P("u.nrrd"), 2, "unknown option '--sise'", P("u.nrrd"));
+  ExpectRefused("phantom cube -o " + P("u.nrrd"), 2, "unknown phantom 'cube'", P("u.nrrd"));
+  ExpectRefused("phantom ellipsoid --pixel-type int -o " + P("u.nrrd"), 2, "invalid pixel type 'int'", P("u.nrrd"));
+  ExpectRefused("surface x.nrrd --level 1 --connectivity 6,6 -o " + P("u.vtp"), 2, "invalid connectedness pair '6,6'",
+                P("u.vtp"));
+  ExpectRefused("surface x.nrrd --level abc -o " + P("u.vtp"), 2, "'--level' expects a number", P("u.vtp"));
+  ExpectRefused("surface x.nrrd --level 1 -o " + P("u.xyz"), 2, "use .vtp", P("u.xyz"));
+  ExpectRefused("surface x.nrrd -o " + P("u.vtp"), 2, "exactly one of --level C or --label N", P("u.vtp"));
+  EXPECT_EQ(RunDciso("surface --help").exitCode, 0);
+  EXPECT_EQ(RunDciso("phantom --help").exitCode, 0);
+}
+
+TEST(CommandLine, BadInputIsRefusedClearlyWithoutPartialFiles)
+{
+  const std::string out = P("bad.vtp");
+  ExpectRefused("surface " + P("missing.nrrd") + " --level 1 -o " + out, 1, "no such file", out);
+  std::ofstream(P("garbage.nrrd")) << "NRRD0004\nnot really\n";
+  ExpectRefused("surface " + P("garbage.nrrd") + " --level 1 -o " + out, 1, "cannot read image", out);
+
+  // 2D, 4D and vector images.
+  {
+    auto flat = itk::Image<float, 2>::New();
+    flat->SetRegions(itk::Image<float, 2>::SizeType{ { 5, 5 } });
+    flat->Allocate(true);
+    auto w = itk::ImageFileWriter<itk::Image<float, 2>>::New();
+    w->SetInput(flat);
+    w->SetFileName(P("flat.nrrd"));
+    w->Update();
+    auto movie = itk::Image<float, 4>::New();
+    movie->SetRegions(itk::Image<float, 4>::SizeType{ { 3, 3, 3, 3 } });
+    movie->Allocate(true);
+    auto w4 = itk::ImageFileWriter<itk::Image<float, 4>>::New();
+    w4->SetInput(movie);
+    w4->SetFileName(P("movie.nrrd"));
+    w4->Update();
+    auto vectors = itk::VectorImage<float, 3>::New();
+    vectors->SetRegions(itk::VectorImage<float, 3>::SizeType{ { 3, 3, 3 } });
+    vectors->SetNumberOfComponentsPerPixel(3);
+    vectors->Allocate(true);
+    auto wv = itk::ImageFileWriter<itk::VectorImage<float, 3>>::New();
+    wv->SetInput(vectors);
+    wv->SetFileName(P("vectors.nrrd"));
+    wv->Update();
+  }
+  ExpectRefused("surface " + P("flat.nrrd") + " --level 1 -o " + out, 1, "2D image", out);
+  ExpectRefused("surface " + P("movie.nrrd") + " --level 1 -o " + out, 1, "4D image", out);
+  ExpectRefused("surface " + P("vectors.nrrd") + " --level 1 -o " + out, 1, "3 components per voxel", out);
+  ExpectRefused("info " + P("vectors.nrrd"), 1, "3 components per voxel");
+
+  // NaN voxels.
+  {
+    auto image = itk::Image<float, 3>::New();
+    image->SetRegions(itk::Image<float, 3>::SizeType{ { 4, 4, 4 } });
+    image->Allocate(true);
+    image->GetBufferPointer()[5] = std::numeric_limits<float>::quiet_NaN();
+    dciso::WriteScalarImage<float>(image, P("nan.nrrd"));
+  }
+  ExpectRefused("surface " + P("nan.nrrd") + " --level 0 -o " + out, 1, "NaN voxels", out);
+
+  // Level outside the data range, and an empty result.
+  ASSERT_EQ(RunDciso("phantom sphere --size 16,16,16 -o " + P("s.nrrd")).exitCode, 0);
+  ExpectRefused("surface " + P("s.nrrd") + " --level 1e6 -o " + out, 1, "outside the data range", out);
+  ExpectRefused("surface " + P("s.nrrd") + " --level -1e6 -o " + out, 1, "outside the data range", out);
+  ExpectRefused("surface " + P("s.nrrd") + " --label 3 -o " + out, 1, "the surface is empty", out);
+  ASSERT_EQ(RunDciso("phantom sphere --size 16,16,16 --rendering binary -o " + P("b.nrrd")).exitCode, 0);
+  ExpectRefused("surface " + P("b.nrrd") + " --label 0.5 -o " + out, 1, "the surface is empty", out);
+
+  // A non-orthogonal direction matrix.
+  std::ofstream(P("sheared.mha")) << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nTransformMatrix = 1 0 0 0.5 1 0 "
+                                     "0 0 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"
+                                  << std::string(8, '\1');
+  ExpectRefused("surface " + P("sheared.mha") + " --level 1 -o " + out, 1, "not orthogonal", out);
+  ExpectRefused("phantom sphere --size 8,8,8 --direction 1,0.5,0,0,1,0,0,0,1 -o " + P("sh.nrrd"), 1, "not orthogonal",
+                P("sh.nrrd"));
+
+  // Sizes that would not fit in memory.
+  ExpectRefused("phantom ellipsoid --size 100000,100000,100000 -o " + P("huge.nrrd"), 1, "GiB of memory", P("huge.nrrd"));
+  std::ofstream(P("huge.mha")) << "ObjectType = Image\nNDims = 3\nDimSize = 100000 100000 100000\n"
+                                  "ElementType = MET_FLOAT\nElementDataFile = huge.raw\n";
+  ExpectRefused("surface " + P("huge.mha") + " --level 1 -o " + out, 1, "GiB of memory", out);
+
+  // An output folder that does not exist: refused, nothing written.
+  ExpectRefused("surface " + P("s.nrrd") + " --level 100 -o " + P("no-such-dir/s.vtp"), 1, "does not exist");
+
+  // Announced commands say they are not there yet.
+  ExpectRefused("volume " + P("s.nrrd") + " -o " + P("v.vtu"), 1, "not available yet", P("v.vtu"));
+  ExpectRefused("skeleton " + P("s.nrrd") + " -o " + P("k.vtp"), 1, "not available yet", P("k.vtp"));
+  ExpectRefused("surface " + P("s.nrrd") + " --level 100 --triangulation conforming -o " + out, 1, "not available yet",
+                out);
+}
