@@ -6,6 +6,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
 namespace itk
@@ -39,13 +41,42 @@ struct IsoSurfaceParameters
   double            label{ 1.0 };
 };
 
+/** An allocator that leaves new elements uninitialised: the extractor writes every element, and
+ * zero-filling large outputs first would cost a pass over memory. */
+template <typename T>
+struct UninitialisedAllocator : std::allocator<T>
+{
+  template <typename U>
+  struct rebind
+  {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <typename U>
+  UninitialisedAllocator(const UninitialisedAllocator<U> &) noexcept
+  {}
+  template <typename U>
+  void
+  construct(U * p) noexcept
+  {
+    ::new (static_cast<void *>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void
+  construct(U * p, Args &&... args)
+  {
+    ::new (static_cast<void *>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
 /** A triangle surface in continuous index coordinates (voxel centres at integers). */
 struct IsoSurfaceMesh
 {
-  /** x, y, z per C-vertex. One vertex per grid edge, numbered by (z, y, x, axis) of its edge. */
-  std::vector<double>        points;
+  /** x, y, z per C-vertex. One vertex per grid edge; ids go by plane z, then the plane's x- and
+   * y-edges by (y, x, axis), then its z-edges by (y, x). */
+  std::vector<double, UninitialisedAllocator<double>>               points;
   /** Three vertex ids per triangle, oriented outward in index space. */
-  std::vector<std::uint32_t> triangles;
+  std::vector<std::uint32_t, UninitialisedAllocator<std::uint32_t>> triangles;
   std::uint64_t              surfaceCubes{ 0 };
   std::uint64_t              loopsOfFourOrMore{ 0 };
   std::uint64_t              tubes{ 0 };

@@ -9,6 +9,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
+#include <memory>
+#include <mutex>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -43,10 +46,49 @@ ForEach(itk::MultiThreaderBase * threader, std::size_t n, F && f, itk::ProcessOb
     0, n, [&f](itk::SizeValueType i) { f(static_cast<std::size_t>(i)); }, progress);
 }
 
-/** The C-vertex ids of one padded plane z = p: one per x-, y- and z-edge starting in the plane. */
+/** 8 flags at once (unaligned load). */
+std::uint64_t
+Word(const std::uint8_t * p)
+{
+  std::uint64_t w;
+  std::memcpy(&w, p, sizeof w);
+  return w;
+}
+
+constexpr std::uint64_t AllOnes = 0x0101010101010101ull;
+
+/** True when the 8 flags of w are all 0 or all 1. */
+bool
+UniformWord(std::uint64_t w)
+{
+  return w == 0 || w == AllOnes;
+}
+
+/** Inner flags of one padded plane z (x and y padded by one outer voxel), and a state per row:
+ * 0 all outer, 1 all inner (over the image voxels), 2 mixed. */
+struct PlaneFlags
+{
+  std::vector<std::uint8_t> flags;
+  std::vector<std::uint8_t> rowState;
+};
+
+enum RowState : std::uint8_t
+{
+  AllOuter = 0,
+  AllInner = 1,
+  Mixed = 2
+};
+
+/** C-vertex ids of one plane: x- and y-edges in the plane, and z-edges to the next plane. */
 struct PlaneVertexIds
 {
   std::array<std::vector<std::uint32_t>, 3> ids;
+};
+
+/** Per-slab counts: in-plane C-vertices of plane p, z-edge C-vertices from p to p + 1, triangles. */
+struct SlabCounts
+{
+  std::uint64_t inPlane{ 0 }, zEdges{ 0 }, triangles{ 0 };
 };
 
 template <typename TPixel>
@@ -75,25 +117,35 @@ public:
     {
       throw std::invalid_argument("the conforming triangulation mode is not available yet; use the hull mode");
     }
-    const std::uint64_t flagBytes = CheckedByteCount(
-      { std::uint64_t(m_PX), std::uint64_t(m_PY), std::uint64_t(m_NZ + 2) }, 1, "the inner/outer classification");
-    CheckAllocationFits(flagBytes, "the inner/outer classification of the image");
-    m_Flags.assign(flagBytes, 0);
-    Classify(threader);
-
-    // Slab s holds the cubes between planes z = s - 1 and z = s, and owns the C-vertices of the
-    // edges that start in plane z = s - 1.
-    const std::size_t          slabs = static_cast<std::size_t>(m_NZ + 1);
-    std::vector<std::uint64_t> vertexCount(slabs + 1, 0), triangleCount(slabs + 1, 0);
-    ForEach(threader, slabs, [&](std::size_t s) {
-      const Index p = static_cast<Index>(s) - 1;
-      vertexCount[s + 1] = CountPlaneVertices(p);
-      triangleCount[s + 1] = CountSlabTriangles(p);
+    // Slab s holds the cubes between planes p = s - 1 and p + 1, and owns the C-vertices of the
+    // edges that start in plane p. Within a slab, ids go: in-plane edges of p by (y, x, axis),
+    // then z-edges of p by (y, x). So a slab needs the flags of planes p and p + 1 only.
+    const std::size_t slabs = static_cast<std::size_t>(m_NZ + 1);
+    const std::size_t chunks = (slabs + SlabsPerChunk - 1) / SlabsPerChunk;
+    std::vector<SlabCounts>    counts(slabs);
+    std::vector<std::uint64_t> nans(chunks, 0);
+    ForEach(threader, chunks, [&](std::size_t chunk) {
+      ForEachSlabOfChunk(chunk, slabs, nans[chunk], [&](std::size_t s, const PlaneFlags & a, const PlaneFlags & b) {
+        counts[s].inPlane = CountInPlaneVertices(a);
+        counts[s].zEdges = CountZVertices(a, b);
+        ForEachSurfaceCube(a, b, [&](Index, Index, unsigned c) { counts[s].triangles += m_Table[c].numberOfTriangles; });
+      });
     });
-    std::partial_sum(vertexCount.begin(), vertexCount.end(), vertexCount.begin());
-    std::partial_sum(triangleCount.begin(), triangleCount.end(), triangleCount.begin());
-    const std::uint64_t totalVertices = vertexCount.back();
-    const std::uint64_t totalTriangles = triangleCount.back();
+    const std::uint64_t nanVoxels = std::accumulate(nans.begin(), nans.end(), std::uint64_t{ 0 });
+    if (nanVoxels > 0)
+    {
+      std::ostringstream message;
+      message << "the image has " << nanVoxels << " NaN voxels; replace them before extracting a surface";
+      throw std::invalid_argument(message.str());
+    }
+    std::vector<std::uint64_t> vertexBase(slabs + 1, 0), triangleBase(slabs + 1, 0);
+    for (std::size_t s = 0; s < slabs; ++s)
+    {
+      vertexBase[s + 1] = vertexBase[s] + counts[s].inPlane + counts[s].zEdges;
+      triangleBase[s + 1] = triangleBase[s] + counts[s].triangles;
+    }
+    const std::uint64_t totalVertices = vertexBase.back();
+    const std::uint64_t totalTriangles = triangleBase.back();
     if (totalVertices >= std::numeric_limits<std::uint32_t>::max())
     {
       throw std::length_error("the iso-surface would have more than 4 billion vertices");
@@ -107,26 +159,34 @@ public:
     m_Points = mesh.points.data();
     m_Triangles = mesh.triangles.data();
 
-    // Chunks of consecutive slabs, so that each plane's vertex ids are computed once per chunk.
-    constexpr std::size_t           slabsPerChunk = 4;
-    const std::size_t               chunks = (slabs + slabsPerChunk - 1) / slabsPerChunk;
-    std::vector<SlabStatistics>     statistics(chunks);
+    std::vector<SlabStatistics> statistics(chunks);
     ForEach(
       threader,
       chunks,
       [&](std::size_t chunk) {
-        const std::size_t first = chunk * slabsPerChunk;
-        const std::size_t last = std::min(slabs, first + slabsPerChunk);
-        PlaneVertexIds    current, next;
-        FillPlaneIds(static_cast<Index>(first) - 1, vertexCount[first], true, current);
-        for (std::size_t s = first; s < last; ++s)
-        {
+        WorkSpaceLease lease(*this);
+        PlaneVertexIds & current = lease.space->current;
+        PlaneVertexIds & next = lease.space->next;
+        std::uint64_t unused = 0;
+        bool          first = true;
+        ForEachSlabOfChunk(chunk, slabs, unused, [&](std::size_t s, const PlaneFlags & a, const PlaneFlags & b) {
           const Index p = static_cast<Index>(s) - 1;
-          // Plane p + 1 belongs to slab s + 1: its points are written here only if that slab is ours.
-          FillPlaneIds(p + 1, vertexCount[s + 1], s + 1 < last, next);
-          EmitSlab(p, current, next, triangleCount[s], triangleCount[s + 1], statistics[chunk]);
-          std::swap(current, next);
-        }
+          if (first)
+          {
+            FillInPlaneIds(p, a, vertexBase[s], current, true);
+            first = false;
+          }
+          else
+          {
+            std::swap(current.ids[0], next.ids[0]);
+            std::swap(current.ids[1], next.ids[1]);
+          }
+          FillZIds(p, a, b, vertexBase[s] + counts[s].inPlane, current);
+          // Plane p + 1's in-plane ids; its points are written here if its slab s + 1 is in this chunk.
+          const bool ownsNext = s + 1 < slabs && (s + 1) / SlabsPerChunk == chunk;
+          FillInPlaneIds(p + 1, b, vertexBase[s + 1], next, ownsNext);
+          EmitSlab(p, a, b, current, next, triangleBase[s], triangleBase[s + 1], statistics[chunk]);
+        });
       },
       progress);
 
@@ -142,21 +202,55 @@ public:
   }
 
 private:
+  static constexpr std::size_t SlabsPerChunk = 8;
+
+  /** Per-chunk work space, reused across the chunks a run processes (fresh pages cost more than the scan). */
+  struct WorkSpace
+  {
+    PlaneVertexIds current, next;
+    PlaneFlags     a, b;
+  };
+  struct WorkSpaceLease
+  {
+    explicit WorkSpaceLease(const IsoSurfaceExtractor & e)
+      : extractor(e)
+    {
+      std::lock_guard<std::mutex> lock(extractor.m_PoolMutex);
+      if (extractor.m_Pool.empty())
+      {
+        space = std::make_unique<WorkSpace>();
+        for (auto * plane : { &space->current, &space->next })
+        {
+          for (auto & ids : plane->ids)
+          {
+            ids.resize(static_cast<std::size_t>(extractor.m_PX * extractor.m_PY));
+          }
+        }
+      }
+      else
+      {
+        space = std::move(extractor.m_Pool.back());
+        extractor.m_Pool.pop_back();
+      }
+    }
+    ~WorkSpaceLease()
+    {
+      std::lock_guard<std::mutex> lock(extractor.m_PoolMutex);
+      extractor.m_Pool.push_back(std::move(space));
+    }
+    const IsoSurfaceExtractor & extractor;
+    std::unique_ptr<WorkSpace>  space;
+  };
+
   struct SlabStatistics
   {
     std::uint64_t surfaceCubes{ 0 }, loopsOfFourOrMore{ 0 }, tubes{ 0 }, tieTriangles{ 0 }, failures{ 0 };
   };
 
   Index
-  FlagOffset(Index x, Index y, Index z) const
+  PlaneOffset(Index x, Index y) const
   {
-    return (x + 1) + m_PX * ((y + 1) + m_PY * (z + 1));
-  }
-
-  std::uint8_t
-  Flag(Index x, Index y, Index z) const
-  {
-    return m_Flags[FlagOffset(x, y, z)];
+    return (x + 1) + m_PX * (y + 1);
   }
 
   bool
@@ -171,49 +265,99 @@ private:
     return static_cast<double>(m_Buffer[x + m_NX * (y + m_NY * z)]);
   }
 
+  /** Classifies padded plane z (z in [-1, nz]); counts its NaN voxels. */
   void
-  Classify(itk::MultiThreaderBase * threader)
+  ClassifyPlane(Index z, PlaneFlags & plane, std::uint64_t & nans) const
   {
-    std::atomic<std::uint64_t> nanVoxels{ 0 };
-    ForEach(threader, static_cast<std::size_t>(m_NZ), [&](std::size_t zs) {
-      const Index   z = static_cast<Index>(zs);
-      std::uint64_t nans = 0;
-      for (Index y = 0; y < m_NY; ++y)
-      {
-        const TPixel * row = m_Buffer + m_NX * (y + m_NY * z);
-        std::uint8_t * flags = &m_Flags[FlagOffset(0, y, z)];
-        for (Index x = 0; x < m_NX; ++x)
-        {
-          const double v = static_cast<double>(row[x]);
-          if constexpr (std::is_floating_point_v<TPixel>)
-          {
-            nans += std::isnan(v) ? 1 : 0;
-          }
-          flags[x] = m_Parameters.selectLabel ? (v == m_Parameters.label) : (v >= m_Parameters.level);
-        }
-      }
-      nanVoxels += nans;
-    });
-    if (nanVoxels > 0)
+    // The padding (x = -1, x = nx, rows y = -1 and y = ny) is written once, when the plane is
+    // sized, and never changes: only the image voxels are classified each time.
+    const std::size_t cells = static_cast<std::size_t>(m_PX * m_PY);
+    if (plane.flags.size() != cells)
     {
-      std::ostringstream message;
-      message << "the image has " << nanVoxels.load() << " NaN voxels; replace them before extracting a surface";
-      throw std::invalid_argument(message.str());
+      plane.flags.assign(cells, 0);
+      plane.rowState.assign(static_cast<std::size_t>(m_PY), AllOuter);
+    }
+    if (z < 0 || z >= m_NZ)
+    {
+      std::fill(plane.flags.begin(), plane.flags.end(), std::uint8_t{ 0 });
+      std::fill(plane.rowState.begin(), plane.rowState.end(), std::uint8_t{ AllOuter });
+      return;
+    }
+    for (Index y = 0; y < m_NY; ++y)
+    {
+      const TPixel * row = m_Buffer + m_NX * (y + m_NY * z);
+      std::uint8_t * flags = &plane.flags[PlaneOffset(0, y)];
+      unsigned       inner = 0;
+      for (Index x = 0; x < m_NX; ++x)
+      {
+        const double v = static_cast<double>(row[x]);
+        if constexpr (std::is_floating_point_v<TPixel>)
+        {
+          nans += std::isnan(v) ? 1 : 0;
+        }
+        const std::uint8_t f = m_Parameters.selectLabel ? (v == m_Parameters.label) : (v >= m_Parameters.level);
+        flags[x] = f;
+        inner += f;
+      }
+      plane.rowState[y + 1] = inner == 0 ? AllOuter : inner == unsigned(m_NX) ? AllInner : Mixed;
     }
   }
 
-  /** Calls f(x, y, axis) for every C-vertex of the edges starting in plane z = p, in id order. */
+  /** Runs f(s, planeFlags(s - 1), planeFlags(s)) for the slabs of one chunk, classifying each plane once. */
   template <typename F>
   void
-  ForEachPlaneVertex(Index p, F && f) const
+  ForEachSlabOfChunk(std::size_t chunk, std::size_t slabs, std::uint64_t & nans, F && f) const
+  {
+    const std::size_t first = chunk * SlabsPerChunk;
+    const std::size_t last = std::min(slabs, first + SlabsPerChunk);
+    WorkSpaceLease    lease(*this);
+    PlaneFlags &      a = lease.space->a;
+    PlaneFlags &      b = lease.space->b;
+    std::uint64_t     ignored = 0;
+    // Each plane's NaNs are counted by the chunk whose slabs start with it.
+    ClassifyPlane(static_cast<Index>(first) - 1, a, first == 0 ? nans : ignored);
+    for (std::size_t s = first; s < last; ++s)
+    {
+      ClassifyPlane(static_cast<Index>(s), b, nans);
+      f(s, a, b);
+      std::swap(a, b);
+    }
+  }
+
+  /** Row ranges that matter: when all the rows involved are uniform and equal, only the two
+   * padded ends of the row can hold C-vertices or surface cubes. */
+  static bool
+  UniformRows(std::initializer_list<std::uint8_t> states, bool & allOuter)
+  {
+    const std::uint8_t s0 = *states.begin();
+    for (const std::uint8_t s : states)
+    {
+      if (s != s0 || s == Mixed)
+      {
+        return false;
+      }
+    }
+    allOuter = s0 == AllOuter;
+    return true;
+  }
+
+  /** Calls f(x, y, axis) for each C-vertex on an x- or y-edge of the plane, in id order. */
+  template <typename F>
+  void
+  ForEachInPlaneVertex(const PlaneFlags & a, F && f) const
   {
     for (Index y = -1; y <= m_NY; ++y)
     {
-      const std::uint8_t * here = &m_Flags[FlagOffset(-1, y, p)];
-      const std::uint8_t * above = here + m_PX * m_PY;
+      const std::uint8_t * here = &a.flags[PlaneOffset(-1, y)];
       const std::uint8_t * front = y < m_NY ? here + m_PX : nullptr;
-      for (Index i = 0; i < m_PX; ++i)
+      bool                 allOuter = false;
+      const bool           uniform = front ? UniformRows({ a.rowState[y + 1], a.rowState[y + 2] }, allOuter)
+                                           : UniformRows({ a.rowState[y + 1] }, allOuter);
+      if (uniform && allOuter)
       {
+        continue;
+      }
+      auto visit = [&](Index i) {
         const std::uint8_t f0 = here[i];
         if (i + 1 < m_PX && here[i + 1] != f0)
         {
@@ -223,54 +367,125 @@ private:
         {
           f(i - 1, y, 1);
         }
-        if (above[i] != f0)
+      };
+      if (uniform)
+      {
+        visit(0);
+        visit(m_PX - 2);
+        continue;
+      }
+      for (Index i = 0; i < m_PX;)
+      {
+        // Skip 8 voxels at once where the row and the next row are equal and uniform.
+        if (front && i + 9 <= m_PX)
         {
-          f(i - 1, y, 2);
+          const std::uint64_t w = Word(here + i);
+          if (UniformWord(w) && here[i + 8] == (w & 1u) && Word(front + i) == w)
+          {
+            i += 8;
+            continue;
+          }
         }
+        visit(i++);
+      }
+    }
+  }
+
+  /** Calls f(x, y) for each C-vertex on a z-edge from plane a to plane b, in id order. */
+  template <typename F>
+  void
+  ForEachZVertex(const PlaneFlags & a, const PlaneFlags & b, F && f) const
+  {
+    for (Index y = -1; y <= m_NY; ++y)
+    {
+      bool allOuter = false;
+      if (UniformRows({ a.rowState[y + 1], b.rowState[y + 1] }, allOuter))
+      {
+        continue; // equal uniform rows: no z-edge crosses (the padded ends are outer on both)
+      }
+      const std::uint8_t * here = &a.flags[PlaneOffset(-1, y)];
+      const std::uint8_t * above = &b.flags[PlaneOffset(-1, y)];
+      for (Index i = 0; i < m_PX;)
+      {
+        if (i + 8 <= m_PX && Word(here + i) == Word(above + i))
+        {
+          i += 8;
+          continue;
+        }
+        if (here[i] != above[i])
+        {
+          f(i - 1, y);
+        }
+        ++i;
       }
     }
   }
 
   std::uint64_t
-  CountPlaneVertices(Index p) const
+  CountInPlaneVertices(const PlaneFlags & a) const
   {
     std::uint64_t n = 0;
-    ForEachPlaneVertex(p, [&n](Index, Index, int) { ++n; });
+    ForEachInPlaneVertex(a, [&n](Index, Index, int) { ++n; });
     return n;
   }
 
-  unsigned
-  Configuration(const std::uint8_t * f) const
+  std::uint64_t
+  CountZVertices(const PlaneFlags & a, const PlaneFlags & b) const
   {
-    const Index dy = m_PX, dz = m_PX * m_PY;
-    return unsigned(f[0]) | unsigned(f[1]) << 1 | unsigned(f[dy]) << 2 | unsigned(f[dy + 1]) << 3 |
-           unsigned(f[dz]) << 4 | unsigned(f[dz + 1]) << 5 | unsigned(f[dz + dy]) << 6 | unsigned(f[dz + dy + 1]) << 7;
+    std::uint64_t n = 0;
+    ForEachZVertex(a, b, [&n](Index, Index) { ++n; });
+    return n;
   }
 
+  /** Calls f(x, y, configuration) for every surface cube between planes a and b. */
   template <typename F>
   void
-  ForEachSurfaceCube(Index p, F && f) const
+  ForEachSurfaceCube(const PlaneFlags & a, const PlaneFlags & b, F && f) const
   {
+    const Index dy = m_PX;
     for (Index y = -1; y < m_NY; ++y)
     {
-      const std::uint8_t * row = &m_Flags[FlagOffset(-1, y, p)];
-      for (Index i = 0; i + 1 < m_PX; ++i)
+      bool       allOuter = false;
+      const bool uniform =
+        UniformRows({ a.rowState[y + 1], a.rowState[y + 2], b.rowState[y + 1], b.rowState[y + 2] }, allOuter);
+      if (uniform && allOuter)
       {
-        const unsigned c = Configuration(row + i);
+        continue;
+      }
+      const std::uint8_t * ra = &a.flags[PlaneOffset(-1, y)];
+      const std::uint8_t * rb = &b.flags[PlaneOffset(-1, y)];
+      auto                 visit = [&](Index i) {
+        const unsigned c = unsigned(ra[i]) | unsigned(ra[i + 1]) << 1 | unsigned(ra[i + dy]) << 2 |
+                           unsigned(ra[i + dy + 1]) << 3 | unsigned(rb[i]) << 4 | unsigned(rb[i + 1]) << 5 |
+                           unsigned(rb[i + dy]) << 6 | unsigned(rb[i + dy + 1]) << 7;
         if (c != 0 && c != 255)
         {
           f(i - 1, y, c);
         }
+      };
+      if (uniform)
+      {
+        visit(0);
+        visit(m_PX - 2);
+        continue;
+      }
+      for (Index i = 0; i + 1 < m_PX;)
+      {
+        // Skip 8 cubes at once where the four rows are equal and uniform over 9 voxels.
+        if (i + 9 <= m_PX)
+        {
+          const std::uint64_t w = Word(ra + i);
+          const std::uint8_t  f = static_cast<std::uint8_t>(w & 1u);
+          if (UniformWord(w) && Word(ra + i + dy) == w && Word(rb + i) == w && Word(rb + i + dy) == w &&
+              ra[i + 8] == f && ra[i + dy + 8] == f && rb[i + 8] == f && rb[i + dy + 8] == f)
+          {
+            i += 8;
+            continue;
+          }
+        }
+        visit(i++);
       }
     }
-  }
-
-  std::uint64_t
-  CountSlabTriangles(Index p) const
-  {
-    std::uint64_t n = 0;
-    ForEachSurfaceCube(p, [&](Index, Index, unsigned c) { n += m_Table[c].numberOfTriangles; });
-    return n;
   }
 
   double
@@ -287,23 +502,26 @@ private:
   }
 
   void
-  FillPlaneIds(Index p, std::uint64_t base, bool writePoints, PlaneVertexIds & plane) const
+  FillInPlaneIds(Index p, const PlaneFlags & a, std::uint64_t base, PlaneVertexIds & plane, bool writePoints) const
   {
-    for (auto & ids : plane.ids)
-    {
-      ids.resize(static_cast<std::size_t>(m_PX * m_PY));
-    }
-    if (p > m_NZ - 1)
-    {
-      return; // the top padding plane starts no edge
-    }
     std::uint64_t id = base;
-    ForEachPlaneVertex(p, [&](Index x, Index y, int axis) {
-      plane.ids[axis][(x + 1) + m_PX * (y + 1)] = static_cast<std::uint32_t>(id);
+    ForEachInPlaneVertex(a, [&](Index x, Index y, int axis) {
+      plane.ids[axis][PlaneOffset(x, y)] = static_cast<std::uint32_t>(id);
       if (writePoints)
       {
         WritePoint(id, x, y, p, axis);
       }
+      ++id;
+    });
+  }
+
+  void
+  FillZIds(Index p, const PlaneFlags & a, const PlaneFlags & b, std::uint64_t base, PlaneVertexIds & plane) const
+  {
+    std::uint64_t id = base;
+    ForEachZVertex(a, b, [&](Index x, Index y) {
+      plane.ids[2][PlaneOffset(x, y)] = static_cast<std::uint32_t>(id);
+      WritePoint(id, x, y, p, 2);
       ++id;
     });
   }
@@ -320,6 +538,8 @@ private:
 
   void
   EmitSlab(Index                  p,
+           const PlaneFlags &     a,
+           const PlaneFlags &     b,
            const PlaneVertexIds & current,
            const PlaneVertexIds & next,
            std::uint64_t          firstTriangle,
@@ -328,10 +548,10 @@ private:
   {
     const auto &    edges = CubeEdges();
     std::uint32_t * out = m_Triangles + 3 * firstTriangle;
-    ForEachSurfaceCube(p, [&](Index x, Index y, unsigned c) {
-      const CubeConfiguration &                conf = m_Table[c];
-      std::array<LocalPoint, 12>               local;
-      std::array<std::uint32_t, 12>            ids;
+    ForEachSurfaceCube(a, b, [&](Index x, Index y, unsigned c) {
+      const CubeConfiguration &     conf = m_Table[c];
+      std::array<LocalPoint, 12>    local;
+      std::array<std::uint32_t, 12> ids;
       for (int l = 0; l < conf.numberOfLoops; ++l)
       {
         for (int i = 0; i < conf.loops[l].size; ++i)
@@ -340,7 +560,7 @@ private:
           const CubeEdge & edge = edges[e];
           const int        cx = edge.corner0 & 1, cy = (edge.corner0 >> 1) & 1, cz = (edge.corner0 >> 2) & 1;
           const Index      vx = x + cx, vy = y + cy;
-          ids[e] = (cz ? next : current).ids[edge.axis][(vx + 1) + m_PX * (vy + 1)];
+          ids[e] = (cz ? next : current).ids[edge.axis][PlaneOffset(vx, vy)];
           local[e] = { double(cx), double(cy), double(cz) };
           local[e][edge.axis] = EdgeParameter(vx, vy, p + cz, edge.axis);
         }
@@ -370,9 +590,10 @@ private:
   const Index                    m_NX, m_NY, m_NZ, m_PX, m_PY;
   const IsoSurfaceParameters     m_Parameters;
   const CubeConfigurationTable & m_Table;
-  std::vector<std::uint8_t>      m_Flags;
   double *                       m_Points{ nullptr };
   std::uint32_t *                m_Triangles{ nullptr };
+  mutable std::mutex                              m_PoolMutex;
+  mutable std::vector<std::unique_ptr<WorkSpace>> m_Pool;
 };
 } // namespace
 

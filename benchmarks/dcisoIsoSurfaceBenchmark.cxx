@@ -1,0 +1,177 @@
+// The iso-surface against its peers on the same volumes, in the same run, on one thread:
+// vtkFlyingEdges3D and vtkMarchingCubes. Counters: voxels per second (items_per_second),
+// ns_per_cube (per 8-cube of the grid), triangles.
+#include "dcisoIsoSurfaceExtractor.h"
+#include "itkDelaunayConformingIsoSurfaceFilter.h"
+#include "itkImplicitShapeImageSource.h"
+
+#include <itkMultiThreaderBase.h>
+#include <vtkFlyingEdges3D.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkMarchingCubes.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+namespace
+{
+using ImageType = itk::Image<float, 3>;
+
+enum Phantom
+{
+  Ellipsoid = 0,
+  Bone = 1
+};
+
+/** Phantoms are rendered once per size and kept for the whole run. */
+const ImageType *
+PhantomImage(Phantom phantom, unsigned n)
+{
+  static std::map<std::pair<int, unsigned>, ImageType::Pointer> cache;
+  auto &                                                        image = cache[{ phantom, n }];
+  if (!image)
+  {
+    ImageType::SizeType size;
+    size.Fill(n);
+    itk::ImplicitShapeImageSource<ImageType>::Pointer source;
+    if (phantom == Ellipsoid)
+    {
+      auto s = itk::EllipsoidImageSource<ImageType>::New();
+      s->SetSemiAxes({ 0.45 * n, 0.35 * n, 0.25 * n });
+      source = s;
+    }
+    else
+    {
+      auto                        s = itk::TrabecularBoneImageSource<ImageType>::New();
+      dciso::TrabecularParameters p;
+      p.containerRadius = 0.48 * n;
+      p.period = n / 8.0;
+      p.porosity = 0.7;
+      s->SetTrabecularParameters(p);
+      s->SetBlurSigma(0.7);
+      s->SetNoiseSigma(2.0);
+      source = s;
+    }
+    source->SetSize(size);
+    source->Update();
+    image = source->GetOutput();
+    image->DisconnectPipeline();
+  }
+  return image;
+}
+
+vtkSmartPointer<vtkImageData>
+AsVtk(const ImageType * image)
+{
+  const auto n = image->GetLargestPossibleRegion().GetSize();
+  auto       data = vtkSmartPointer<vtkImageData>::New();
+  data->SetDimensions(int(n[0]), int(n[1]), int(n[2]));
+  auto scalars = vtkSmartPointer<vtkFloatArray>::New();
+  scalars->SetArray(const_cast<float *>(image->GetBufferPointer()), vtkIdType(n[0] * n[1] * n[2]), 1);
+  data->GetPointData()->SetScalars(scalars);
+  return data;
+}
+
+void
+SetCounters(benchmark::State & state, const ImageType * image, double triangles)
+{
+  const auto   n = image->GetLargestPossibleRegion().GetSize();
+  const double voxels = double(n[0]) * n[1] * n[2];
+  const double cubes = double(n[0] - 1) * (n[1] - 1) * (n[2] - 1);
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * voxels));
+  state.counters["ns_per_cube"] =
+    benchmark::Counter(cubes * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["triangles"] = triangles;
+  state.SetComplexityN(static_cast<int64_t>(voxels));
+}
+
+/** Our construction, hull mode, as arrays (what the algorithm costs). */
+void
+BM_HullSurfaceCore(benchmark::State & state, Phantom phantom)
+{
+  const auto * image = PhantomImage(Phantom(phantom), unsigned(state.range(0)));
+  const auto   n = image->GetLargestPossibleRegion().GetSize();
+  dciso::IsoSurfaceParameters p;
+  p.level = 100.0;
+  p.pair = dciso::ConnectednessPair::Pair6_18;
+  std::size_t triangles = 0;
+  for (auto _ : state)
+  {
+    const auto mesh = dciso::ExtractIsoSurface<float>(image->GetBufferPointer(), { n[0], n[1], n[2] }, p, nullptr, nullptr);
+    triangles = mesh.NumberOfTriangles();
+    benchmark::DoNotOptimize(mesh.triangles.data());
+  }
+  SetCounters(state, image, double(triangles));
+}
+
+/** The ITK filter, including the itk::Mesh it builds (one heap cell per triangle). */
+void
+BM_HullSurfaceFilter(benchmark::State & state, Phantom phantom)
+{
+  const auto * image = PhantomImage(Phantom(phantom), unsigned(state.range(0)));
+  std::size_t  triangles = 0;
+  for (auto _ : state)
+  {
+    auto filter = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
+    filter->SetInput(image);
+    filter->SetLevel(100.0);
+    filter->SetNumberOfWorkUnits(1);
+    filter->Update();
+    triangles = filter->GetOutput()->GetNumberOfCells();
+  }
+  SetCounters(state, image, double(triangles));
+}
+
+template <typename TVtkFilter>
+void
+BM_Vtk(benchmark::State & state, Phantom phantom)
+{
+  vtkSMPTools::Initialize(1);
+  const auto * image = PhantomImage(Phantom(phantom), unsigned(state.range(0)));
+  auto         data = AsVtk(image);
+  vtkIdType    triangles = 0;
+  for (auto _ : state)
+  {
+    auto filter = vtkSmartPointer<TVtkFilter>::New();
+    filter->SetInputData(data);
+    filter->SetValue(0, 100.0);
+    filter->ComputeNormalsOff();
+    filter->ComputeScalarsOff();
+    filter->Update();
+    triangles = filter->GetOutput()->GetNumberOfPolys();
+  }
+  SetCounters(state, image, double(triangles));
+}
+
+} // namespace
+
+int
+main(int argc, char ** argv)
+{
+  const std::pair<const char *, Phantom> phantoms[] = { { "ellipsoid", Ellipsoid }, { "bone", Bone } };
+  for (const auto & [name, phantom] : phantoms)
+  {
+    const std::string suffix = std::string("/") + name;
+    for (auto * b : { benchmark::RegisterBenchmark(("HullSurfaceCore" + suffix).c_str(), BM_HullSurfaceCore, phantom),
+                      benchmark::RegisterBenchmark(("HullSurfaceFilter" + suffix).c_str(), BM_HullSurfaceFilter, phantom),
+                      benchmark::RegisterBenchmark(("vtkFlyingEdges3D" + suffix).c_str(), BM_Vtk<vtkFlyingEdges3D>, phantom),
+                      benchmark::RegisterBenchmark(("vtkMarchingCubes" + suffix).c_str(), BM_Vtk<vtkMarchingCubes>, phantom) })
+    {
+      b->ArgName("n")->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN)->UseRealTime();
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv))
+  {
+    return 1;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
