@@ -19,3 +19,7 @@ dciso_add_test(NAME DcisoIsoSurfaceFilterTests
   SOURCES test/itkDelaunayConformingIsoSurfaceFilterTest.cxx test/dcisoIsoSurfaceTestSupport.cxx
   DEPENDS DcisoIsoSurface DcisoDigitalTopology DcisoMeshAnalysis DcisoSyntheticDatasets)
 endif()
+
+# Draws docs/figures/c-loops.svg from the table and the triangulation code.
+add_executable(dciso-draw-cube-configurations tools/DrawCubeConfigurations.cxx)
+target_link_libraries(dciso-draw-cube-configurations PRIVATE DcisoIsoSurface dciso_warnings)

@@ -11,6 +11,12 @@ namespace dciso
 using LocalPoint = std::array<double, 3>;
 using LoopTriangle = std::array<std::uint8_t, 3>;
 
+/** Exact orientation of (a, b, c, d), with CGAL's sign convention: +1 when d lies on the side
+ * where (b - a) x (c - a) points, 0 when coplanar. A floating-point determinant decides where
+ * Shewchuk's error bound certifies its sign; CGAL's exact Epick predicate decides the rest. */
+int
+Orientation(const LocalPoint & a, const LocalPoint & b, const LocalPoint & c, const LocalPoint & d);
+
 /** What one triangulation produced. */
 struct LoopTriangulationOutcome
 {

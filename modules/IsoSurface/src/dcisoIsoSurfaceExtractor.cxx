@@ -82,7 +82,8 @@ enum RowState : std::uint8_t
 /** C-vertex ids of one plane: x- and y-edges in the plane, and z-edges to the next plane. */
 struct PlaneVertexIds
 {
-  std::array<std::vector<std::uint32_t>, 3> ids;
+  // Only the entries of edges with a C-vertex are written and read: no need to initialise.
+  std::array<std::vector<std::uint32_t, UninitialisedAllocator<std::uint32_t>>, 3> ids;
 };
 
 /** Per-slab counts: in-plane C-vertices of plane p, z-edge C-vertices from p to p + 1, triangles. */
@@ -104,6 +105,7 @@ public:
     , m_PY(m_NY + 2)
     , m_Parameters(p)
     , m_Table(CubeConfigurationTable::Get(p.pair))
+    , m_Threshold(p.selectLabel ? LabelInPixelType(p.label) : LevelInPixelType(p.level))
   {}
 
   IsoSurfaceMesh
@@ -283,21 +285,45 @@ private:
       std::fill(plane.rowState.begin(), plane.rowState.end(), std::uint8_t{ AllOuter });
       return;
     }
+    // Branch-free loops (one per mode) comparing in the pixel type, so that they vectorise.
     for (Index y = 0; y < m_NY; ++y)
     {
       const TPixel * row = m_Buffer + m_NX * (y + m_NY * z);
       std::uint8_t * flags = &plane.flags[PlaneOffset(0, y)];
       unsigned       inner = 0;
-      for (Index x = 0; x < m_NX; ++x)
+      if (m_Parameters.selectLabel)
       {
-        const double v = static_cast<double>(row[x]);
-        if constexpr (std::is_floating_point_v<TPixel>)
+        const TPixel label = m_Threshold.value;
+        const bool   possible = m_Threshold.representable;
+        for (Index x = 0; x < m_NX; ++x)
         {
-          nans += std::isnan(v) ? 1 : 0;
+          const std::uint8_t f = possible && row[x] == label;
+          flags[x] = f;
+          inner += f;
         }
-        const std::uint8_t f = m_Parameters.selectLabel ? (v == m_Parameters.label) : (v >= m_Parameters.level);
-        flags[x] = f;
-        inner += f;
+      }
+      else
+      {
+        const TPixel threshold = m_Threshold.value;
+        const bool   none = !m_Threshold.representable; // the level is above every value of the type
+        for (Index x = 0; x < m_NX; ++x)
+        {
+          const std::uint8_t f = !none && row[x] >= threshold;
+          flags[x] = f;
+          inner += f;
+        }
+      }
+      if constexpr (std::is_floating_point_v<TPixel>)
+      {
+        if (inner != unsigned(m_NX)) // a NaN voxel is never inner: only look where some voxel is not
+        {
+          unsigned rowNans = 0;
+          for (Index x = 0; x < m_NX; ++x)
+          {
+            rowNans += row[x] != row[x];
+          }
+          nans += rowNans;
+        }
       }
       plane.rowState[y + 1] = inner == 0 ? AllOuter : inner == unsigned(m_NX) ? AllInner : Mixed;
     }
@@ -589,7 +615,59 @@ private:
   const TPixel *                 m_Buffer;
   const Index                    m_NX, m_NY, m_NZ, m_PX, m_PY;
   const IsoSurfaceParameters     m_Parameters;
+  /** The level (or label) in the pixel type: v >= value exactly when double(v) >= level. */
+  struct PixelThreshold
+  {
+    TPixel value{};
+    bool   representable{ true };
+  };
+
+  static PixelThreshold
+  LevelInPixelType(double level)
+  {
+    using Limits = std::numeric_limits<TPixel>;
+    if (std::isnan(level))
+    {
+      return { TPixel{}, false };
+    }
+    if constexpr (std::is_integral_v<TPixel>)
+    {
+      const double c = std::ceil(level);
+      if (c <= double(Limits::lowest()))
+        return { Limits::lowest(), true };
+      if (c > double(Limits::max()))
+        return { TPixel{}, false };
+      return { static_cast<TPixel>(c), true };
+    }
+    else
+    {
+      if (level > double(Limits::max()))
+        return { TPixel{}, false };
+      if (level < double(Limits::lowest()))
+        return { -Limits::infinity(), true };
+      TPixel t = static_cast<TPixel>(level);
+      if (static_cast<double>(t) < level)
+      {
+        t = std::nextafter(t, Limits::infinity());
+      }
+      return { t, true };
+    }
+  }
+
+  static PixelThreshold
+  LabelInPixelType(double label)
+  {
+    using Limits = std::numeric_limits<TPixel>;
+    if (!(label >= double(Limits::lowest()) && label <= double(Limits::max())))
+    {
+      return { TPixel{}, false };
+    }
+    const TPixel t = static_cast<TPixel>(label);
+    return { t, static_cast<double>(t) == label };
+  }
+
   const CubeConfigurationTable & m_Table;
+  const PixelThreshold           m_Threshold;
   double *                       m_Points{ nullptr };
   std::uint32_t *                m_Triangles{ nullptr };
   mutable std::mutex                              m_PoolMutex;

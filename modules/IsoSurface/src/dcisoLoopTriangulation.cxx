@@ -3,6 +3,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <cmath>
+
 namespace dciso
 {
 namespace
@@ -16,14 +18,50 @@ ToPoint(const LocalPoint & p)
   return Point(p[0], p[1], p[2]);
 }
 
+/** CGAL's orientation(a, b, c, d), exact: a floating-point determinant whose sign is certified by
+ * Shewchuk's error bound for orient3d (stage A), and CGAL's exact predicate where it is not. */
+int
+ExactOrientation(const Point & a, const Point & b, const Point & c, const Point & d)
+{
+  // Shewchuk's orient3d(a, b, c, d) = det[a - d; b - d; c - d] = -CGAL::orientation(a, b, c, d).
+  const double adx = a.x() - d.x(), bdx = b.x() - d.x(), cdx = c.x() - d.x();
+  const double ady = a.y() - d.y(), bdy = b.y() - d.y(), cdy = c.y() - d.y();
+  const double adz = a.z() - d.z(), bdz = b.z() - d.z(), cdz = c.z() - d.z();
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double det = adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+  const double permanent = (std::abs(bdxcdy) + std::abs(cdxbdy)) * std::abs(adz) +
+                           (std::abs(cdxady) + std::abs(adxcdy)) * std::abs(bdz) +
+                           (std::abs(adxbdy) + std::abs(bdxady)) * std::abs(cdz);
+  constexpr double epsilon = 1.1102230246251565e-16; // 2^-53
+  constexpr double boundA = (7.0 + 56.0 * epsilon) * epsilon;
+  const double     bound = boundA * permanent;
+  if (det > bound)
+  {
+    return -1;
+  }
+  if (-det > bound)
+  {
+    return 1;
+  }
+  return static_cast<int>(CGAL::orientation(a, b, c, d));
+}
+
 /** +1 when `other` lies on the fat side of the outward triangle (a, b, c), 0 on its plane, -1 otherwise. */
 int
 FatSide(const Point & a, const Point & b, const Point & c, const Point & other, bool innerIsFat)
 {
-  const int o = static_cast<int>(CGAL::orientation(a, b, c, other));
+  const int o = ExactOrientation(a, b, c, other);
   return innerIsFat ? -o : o;
 }
 } // namespace
+
+int
+Orientation(const LocalPoint & a, const LocalPoint & b, const LocalPoint & c, const LocalPoint & d)
+{
+  return ExactOrientation(ToPoint(a), ToPoint(b), ToPoint(c), ToPoint(d));
+}
 
 LoopTriangulationOutcome
 TriangulateLoopOnHull(const LocalPoint * points, int size, bool innerIsFat, LoopTriangle * triangles)

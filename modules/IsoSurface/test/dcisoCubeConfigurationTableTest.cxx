@@ -254,3 +254,39 @@ TEST(CubeConfigurationTable, TriangulationsAreTheLocalConvexHullFacets)
   }
   EXPECT_GT(compared, 4 * 254);
 }
+
+TEST(LoopTriangulation, FilteredOrientationAgreesWithCgalIncludingTies)
+{
+  std::mt19937_64                        random(99);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::uniform_int_distribution<int>     coarse(0, 4);
+  int                                    zeros = 0;
+  for (int trial = 0; trial < 200000; ++trial)
+  {
+    std::array<LocalPoint, 4> p;
+    for (auto & q : p)
+    {
+      for (double & x : q)
+      {
+        // Half the trials on a coarse lattice (midpoints, ties), half generic, some nearly flat.
+        x = trial % 2 ? coarse(random) * 0.25 : u(random);
+      }
+    }
+    if (trial % 7 == 0)
+    {
+      // d nearly on the plane (a, b, c).
+      const double s = u(random), r = u(random);
+      for (int i = 0; i < 3; ++i)
+      {
+        p[3][i] = p[0][i] + s * (p[1][i] - p[0][i]) + r * (p[2][i] - p[0][i]) + (trial % 3 ? 0.0 : 1e-17);
+      }
+    }
+    const int expected = static_cast<int>(CGAL::orientation(Kernel::Point_3(p[0][0], p[0][1], p[0][2]),
+                                                            Kernel::Point_3(p[1][0], p[1][1], p[1][2]),
+                                                            Kernel::Point_3(p[2][0], p[2][1], p[2][2]),
+                                                            Kernel::Point_3(p[3][0], p[3][1], p[3][2])));
+    ASSERT_EQ(dciso::Orientation(p[0], p[1], p[2], p[3]), expected) << "trial " << trial;
+    zeros += expected == 0;
+  }
+  EXPECT_GT(zeros, 1000) << "the ties must be exercised";
+}

@@ -354,3 +354,42 @@ TEST(IsoSurfaceFilter, RejectsBadInputWithClearErrors)
   filter->Update();
   EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0u);
 }
+
+TEST(IsoSurfaceFilter, ClassifiesExactlyAsValueGreaterOrEqualToTheLevel)
+{
+  // Levels between representable values, at them, and beyond the type's range.
+  const std::vector<short> shorts{ -32768, -3, -2, 0, 1, 2, 3, 32767 };
+  const std::vector<float> floats{ -1e30f, 0.1f, 0.2f, 1.0f, std::nextafter(1.0f, 2.0f), 3.0f, 1e30f, 7.0f };
+  for (const double level : { -40000.0, -2.5, -2.0, 0.0, 0.5, 2.0, 2.0000001, 32767.0, 40000.0 })
+  {
+    auto mesh = Surface(MakeImage<short>({ 8, 1, 1 }, shorts).GetPointer(), level, ConnectednessPair::Pair6_18);
+    std::size_t inner = 0;
+    for (short v : shorts)
+    {
+      inner += double(v) >= level;
+    }
+    // A row of separated or joined voxels: the surface has a vertex on each x-edge crossing and
+    // 4 + 4 around each inner voxel's y- and z-edges; compare the count of z-edge vertices.
+    std::size_t zVertices = 0;
+    for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+    {
+      zVertices += std::abs(it.Value()[2]) > 0.25 && it.Value()[1] == 0.0;
+    }
+    EXPECT_EQ(zVertices, 2 * inner) << "short, level " << level;
+  }
+  for (const double level : { 0.1, double(0.1f), 1.0, 1.0000000001, 2.9999999, 1e31 })
+  {
+    auto mesh = Surface(MakeImage<float>({ 8, 1, 1 }, floats).GetPointer(), level, ConnectednessPair::Pair6_18);
+    std::size_t inner = 0;
+    for (float v : floats)
+    {
+      inner += double(v) >= level;
+    }
+    std::size_t zVertices = 0;
+    for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+    {
+      zVertices += std::abs(it.Value()[2]) > 0.25 && it.Value()[1] == 0.0;
+    }
+    EXPECT_EQ(zVertices, 2 * inner) << "float, level " << level;
+  }
+}
