@@ -3,8 +3,10 @@ dciso_add_module(NAME DcisoIsoSurface
     src/dcisoCubeConfigurationTable.cxx
     src/dcisoLoopTriangulation.cxx
     src/dcisoIsoSurfaceExtractor.cxx
+    src/dcisoConformingTriangulation.cxx
+    src/dcisoSteinerRefinement.cxx
     src/itkDelaunayConformingIsoSurfaceFilter.cxx
-  DEPENDS DcisoCommon ${ITK_LIBRARIES}
+  DEPENDS DcisoCommon DcisoDelaunay ${ITK_LIBRARIES}
   PRIVATE_DEPENDS CGAL::CGAL)
 
 # Prints the generated configuration table (docs/cube-configuration-table-*.txt come from it).
@@ -18,6 +20,9 @@ if(TARGET DcisoSyntheticDatasets)
 dciso_add_test(NAME DcisoIsoSurfaceFilterTests
   SOURCES test/itkDelaunayConformingIsoSurfaceFilterTest.cxx test/dcisoIsoSurfaceTestSupport.cxx
   DEPENDS DcisoIsoSurface DcisoDigitalTopology DcisoMeshAnalysis DcisoSyntheticDatasets)
+dciso_add_test(NAME DcisoConformingModeTests
+  SOURCES test/dcisoConformingModeTest.cxx test/dcisoIsoSurfaceTestSupport.cxx
+  DEPENDS DcisoIsoSurface DcisoDelaunay DcisoMeshAnalysis DcisoSyntheticDatasets)
 endif()
 
 # Draws docs/figures/c-loops.svg from the table and the triangulation code.

@@ -22,6 +22,11 @@ struct CubeEdge
 const std::array<CubeEdge, 12> &
 CubeEdges();
 
+/** Do two cube edges lie on a common face of the cube? A chord between C-vertices on a common
+ * face lies on that face, which the neighbouring cube shares. */
+bool
+CubeEdgesShareAFace(int e1, int e2);
+
 constexpr int MaximumLoopsPerCube = 4;
 constexpr int MaximumLoopSize = 12;
 

@@ -2,6 +2,7 @@
 #define dcisoIsoSurfaceExtractor_h
 
 #include "dcisoConnectednessPair.h"
+#include "dcisoDelaunayTriangulation.h"
 
 #include <array>
 #include <cstddef>
@@ -23,7 +24,8 @@ enum class TriangulationMode
 {
   /** The paper's rule: each loop on its local C-convex hull, decided by exact orientation tests. */
   Hull,
-  /** Every triangle a facet of the 3D Delaunay triangulation of the C-vertices (not built yet). */
+  /** The same C-loops, each triangulated with facets of the 3D Delaunay triangulation of all
+   * C-vertices where such a triangulation exists (see docs/design-conforming.md). */
   Conforming
 };
 
@@ -39,6 +41,8 @@ struct IsoSurfaceParameters
   /** When true, inner voxels are those with value == Label, and C-vertices sit at edge midpoints. */
   bool              selectLabel{ false };
   double            label{ 1.0 };
+  /** Voxel spacing: the Delaunay triangulation is built on index * spacing (conforming mode). */
+  std::array<double, 3> spacing{ 1.0, 1.0, 1.0 };
 };
 
 /** An allocator that leaves new elements uninitialised: the extractor writes every element, and
@@ -84,6 +88,21 @@ struct IsoSurfaceMesh
   std::uint64_t              tieTriangles{ 0 };
   /** Loops for which no hull triangulation passed (never observed; a fan was used). */
   std::uint64_t              triangulationFailures{ 0 };
+
+  // Conforming mode only.
+  /** The Delaunay triangulation of the C-vertices (index * spacing), for the next stages. */
+  std::shared_ptr<DelaunayTriangulation> delaunay;
+  /** Loops of 4 or more (and tubes) triangulated with Delaunay facets, and those that could not be. */
+  std::uint64_t                          conformingLoops{ 0 };
+  std::uint64_t                          nonConformingLoops{ 0 };
+  /** Steiner points added so that every triangle is a Delaunay facet (appended after the C-vertices),
+   * the loops still not conforming after the refinement, and the rounds it took. */
+  std::uint64_t                          steinerPoints{ 0 };
+  std::uint64_t                          residualNonConformingLoops{ 0 };
+  int                                    refinementRounds{ 0 };
+  /** The share of the final triangles that are Delaunay facets. */
+  DelaunayConformity                     conformity;
+  double                                 delaunaySeconds{ 0.0 };
 
   std::size_t
   NumberOfPoints() const

@@ -2,6 +2,7 @@
 #define itkDelaunayConformingIsoSurfaceFilter_h
 
 #include "dcisoIsoSurfaceExtractor.h"
+#include "dcisoMeshTypes.h"
 
 #include <itkImageToMeshFilter.h>
 #include <itkMesh.h>
@@ -30,9 +31,11 @@ namespace itk
  * edges between inner and outer voxels (linear interpolation, t clamped into
  * [dciso::EdgeParameterEpsilon, 1 - eps]), C-edges follow the ConnectednessPair (6,18), (6,26),
  * (18,6) or (26,6), and each C-loop is triangulated on its local C-convex hull with exact
- * predicates (TriangulationMode Hull). The topology of the surface follows the pair.
+ * predicates (TriangulationMode Hull), or with facets of the 3D Delaunay triangulation of all
+ * C-vertices (TriangulationMode Conforming). The topology of the surface follows the pair.
  *
- * The output is in physical coordinates (spacing, origin, direction); with a flipped direction
+ * The output (by default dciso::SurfaceMesh, with double coordinates) is in physical coordinates
+ * (spacing, origin, direction); with a flipped direction
  * matrix the triangles are reversed so that they keep pointing outward. Vertices are shared: one
  * per grid edge. The result does not depend on the number of work units.
  *
@@ -41,7 +44,7 @@ namespace itk
  *
  * \ingroup DcisoIsoSurface
  */
-template <typename TInputImage, typename TOutputMesh = Mesh<double, 3>>
+template <typename TInputImage, typename TOutputMesh = dciso::SurfaceMesh>
 class ITK_TEMPLATE_EXPORT DelaunayConformingIsoSurfaceFilter : public ImageToMeshFilter<TInputImage, TOutputMesh>
 {
 public:
@@ -89,6 +92,22 @@ public:
   itkGetConstMacro(NumberOfTubes, SizeValueType);
   itkGetConstMacro(NumberOfTieTriangles, SizeValueType);
   itkGetConstMacro(NumberOfTriangulationFailures, SizeValueType);
+  /** Conforming mode: loops of 4 or more (and tubes) triangulated with Delaunay facets directly;
+   * Steiner points added where no such triangulation existed; loops still not conforming after
+   * the refinement (0 unless refinement gave up); and how many output triangles are Delaunay
+   * facets (equal to the number of cells when the surface conforms). */
+  itkGetConstMacro(NumberOfConformingLoops, SizeValueType);
+  itkGetConstMacro(NumberOfSteinerPoints, SizeValueType);
+  itkGetConstMacro(NumberOfNonConformingLoops, SizeValueType);
+  itkGetConstMacro(NumberOfDelaunayFacets, SizeValueType);
+  itkGetConstMacro(DelaunaySeconds, double);
+  /** Conforming mode: the Delaunay triangulation of the output points (index * spacing
+   * coordinates; point i is output point i), for the volume and skeleton stages. */
+  std::shared_ptr<const dciso::DelaunayTriangulation>
+  GetDelaunayTriangulation() const
+  {
+    return m_DelaunayTriangulation;
+  }
 
 protected:
   DelaunayConformingIsoSurfaceFilter();
@@ -110,6 +129,12 @@ private:
   SizeValueType         m_NumberOfTubes{ 0 };
   SizeValueType         m_NumberOfTieTriangles{ 0 };
   SizeValueType         m_NumberOfTriangulationFailures{ 0 };
+  SizeValueType         m_NumberOfConformingLoops{ 0 };
+  SizeValueType         m_NumberOfNonConformingLoops{ 0 };
+  SizeValueType         m_NumberOfSteinerPoints{ 0 };
+  SizeValueType         m_NumberOfDelaunayFacets{ 0 };
+  double                m_DelaunaySeconds{ 0.0 };
+  std::shared_ptr<const dciso::DelaunayTriangulation> m_DelaunayTriangulation;
 };
 } // namespace itk
 

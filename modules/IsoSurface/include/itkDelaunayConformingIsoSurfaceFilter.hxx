@@ -67,6 +67,10 @@ DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData()
     parameters.mode = m_TriangulationMode;
     parameters.selectLabel = m_SelectLabel;
     parameters.label = m_Label;
+    for (unsigned i = 0; i < 3; ++i)
+    {
+      parameters.spacing[i] = input->GetSpacing()[i];
+    }
     const auto                       size = region.GetSize();
     const std::array<std::size_t, 3> dimensions{ size[0], size[1], size[2] };
     this->GetMultiThreader()->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
@@ -81,6 +85,12 @@ DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData()
   m_NumberOfTubes = surface.tubes;
   m_NumberOfTieTriangles = surface.tieTriangles;
   m_NumberOfTriangulationFailures = surface.triangulationFailures;
+  m_NumberOfConformingLoops = surface.conformingLoops;
+  m_NumberOfNonConformingLoops = surface.residualNonConformingLoops;
+  m_NumberOfSteinerPoints = surface.steinerPoints;
+  m_NumberOfDelaunayFacets = surface.conformity.facets;
+  m_DelaunaySeconds = surface.delaunaySeconds;
+  m_DelaunayTriangulation = surface.delaunay;
 
   const auto &                         spacing = input->GetSpacing();
   const auto &                         origin = input->GetOrigin();
@@ -144,6 +154,10 @@ DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::PrintSelf(std::ost
   os << indent << "NumberOfTubes: " << m_NumberOfTubes << std::endl;
   os << indent << "NumberOfTieTriangles: " << m_NumberOfTieTriangles << std::endl;
   os << indent << "NumberOfTriangulationFailures: " << m_NumberOfTriangulationFailures << std::endl;
+  os << indent << "NumberOfConformingLoops: " << m_NumberOfConformingLoops << std::endl;
+  os << indent << "NumberOfNonConformingLoops: " << m_NumberOfNonConformingLoops << std::endl;
+  os << indent << "NumberOfSteinerPoints: " << m_NumberOfSteinerPoints << std::endl;
+  os << indent << "NumberOfDelaunayFacets: " << m_NumberOfDelaunayFacets << std::endl;
 }
 } // namespace itk
 

@@ -209,6 +209,19 @@ GenerateConfiguration(unsigned configuration, ConnectednessPair pair)
 }
 } // namespace
 
+bool
+CubeEdgesShareAFace(int e1, int e2)
+{
+  const CubeEdge & a = CubeEdges()[e1];
+  const CubeEdge & b = CubeEdges()[e2];
+  if (a.axis == b.axis)
+  {
+    return std::bitset<3>(unsigned(a.corner0 ^ b.corner0)).count() == 1;
+  }
+  const int normal = 3 - a.axis - b.axis; // the axis orthogonal to both
+  return ((a.corner0 >> normal) & 1) == ((b.corner0 >> normal) & 1);
+}
+
 const std::array<CubeEdge, 12> &
 CubeEdges()
 {

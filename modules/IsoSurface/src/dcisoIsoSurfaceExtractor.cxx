@@ -1,5 +1,6 @@
 #include "dcisoIsoSurfaceExtractor.h"
 
+#include "dcisoConformingTriangulation.h"
 #include "dcisoCubeConfigurationTable.h"
 #include "dcisoLoopTriangulation.h"
 #include "dcisoResourceChecks.h"
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstring>
 #include <memory>
 #include <mutex>
@@ -115,10 +117,6 @@ public:
     {
       throw std::invalid_argument("the image is empty");
     }
-    if (m_Parameters.mode != TriangulationMode::Hull)
-    {
-      throw std::invalid_argument("the conforming triangulation mode is not available yet; use the hull mode");
-    }
     // Slab s holds the cubes between planes p = s - 1 and p + 1, and owns the C-vertices of the
     // edges that start in plane p. Within a slab, ids go: in-plane edges of p by (y, x, axis),
     // then z-edges of p by (y, x). So a slab needs the flags of planes p and p + 1 only.
@@ -192,9 +190,15 @@ public:
       },
       progress);
 
+    if (m_Parameters.mode == TriangulationMode::Conforming)
+    {
+      Conform(mesh, statistics, threader);
+    }
     for (const SlabStatistics & st : statistics)
     {
       mesh.surfaceCubes += st.surfaceCubes;
+      mesh.conformingLoops += st.conformingLoops;
+      mesh.nonConformingLoops += st.nonConformingLoops;
       mesh.loopsOfFourOrMore += st.loopsOfFourOrMore;
       mesh.tubes += st.tubes;
       mesh.tieTriangles += st.tieTriangles;
@@ -247,7 +251,61 @@ private:
   struct SlabStatistics
   {
     std::uint64_t surfaceCubes{ 0 }, loopsOfFourOrMore{ 0 }, tubes{ 0 }, tieTriangles{ 0 }, failures{ 0 };
+    std::uint64_t conformingLoops{ 0 }, nonConformingLoops{ 0 };
+    /** Conforming mode: every surface cube of the chunk, in output order. */
+    std::vector<SurfaceCubeRecord> jobs;
   };
+
+  /** The conforming mode: the Delaunay triangulation of every C-vertex, then each recorded cube's
+   * loops re-triangulated with its facets (read-only queries, in parallel). */
+  void
+  Conform(IsoSurfaceMesh & mesh, std::vector<SlabStatistics> & statistics, itk::MultiThreaderBase * threader) const
+  {
+    const auto        start = std::chrono::steady_clock::now();
+    const std::size_t n = mesh.NumberOfPoints();
+    std::vector<double> scaled(3 * n);
+    for (std::size_t i = 0; i < 3 * n; ++i)
+    {
+      scaled[i] = mesh.points[i] * m_Parameters.spacing[i % 3];
+    }
+    mesh.delaunay = DelaunayTriangulation::Build(scaled.data(), n);
+    const DelaunayTriangulation & delaunay = *mesh.delaunay;
+    ForEach(threader, statistics.size(), [&](std::size_t chunk) {
+      SlabStatistics & st = statistics[chunk];
+      for (const SurfaceCubeRecord & job : st.jobs)
+      {
+        const CubeConfiguration & conf = m_Table[job.configuration];
+        if (conf.tube || conf.largestLoop >= 4)
+        {
+          const ConformingCubeOutcome o = RetriangulateCubeOnDelaunay(
+            job.configuration, m_Table, job.ids.data(), delaunay, m_Triangles + 3 * job.firstTriangle);
+          st.conformingLoops += o.conformingLoops;
+          st.nonConformingLoops += o.nonConformingLoops;
+        }
+      }
+    });
+    mesh.conformity = MeasureDelaunayConformity(delaunay, mesh.triangles.data(), mesh.NumberOfTriangles());
+    if (mesh.conformity.facets != mesh.conformity.triangles)
+    {
+      // Steiner refinement, sequential and in output order: deterministic.
+      std::vector<SurfaceCubeRecord> cubes;
+      for (const SlabStatistics & st : statistics)
+      {
+        cubes.insert(cubes.end(), st.jobs.begin(), st.jobs.end());
+      }
+      const SteinerRefinementOutcome refined =
+        RefineWithSteinerPoints(m_Table, cubes, m_Parameters.spacing, *mesh.delaunay, mesh.points, mesh.triangles);
+      mesh.steinerPoints = refined.steinerPoints;
+      mesh.residualNonConformingLoops = refined.residualLoops;
+      mesh.refinementRounds = refined.rounds;
+      mesh.conformity = MeasureDelaunayConformity(delaunay, mesh.triangles.data(), mesh.NumberOfTriangles());
+    }
+    for (SlabStatistics & st : statistics)
+    {
+      st.jobs = {};
+    }
+    mesh.delaunaySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
 
   Index
   PlaneOffset(Index x, Index y) const
@@ -590,6 +648,10 @@ private:
           local[e] = { double(cx), double(cy), double(cz) };
           local[e][edge.axis] = EdgeParameter(vx, vy, p + cz, edge.axis);
         }
+      }
+      if (m_Parameters.mode == TriangulationMode::Conforming)
+      {
+        statistics.jobs.push_back({ static_cast<std::uint64_t>(out - m_Triangles) / 3, ids, std::uint8_t(c) });
       }
       std::array<LoopTriangle, 12>   triangles;
       const CubeTriangulationOutcome o = TriangulateCube(c, m_Table, local.data(), triangles.data());

@@ -157,72 +157,29 @@ TriangulateTubeOnHull(const LocalPoint * loopA,
     }
     return tie ? TriangleVerdict::Tie : TriangleVerdict::Strict;
   };
-  // A band between two 3-cycles is a closed path of rungs (a_i, b_j): an A-step adds the triangle
-  // (a_i, a_i+1, b_j), a B-step the triangle (b_j-1, b_j, a_i), so that shared rungs are traversed
-  // in opposite directions. Enumerate the 3 starting rungs at a_0 and the 20 step orders.
   LoopTriangulationOutcome best;
   best.numberOfTriangles = 6;
-  int                         bestTies = 7;
-  for (int startB = 0; startB < 3; ++startB)
+  if (!TriangulateBand(verdict, triangles, best.ties))
   {
-    for (unsigned steps = 0; steps < 64; ++steps)
-    {
-      if (__builtin_popcount(steps) != 3)
-      {
-        continue;
-      }
-      std::array<LoopTriangle, 6> band;
-      int                         i = 0, j = startB, ties = 0;
-      bool                        valid = true;
-      for (int s = 0; s < 6 && valid; ++s)
-      {
-        LoopTriangle t;
-        if ((steps >> s) & 1u)
-        {
-          t = { static_cast<std::uint8_t>(i), static_cast<std::uint8_t>((i + 1) % 3), static_cast<std::uint8_t>(3 + j) };
-          i = (i + 1) % 3;
-        }
-        else
-        {
-          const int previous = (j + 2) % 3;
-          t = { static_cast<std::uint8_t>(3 + previous), static_cast<std::uint8_t>(3 + j), static_cast<std::uint8_t>(i) };
-          j = previous;
-        }
-        const TriangleVerdict v = verdict(t);
-        valid = v != TriangleVerdict::Invalid;
-        ties += v == TriangleVerdict::Tie ? 1 : 0;
-        band[s] = t;
-      }
-      if (valid && ties < bestTies)
-      {
-        bestTies = ties;
-        std::copy(band.begin(), band.end(), triangles);
-      }
-    }
-  }
-  if (bestTies > 6)
-  {
-    // Never observed: fall back to the alternating band (A, B, A, B, A, B steps from rung (a0, b0)),
-    // which is still a closed annulus, so the surface stays a closed manifold.
+    // Never observed: fall back to the alternating band (A, B, A, B, A, B steps from rung
+    // (a0, b0)), which is still a closed annulus, so the surface stays a closed manifold.
     best.failed = true;
     int i = 0, j = 0;
     for (int s = 0; s < 6; ++s)
     {
       if (s % 2 == 0)
       {
-        triangles[s] = { static_cast<std::uint8_t>(i), static_cast<std::uint8_t>((i + 1) % 3), static_cast<std::uint8_t>(3 + j) };
+        triangles[s] = { std::uint8_t(i), std::uint8_t((i + 1) % 3), std::uint8_t(3 + j) };
         i = (i + 1) % 3;
       }
       else
       {
         const int previous = (j + 2) % 3;
-        triangles[s] = { static_cast<std::uint8_t>(3 + previous), static_cast<std::uint8_t>(3 + j), static_cast<std::uint8_t>(i) };
+        triangles[s] = { std::uint8_t(3 + previous), std::uint8_t(3 + j), std::uint8_t(i) };
         j = previous;
       }
     }
-    bestTies = 0;
   }
-  best.ties = bestTies;
   return best;
 }
 

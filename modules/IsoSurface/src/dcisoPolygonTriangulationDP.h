@@ -85,6 +85,64 @@ TriangulatePolygonByChords(int k, TVerdict && verdict, LoopTriangle * triangles,
   return true;
 }
 
+/** The tube of figure 1(d): a band of 6 triangles between loop A (vertices 0-2) and loop B
+ * (vertices 3-5). A band is a closed path of rungs (a_i, b_j): an A-step adds the triangle
+ * (a_i, a_i+1, b_j), a B-step the triangle (b_j-1, b_j, a_i), so that shared rungs are traversed
+ * in opposite directions. Tries the 3 starting rungs at a_0 and the 18 interleaved step orders; keeps the band
+ * whose triangles all pass `verdict(triangle)` with the fewest ties. Returns false if none. */
+template <typename TVerdict>
+bool
+TriangulateBand(TVerdict && verdict, LoopTriangle * triangles, int & ties)
+{
+  int bestTies = 7;
+  for (int startB = 0; startB < 3; ++startB)
+  {
+    for (unsigned steps = 0; steps < 64; ++steps)
+    {
+      // Three equal steps in a row come back to a rung: two cones pinched along one edge, not an
+      // annulus. Only the interleaved orders make a band.
+      const bool threeInARow = ((steps & 7u) == 7u) || ((steps & 14u) == 14u) || ((steps & 28u) == 28u) ||
+                               ((steps & 56u) == 56u) || ((~steps & 7u) == 7u) || ((~steps & 14u) == 14u) ||
+                               ((~steps & 28u) == 28u) || ((~steps & 56u) == 56u);
+      if (__builtin_popcount(steps) != 3 || threeInARow)
+      {
+        continue;
+      }
+      std::array<LoopTriangle, 6> band;
+      int                         i = 0, j = startB, bandTies = 0;
+      bool                        valid = true;
+      for (int s = 0; s < 6 && valid; ++s)
+      {
+        if ((steps >> s) & 1u)
+        {
+          band[s] = { std::uint8_t(i), std::uint8_t((i + 1) % 3), std::uint8_t(3 + j) };
+          i = (i + 1) % 3;
+        }
+        else
+        {
+          const int previous = (j + 2) % 3;
+          band[s] = { std::uint8_t(3 + previous), std::uint8_t(3 + j), std::uint8_t(i) };
+          j = previous;
+        }
+        const TriangleVerdict v = verdict(band[s]);
+        valid = v != TriangleVerdict::Invalid;
+        bandTies += v == TriangleVerdict::Tie ? 1 : 0;
+      }
+      if (valid && bandTies < bestTies)
+      {
+        bestTies = bandTies;
+        std::copy(band.begin(), band.end(), triangles);
+      }
+    }
+  }
+  if (bestTies > 6)
+  {
+    return false;
+  }
+  ties = bestTies;
+  return true;
+}
+
 } // namespace dciso
 
 #endif

@@ -33,19 +33,6 @@ HasCVertex(unsigned configuration, int edge)
   return Inner(configuration, CubeEdges()[edge].corner0) != Inner(configuration, CubeEdges()[edge].corner1);
 }
 
-bool
-ShareAFace(int e1, int e2)
-{
-  const auto & a = CubeEdges()[e1];
-  const auto & b = CubeEdges()[e2];
-  if (a.axis == b.axis)
-  {
-    return std::bitset<3>(unsigned(a.corner0 ^ b.corner0)).count() == 1;
-  }
-  const int normal = 3 - a.axis - b.axis; // the axis orthogonal to both
-  return ((a.corner0 >> normal) & 1) == ((b.corner0 >> normal) & 1);
-}
-
 using OrientedTriangle = std::array<int, 3>;
 
 OrientedTriangle
@@ -180,7 +167,7 @@ TEST(CubeConfigurationTable, LoopsFollowTheRules)
         {
           ++seen[loop.edges[i]];
           // Consecutive C-vertices share a cube face: their edges have a common corner plane.
-          EXPECT_TRUE(ShareAFace(loop.edges[i], loop.edges[(i + 1) % loop.size])) << "C-edge leaves its face";
+          EXPECT_TRUE(dciso::CubeEdgesShareAFace(loop.edges[i], loop.edges[(i + 1) % loop.size])) << "C-edge leaves its face";
         }
       }
       for (int e = 0; e < 12; ++e)

@@ -2,6 +2,7 @@
 #define dcisoIsoSurfaceTestSupport_h
 
 #include "dcisoConnectednessPair.h"
+#include "dcisoMeshTypes.h"
 #include "dcisoSurfaceMeshAnalysis.h"
 
 #include <itkImage.h>
@@ -13,7 +14,7 @@
 
 namespace dciso::test
 {
-using SurfaceMesh = itk::Mesh<double, 3>;
+using SurfaceMesh = dciso::SurfaceMesh;
 
 struct MeshArrays
 {

@@ -347,9 +347,6 @@ TEST(IsoSurfaceFilter, RejectsBadInputWithClearErrors)
   }
   image->GetBufferPointer()[123] = 0;
   image->Modified();
-  filter->SetTriangulationMode(dciso::TriangulationMode::Conforming);
-  EXPECT_THROW(filter->Update(), itk::ExceptionObject);
-  filter->SetTriangulationMode(dciso::TriangulationMode::Hull);
   filter->SetLevel(1e9); // above every value: an empty mesh, not an error at this level
   filter->Update();
   EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0u);

@@ -1,7 +1,8 @@
 #ifndef dcisoMeshBridge_h
 #define dcisoMeshBridge_h
 
-#include <itkMesh.h>
+#include "dcisoMeshTypes.h"
+
 #include <vtkSmartPointer.h>
 
 #include <string>
@@ -12,8 +13,8 @@ class vtkUnstructuredGrid;
 
 namespace dciso
 {
-/** The mesh type every dciso filter produces: physical coordinates, double point data. */
-using OutputMesh = itk::Mesh<double, 3>;
+/** The mesh type every dciso filter produces: physical double coordinates, double point data. */
+using OutputMesh = SurfaceMesh;
 
 /** Converts an itk::Mesh of triangles (and polygons) to vtkPolyData; point data, if any,
  * becomes a double array named `pointDataName`. */

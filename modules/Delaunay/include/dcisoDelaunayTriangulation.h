@@ -1,0 +1,96 @@
+#ifndef dcisoDelaunayTriangulation_h
+#define dcisoDelaunayTriangulation_h
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace dciso
+{
+/** \brief The 3D Delaunay triangulation of a set of surface vertices (CGAL, exact predicates).
+ *
+ * Vertex i of the triangulation is point i of the input. The CGAL types stay in the .cxx; the
+ * later stages (volume, skeleton) reach them through Impl in their own .cxx files, so that the
+ * triangulation built for the surface is handed over, never rebuilt. Queries are const and
+ * thread-safe. */
+class DelaunayTriangulation
+{
+public:
+  /** `points` holds x, y, z per point, all distinct. Throws std::length_error if it would not
+   * fit in memory. */
+  static std::shared_ptr<DelaunayTriangulation>
+  Build(const double * points, std::size_t numberOfPoints);
+
+  ~DelaunayTriangulation();
+  DelaunayTriangulation(const DelaunayTriangulation &) = delete;
+  DelaunayTriangulation &
+  operator=(const DelaunayTriangulation &) = delete;
+
+  /** Adds a point (a Steiner point of the surface); it gets the next id. Throws
+   * std::invalid_argument if the point is already a vertex. Not thread-safe. */
+  std::uint32_t
+  Insert(double x, double y, double z);
+
+  /** Removes the vertex inserted last (a rejected Steiner candidate). Not thread-safe. */
+  void
+  RemoveLast();
+
+  std::size_t
+  NumberOfVertices() const;
+  std::size_t
+  NumberOfFiniteCells() const;
+  /** Is (a, b) an edge, (a, b, c) a facet of the triangulation? */
+  bool
+  IsEdge(std::uint32_t a, std::uint32_t b) const;
+  bool
+  IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
+
+  struct Impl;
+  const Impl &
+  Implementation() const
+  {
+    return *m_Impl;
+  }
+
+private:
+  DelaunayTriangulation();
+  std::unique_ptr<Impl> m_Impl;
+};
+
+/** How much of a triangle surface lies in the Delaunay triangulation of its vertices. */
+struct DelaunayConformity
+{
+  std::size_t triangles{ 0 };
+  std::size_t facets{ 0 };
+  std::size_t edges{ 0 };
+  std::size_t delaunayEdges{ 0 };
+
+  double
+  FacetShare() const
+  {
+    return triangles ? double(facets) / double(triangles) : 1.0;
+  }
+  double
+  EdgeShare() const
+  {
+    return edges ? double(delaunayEdges) / double(edges) : 1.0;
+  }
+};
+
+/** Share of the triangles (three vertex ids each) that are facets, and of their edges that are
+ * edges, of `delaunay`. */
+DelaunayConformity
+MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
+                          const std::uint32_t *         triangles,
+                          std::size_t                   numberOfTriangles);
+DelaunayConformity
+MeasureDelaunayConformity(const DelaunayTriangulation & delaunay, const std::vector<std::uint32_t> & triangles);
+
+/** The same, building the triangulation of `points` (x, y, z per point) first. */
+DelaunayConformity
+MeasureDelaunayConformity(const std::vector<double> & points, const std::vector<std::uint32_t> & triangles);
+
+} // namespace dciso
+
+#endif

@@ -1,0 +1,137 @@
+#include "dcisoDelaunayTriangulationImpl.h"
+
+#include "dcisoResourceChecks.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+namespace dciso
+{
+DelaunayTriangulation::DelaunayTriangulation()
+  : m_Impl(std::make_unique<Impl>())
+{}
+
+DelaunayTriangulation::~DelaunayTriangulation() = default;
+
+std::shared_ptr<DelaunayTriangulation>
+DelaunayTriangulation::Build(const double * points, std::size_t numberOfPoints)
+{
+  // About 6.7 cells per vertex and 0.5 kB per point (CGAL's figures); count 1 kB to be safe.
+  CheckAllocationFits(std::uint64_t(numberOfPoints) * 1024, "the Delaunay triangulation of the surface vertices");
+  std::shared_ptr<DelaunayTriangulation> result(new DelaunayTriangulation());
+  std::vector<std::pair<DelaunayKernel::Point_3, std::uint32_t>> input;
+  input.reserve(numberOfPoints);
+  for (std::size_t i = 0; i < numberOfPoints; ++i)
+  {
+    input.emplace_back(DelaunayKernel::Point_3(points[3 * i], points[3 * i + 1], points[3 * i + 2]),
+                       static_cast<std::uint32_t>(i));
+  }
+  Impl & impl = *result->m_Impl;
+  impl.triangulation.insert(input.begin(), input.end());
+  impl.vertex.assign(numberOfPoints, CgalDelaunay::Vertex_handle());
+  for (auto v : impl.triangulation.finite_vertex_handles())
+  {
+    impl.vertex[v->info()] = v;
+  }
+  if (impl.triangulation.number_of_vertices() != numberOfPoints)
+  {
+    throw std::invalid_argument("the Delaunay triangulation needs distinct points");
+  }
+  return result;
+}
+
+std::uint32_t
+DelaunayTriangulation::Insert(double x, double y, double z)
+{
+  Impl &              impl = *m_Impl;
+  const std::size_t   before = impl.triangulation.number_of_vertices();
+  const auto          id = static_cast<std::uint32_t>(impl.vertex.size());
+  const auto          v = impl.triangulation.insert(DelaunayKernel::Point_3(x, y, z));
+  if (impl.triangulation.number_of_vertices() == before)
+  {
+    throw std::invalid_argument("a Steiner point coincides with a surface vertex");
+  }
+  v->info() = id;
+  impl.vertex.push_back(v);
+  return id;
+}
+
+void
+DelaunayTriangulation::RemoveLast()
+{
+  Impl & impl = *m_Impl;
+  impl.triangulation.remove(impl.vertex.back());
+  impl.vertex.pop_back();
+}
+
+std::size_t
+DelaunayTriangulation::NumberOfVertices() const
+{
+  return m_Impl->triangulation.number_of_vertices();
+}
+
+std::size_t
+DelaunayTriangulation::NumberOfFiniteCells() const
+{
+  return m_Impl->triangulation.number_of_finite_cells();
+}
+
+bool
+DelaunayTriangulation::IsEdge(std::uint32_t a, std::uint32_t b) const
+{
+  CgalDelaunay::Cell_handle cell;
+  int                       i, j;
+  return m_Impl->triangulation.is_edge(m_Impl->vertex[a], m_Impl->vertex[b], cell, i, j);
+}
+
+bool
+DelaunayTriangulation::IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const
+{
+  CgalDelaunay::Cell_handle cell;
+  int                       i, j, k;
+  return m_Impl->triangulation.is_facet(m_Impl->vertex[a], m_Impl->vertex[b], m_Impl->vertex[c], cell, i, j, k);
+}
+
+DelaunayConformity
+MeasureDelaunayConformity(const DelaunayTriangulation & delaunay, const std::vector<std::uint32_t> & triangles)
+{
+  return MeasureDelaunayConformity(delaunay, triangles.data(), triangles.size() / 3);
+}
+
+DelaunayConformity
+MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
+                          const std::uint32_t *         triangles,
+                          std::size_t                   numberOfTriangles)
+{
+  DelaunayConformity                                   c;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  edges.reserve(3 * numberOfTriangles);
+  for (std::size_t t = 0; t < 3 * numberOfTriangles; t += 3)
+  {
+    ++c.triangles;
+    c.facets += delaunay.IsFacet(triangles[t], triangles[t + 1], triangles[t + 2]);
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t a = triangles[t + k], b = triangles[t + (k + 1) % 3];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  c.edges = edges.size();
+  for (const auto & [a, b] : edges)
+  {
+    c.delaunayEdges += delaunay.IsEdge(a, b);
+  }
+  return c;
+}
+
+DelaunayConformity
+MeasureDelaunayConformity(const std::vector<double> & points, const std::vector<std::uint32_t> & triangles)
+{
+  const auto delaunay = DelaunayTriangulation::Build(points.data(), points.size() / 3);
+  return MeasureDelaunayConformity(*delaunay, triangles);
+}
+
+} // namespace dciso

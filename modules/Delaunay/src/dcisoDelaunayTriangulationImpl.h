@@ -1,0 +1,27 @@
+#ifndef dcisoDelaunayTriangulationImpl_h
+#define dcisoDelaunayTriangulationImpl_h
+
+// The CGAL side of DelaunayTriangulation: included by .cxx files only.
+
+#include "dcisoDelaunayTriangulation.h"
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+namespace dciso
+{
+using DelaunayKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using DelaunayVertexBase = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, DelaunayKernel>;
+using DelaunayCellBase = CGAL::Delaunay_triangulation_cell_base_3<DelaunayKernel>;
+using DelaunayDataStructure = CGAL::Triangulation_data_structure_3<DelaunayVertexBase, DelaunayCellBase>;
+using CgalDelaunay = CGAL::Delaunay_triangulation_3<DelaunayKernel, DelaunayDataStructure>;
+
+struct DelaunayTriangulation::Impl
+{
+  CgalDelaunay                            triangulation;
+  std::vector<CgalDelaunay::Vertex_handle> vertex; // by input point id
+};
+} // namespace dciso
+
+#endif

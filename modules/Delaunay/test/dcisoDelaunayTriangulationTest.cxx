@@ -1,0 +1,35 @@
+#include "dcisoDelaunayTriangulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+TEST(DelaunayTriangulation, ConvexHullFacetsAreFacetsAndADiagonalIsNot)
+{
+  // An octahedron slightly flattened on z: its 8 faces are Delaunay facets (hull facets always
+  // are); the interior diagonal between the two poles is a Delaunay edge, the equatorial
+  // diagonals are not.
+  const std::vector<double> points{ 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0.9, 0, 0, -0.9 };
+  const std::vector<std::uint32_t> faces{ 0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5 };
+  const auto dt = dciso::DelaunayTriangulation::Build(points.data(), 6);
+  EXPECT_EQ(dt->NumberOfVertices(), 6u);
+  const auto c = dciso::MeasureDelaunayConformity(*dt, faces);
+  EXPECT_EQ(c.triangles, 8u);
+  EXPECT_EQ(c.facets, 8u);
+  EXPECT_EQ(c.edges, 12u);
+  EXPECT_EQ(c.delaunayEdges, 12u);
+  EXPECT_TRUE(dt->IsEdge(4, 5));
+  EXPECT_FALSE(dt->IsEdge(0, 1));
+  EXPECT_FALSE(dt->IsFacet(0, 1, 4));
+  // A surface using the non-Delaunay diagonal (0, 1): its triangles are not facets.
+  const std::vector<std::uint32_t> bad{ 0, 1, 4, 1, 0, 5 };
+  const auto                       b = dciso::MeasureDelaunayConformity(points, bad);
+  EXPECT_EQ(b.facets, 0u);
+  EXPECT_NEAR(b.FacetShare(), 0.0, 0.0);
+}
+
+TEST(DelaunayTriangulation, RefusesDuplicatePoints)
+{
+  const std::vector<double> points{ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 0 };
+  EXPECT_THROW(dciso::DelaunayTriangulation::Build(points.data(), 5), std::invalid_argument);
+}

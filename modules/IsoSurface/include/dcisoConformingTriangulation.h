@@ -1,0 +1,78 @@
+#ifndef dcisoConformingTriangulation_h
+#define dcisoConformingTriangulation_h
+
+#include "dcisoCubeConfigurationTable.h"
+#include "dcisoDelaunayTriangulation.h"
+#include "dcisoLoopTriangulation.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace dciso
+{
+/** What re-triangulating one cube on the Delaunay triangulation produced. */
+struct ConformingCubeOutcome
+{
+  /** Loops of 4 or more C-vertices, and tubes, whose triangles were chosen among Delaunay facets. */
+  int conformingLoops{ 0 };
+  /** Loops (or tubes) with no triangulation made of Delaunay facets: their triangles are left as
+   * they were (the hull triangulation). */
+  int nonConformingLoops{ 0 };
+};
+
+/** \brief The `conforming` mode for one cube: every C-loop of 4 or more C-vertices (and the tube)
+ * triangulated with facets of the Delaunay triangulation of all C-vertices, by the chord dynamic
+ * programme; the triangulation itself resolves cospherical ties.
+ *
+ * `ids[e]` is the surface vertex id of the C-vertex on cube edge e. `triangles` holds the cube's
+ * triangles as vertex ids, three per triangle, loop after loop as TriangulateCube writes them; the
+ * loops that have a facet triangulation are overwritten in place, the others are left alone. */
+ConformingCubeOutcome
+RetriangulateCubeOnDelaunay(unsigned                       configuration,
+                            const CubeConfigurationTable & table,
+                            const std::uint32_t *          ids,
+                            const DelaunayTriangulation &  delaunay,
+                            std::uint32_t *                triangles);
+
+/** One surface cube as the extractor wrote it: where its triangles start, its configuration and
+ * the vertex ids of its C-vertices by cube edge. */
+struct SurfaceCubeRecord
+{
+  std::uint64_t                 firstTriangle;
+  std::array<std::uint32_t, 12> ids;
+  std::uint8_t                  configuration;
+};
+
+struct SteinerRefinementOutcome
+{
+  std::uint64_t steinerPoints{ 0 };
+  /** Loops (or tubes) still not made of Delaunay facets after the last round. */
+  std::uint64_t residualLoops{ 0 };
+  int           rounds{ 0 };
+};
+
+/** \brief Local refinement until every triangle is a Delaunay facet (docs/design-conforming.md).
+ *
+ * Each round finds the loops whose triangles are not all facets of `delaunay`. A C-edge of such a
+ * loop that is not a Delaunay edge is split at its midpoint, a point on the cube face that both
+ * cubes sharing the face take into their loops; the loops so changed are triangulated again by the
+ * facet programme; a loop that still has no facet disk gets a point at the centroid of its
+ * C-vertices, inside the cube, and is triangulated as a fan around it. Steiner points are added to
+ * `delaunay` and appended to `points` (index coordinates; the triangulation holds them times
+ * `spacing`). Rounds stop when nothing is left to fix, or after `maximumRounds`. `triangles` is
+ * rebuilt, loop after loop in cube order, so the result is deterministic. Tubes are not refined
+ * (counted as residual if defective). */
+template <typename TPointVector, typename TTriangleVector>
+SteinerRefinementOutcome
+RefineWithSteinerPoints(const CubeConfigurationTable &         table,
+                        const std::vector<SurfaceCubeRecord> & cubes,
+                        const std::array<double, 3> &          spacing,
+                        DelaunayTriangulation &                delaunay,
+                        TPointVector &                         points,
+                        TTriangleVector &                      triangles,
+                        int                                    maximumRounds = 8);
+
+} // namespace dciso
+
+#endif
