@@ -15,8 +15,8 @@ say "1/3 phantom: grey ellipsoid 64x64x40, spacing 0.5x0.5x1.5 mm, semi-axes 12,
   -o "$OUT_DIR/ellipsoid.nrrd" || die "dciso phantom failed"
 say "2/3 info"
 "$DCISO" info "$OUT_DIR/ellipsoid.nrrd" || die "dciso info failed"
-say "3/3 surface (connectedness 6,18, hull triangulation)"
-"$DCISO" surface "$OUT_DIR/ellipsoid.nrrd" --level 100 --connectivity 6,18 --triangulation hull \
+say "3/3 surface (connectedness 6,18, conforming triangulation: every triangle a Delaunay facet)"
+"$DCISO" surface "$OUT_DIR/ellipsoid.nrrd" --level 100 --connectivity 6,18 \
   -o "$OUT_DIR/ellipsoid-surface.vtp" --report "$OUT_DIR/ellipsoid-surface.json" || die "dciso surface failed"
 say "analytic facts of the phantom: $OUT_DIR/ellipsoid.json"
 say "done: $(ls "$OUT_DIR" | tr '\n' ' ')"

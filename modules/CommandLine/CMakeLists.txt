@@ -3,7 +3,7 @@ add_executable(dciso
   src/dcisoPhantomCommand.cxx src/dcisoInfoCommand.cxx src/dcisoSurfaceCommand.cxx)
 target_include_directories(dciso PRIVATE src)
 target_link_libraries(dciso PRIVATE
-  DcisoImageIO DcisoIsoSurface DcisoMeshBridge DcisoMeshAnalysis DcisoDigitalTopology DcisoSyntheticDatasets
+  DcisoImageIO DcisoIsoSurface DcisoDelaunay DcisoMeshBridge DcisoMeshAnalysis DcisoDigitalTopology DcisoSyntheticDatasets
   nlohmann_json::nlohmann_json dciso_warnings)
 
 dciso_add_test(NAME DcisoCommandLineTests SOURCES test/dcisoCommandLineTest.cxx

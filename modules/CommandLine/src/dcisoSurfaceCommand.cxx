@@ -1,6 +1,7 @@
 #include "dcisoArguments.h"
 #include "dcisoAtomicOutput.h"
 #include "dcisoCommands.h"
+#include "dcisoDelaunayTriangulation.h"
 #include "dcisoDigitalTopology.h"
 #include "dcisoImageIO.h"
 #include "dcisoMeshBridge.h"
@@ -32,7 +33,7 @@ MakeArguments()
                      { "--level", "C", "inner voxels have value >= C (required unless --label)" },
                      { "--label", "N", "inner voxels have value == N (a label of a segmentation)" },
                      { "--connectivity", "K,L", "connectedness pair: 6,18 6,26 18,6 26,6 (default 6,18)" },
-                     { "--triangulation", "MODE", "hull (the paper's rule; default) or conforming (not yet)" },
+                     { "--triangulation", "MODE", "conforming (default: every triangle a Delaunay facet) or hull" },
                      { "--report", "FILE.json", "write counts, area, volume, topology and timings" },
                      { "--threads", "N", "work units (default: all cores)" },
                      { "--quiet", "", "no progress bar" } },
@@ -124,7 +125,12 @@ struct SurfaceJob
     }
     const auto      size = image->GetLargestPossibleRegion().GetSize();
     const long long digital = dciso::DigitalEulerCharacteristic(inner, { size[0], size[1], size[2] }, pair);
-    const double    analysisSeconds = Seconds(start);
+    // Delaunay conformity: the conforming mode's own triangulation, or (hull mode) a new one.
+    const dciso::DelaunayConformity conformity =
+      mode == dciso::TriangulationMode::Conforming
+        ? dciso::MeasureDelaunayConformity(*filter->GetDelaunayTriangulation(), triangles)
+        : dciso::MeasureDelaunayConformity(points, triangles);
+    const double analysisSeconds = Seconds(start);
 
     start = std::chrono::steady_clock::now();
     dciso::WriteMesh(mesh, output);
@@ -133,7 +139,12 @@ struct SurfaceJob
     std::cout << "wrote " << output << ": " << report.numberOfPoints << " vertices, " << report.numberOfTriangles
               << " triangles, area " << report.area << " mm^2, volume " << report.volume << " mm^3, Euler "
               << report.eulerCharacteristic << " (" << report.Summary() << "; digital topology predicts "
-              << 2 * digital << ")\n";
+              << 2 * digital << "); Delaunay facets " << conformity.facets << " of " << conformity.triangles << " ("
+              << 100.0 * conformity.FacetShare() << " %)"
+              << (mode == dciso::TriangulationMode::Conforming
+                    ? ", Steiner points " + std::to_string(filter->GetNumberOfSteinerPoints())
+                    : std::string())
+              << "\n";
     if (args.Has("--report"))
     {
       nlohmann::json j;
@@ -157,8 +168,19 @@ struct SurfaceJob
       j["tubes"] = filter->GetNumberOfTubes();
       j["tie_triangles"] = filter->GetNumberOfTieTriangles();
       j["triangulation_failures"] = filter->GetNumberOfTriangulationFailures();
+      j["delaunay_facets"] = conformity.facets;
+      j["delaunay_facet_share"] = conformity.FacetShare();
+      j["delaunay_edges"] = conformity.delaunayEdges;
+      j["delaunay_edge_share"] = conformity.EdgeShare();
+      if (mode == dciso::TriangulationMode::Conforming)
+      {
+        j["steiner_points"] = filter->GetNumberOfSteinerPoints();
+        j["non_conforming_loops"] = filter->GetNumberOfNonConformingLoops();
+        j["conforming_loops"] = filter->GetNumberOfConformingLoops();
+      }
       j["timings_s"] = { { "read", readSeconds },
                          { "surface", surfaceSeconds },
+                         { "delaunay_within_surface", filter->GetDelaunaySeconds() },
                          { "analysis", analysisSeconds },
                          { "write", writeSeconds } };
       dciso::WriteTextFileAtomically(args.Get("--report"), j.dump(2) + "\n");
@@ -198,15 +220,11 @@ RunSurface(const std::vector<std::string> & argv)
   try
   {
     job.pair = dciso::ParseConnectednessPair(args.Get("--connectivity", "6,18"));
-    job.mode = dciso::ParseTriangulationMode(args.Get("--triangulation", "hull"));
+    job.mode = dciso::ParseTriangulationMode(args.Get("--triangulation", "conforming"));
   }
   catch (const std::invalid_argument & e)
   {
     throw UsageError(e.what());
-  }
-  if (job.mode == dciso::TriangulationMode::Conforming)
-  {
-    throw std::runtime_error("the conforming triangulation is not available yet in this release; use --triangulation hull");
   }
   const auto info = dciso::ReadImageInformation(job.input);
   try

@@ -125,6 +125,20 @@ TEST(CommandLine, SurfaceWritesAMeshAndAReport)
   const double volume = 2 * M_PI * M_PI * 12 * 25;
   EXPECT_NEAR(report["enclosed_volume_mm3"].get<double>() / volume, 1.0, 0.03);
   EXPECT_GT(fs::file_size(P("t.vtp")), 1000u);
+  // The default is the conforming mode: every triangle a Delaunay facet on this torus.
+  EXPECT_EQ(report["triangulation"], "conforming");
+  EXPECT_EQ(report["delaunay_facets"], report["triangles"]);
+  EXPECT_DOUBLE_EQ(report["delaunay_facet_share"].get<double>(), 1.0);
+  EXPECT_EQ(report["non_conforming_loops"], 0);
+  // Hull mode reports its (lower) conformity, measured on a fresh triangulation.
+  ASSERT_EQ(RunDciso("phantom ellipsoid --size 24,24,24 --semi-axes 10,7,5 -o " + P("e.nrrd")).exitCode, 0);
+  ASSERT_EQ(RunDciso("surface " + P("e.nrrd") + " --level 100 --triangulation hull -o " + P("e.vtp") + " --report " +
+                     P("e-report.json"))
+              .exitCode,
+            0);
+  const auto hull = nlohmann::json::parse(Slurp(P("e-report.json")));
+  EXPECT_LT(hull["delaunay_facet_share"].get<double>(), 0.9);
+  EXPECT_EQ(hull.count("steiner_points"), 0u);
 
   ASSERT_EQ(RunDciso("phantom ellipsoid --size 30,30,30 --rendering binary -o " + P("lab.nrrd")).exitCode, 0);
   const Result l = RunDciso("surface " + P("lab.nrrd") + " --label 1 -o " + P("lab.stl") + " --quiet");
@@ -223,6 +237,6 @@ TEST(CommandLine, BadInputIsRefusedClearlyWithoutPartialFiles)
   // Announced commands say they are not there yet.
   ExpectRefused("volume " + P("s.nrrd") + " -o " + P("v.vtu"), 1, "not available yet", P("v.vtu"));
   ExpectRefused("skeleton " + P("s.nrrd") + " -o " + P("k.vtp"), 1, "not available yet", P("k.vtp"));
-  ExpectRefused("surface " + P("s.nrrd") + " --level 100 --triangulation conforming -o " + out, 1, "not available yet",
-                out);
+  ExpectRefused("surface " + P("s.nrrd") + " --level 100 --triangulation delaunay -o " + out, 2,
+                "invalid triangulation mode 'delaunay'", out);
 }
