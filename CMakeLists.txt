@@ -45,6 +45,7 @@ foreach(dir modules/Common modules/MeshAnalysis modules/DigitalTopology modules/
     add_subdirectory(${dir})
   endif()
 endforeach()
+add_subdirectory(validation)
 if(DCISO_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
 endif()

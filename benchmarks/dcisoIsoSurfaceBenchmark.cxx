@@ -1,6 +1,7 @@
 // The iso-surface against its peers on the same volumes, in the same run, on one thread:
 // vtkFlyingEdges3D and vtkMarchingCubes. Counters: voxels per second (items_per_second),
 // ns_per_cube (per 8-cube of the grid), triangles.
+#include "dcisoDelaunayTriangulation.h"
 #include "dcisoIsoSurfaceExtractor.h"
 #include "itkDelaunayConformingIsoSurfaceFilter.h"
 #include "itkImplicitShapeImageSource.h"
@@ -30,11 +31,10 @@ enum Phantom
 };
 
 /** Phantoms are rendered once per size and kept for the whole run. */
-const ImageType *
-PhantomImage(Phantom phantom, unsigned n)
+const ImageType * PhantomImage(Phantom phantom, unsigned n)
 {
   static std::map<std::pair<int, unsigned>, ImageType::Pointer> cache;
-  auto &                                                        image = cache[{ phantom, n }];
+  auto & image = cache[{ phantom, n }];
   if (!image)
   {
     ImageType::SizeType size;
@@ -48,7 +48,7 @@ PhantomImage(Phantom phantom, unsigned n)
     }
     else
     {
-      auto                        s = itk::TrabecularBoneImageSource<ImageType>::New();
+      auto s = itk::TrabecularBoneImageSource<ImageType>::New();
       dciso::TrabecularParameters p;
       p.containerRadius = 0.48 * n;
       p.period = n / 8.0;
@@ -66,11 +66,10 @@ PhantomImage(Phantom phantom, unsigned n)
   return image;
 }
 
-vtkSmartPointer<vtkImageData>
-AsVtk(const ImageType * image)
+vtkSmartPointer<vtkImageData> AsVtk(const ImageType * image)
 {
   const auto n = image->GetLargestPossibleRegion().GetSize();
-  auto       data = vtkSmartPointer<vtkImageData>::New();
+  auto data = vtkSmartPointer<vtkImageData>::New();
   data->SetDimensions(int(n[0]), int(n[1]), int(n[2]));
   auto scalars = vtkSmartPointer<vtkFloatArray>::New();
   scalars->SetArray(const_cast<float *>(image->GetBufferPointer()), vtkIdType(n[0] * n[1] * n[2]), 1);
@@ -78,10 +77,9 @@ AsVtk(const ImageType * image)
   return data;
 }
 
-void
-SetCounters(benchmark::State & state, const ImageType * image, double triangles)
+void SetCounters(benchmark::State & state, const ImageType * image, double triangles)
 {
-  const auto   n = image->GetLargestPossibleRegion().GetSize();
+  const auto n = image->GetLargestPossibleRegion().GetSize();
   const double voxels = double(n[0]) * n[1] * n[2];
   const double cubes = double(n[0] - 1) * (n[1] - 1) * (n[2] - 1);
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * voxels));
@@ -92,30 +90,74 @@ SetCounters(benchmark::State & state, const ImageType * image, double triangles)
 }
 
 /** Our construction, hull mode, as arrays (what the algorithm costs). */
-void
-BM_HullSurfaceCore(benchmark::State & state, Phantom phantom)
+void BM_HullSurfaceCore(benchmark::State & state, Phantom phantom)
 {
   const auto * image = PhantomImage(Phantom(phantom), unsigned(state.range(0)));
-  const auto   n = image->GetLargestPossibleRegion().GetSize();
+  const auto n = image->GetLargestPossibleRegion().GetSize();
   dciso::IsoSurfaceParameters p;
   p.level = 100.0;
   p.pair = dciso::ConnectednessPair::Pair6_18;
   std::size_t triangles = 0;
   for (auto _ : state)
   {
-    const auto mesh = dciso::ExtractIsoSurface<float>(image->GetBufferPointer(), { n[0], n[1], n[2] }, p, nullptr, nullptr);
+    const auto mesh =
+      dciso::ExtractIsoSurface<float>(image->GetBufferPointer(), { n[0], n[1], n[2] }, p, nullptr, nullptr);
     triangles = mesh.NumberOfTriangles();
     benchmark::DoNotOptimize(mesh.triangles.data());
   }
   SetCounters(state, image, double(triangles));
 }
 
+/** The conforming mode: hull surface, Delaunay triangulation of all C-vertices, facet programme,
+ * Steiner refinement, conformity count. */
+void BM_ConformingSurfaceCore(benchmark::State & state, Phantom phantom)
+{
+  const auto * image = PhantomImage(phantom, unsigned(state.range(0)));
+  const auto n = image->GetLargestPossibleRegion().GetSize();
+  dciso::IsoSurfaceParameters p;
+  p.level = 100.0;
+  p.pair = dciso::ConnectednessPair::Pair6_18;
+  p.mode = dciso::TriangulationMode::Conforming;
+  std::size_t triangles = 0, steiner = 0;
+  double share = 0;
+  for (auto _ : state)
+  {
+    const auto mesh =
+      dciso::ExtractIsoSurface<float>(image->GetBufferPointer(), { n[0], n[1], n[2] }, p, nullptr, nullptr);
+    triangles = mesh.NumberOfTriangles();
+    steiner = mesh.steinerPoints;
+    share = mesh.conformity.FacetShare();
+  }
+  SetCounters(state, image, double(triangles));
+  state.counters["steiner_points"] = double(steiner);
+  state.counters["facet_share"] = share;
+}
+
+/** The peer of the conforming mode: CGAL's Delaunay triangulation of the same C-vertices alone. */
+void BM_DelaunayOfSurfaceVertices(benchmark::State & state, Phantom phantom)
+{
+  const auto * image = PhantomImage(phantom, unsigned(state.range(0)));
+  const auto n = image->GetLargestPossibleRegion().GetSize();
+  dciso::IsoSurfaceParameters p;
+  p.level = 100.0;
+  const auto mesh =
+    dciso::ExtractIsoSurface<float>(image->GetBufferPointer(), { n[0], n[1], n[2] }, p, nullptr, nullptr);
+  std::vector<double> points(mesh.points.begin(), mesh.points.end());
+  std::size_t cells = 0;
+  for (auto _ : state)
+  {
+    cells = dciso::DelaunayTriangulation::Build(points.data(), points.size() / 3)->NumberOfFiniteCells();
+  }
+  SetCounters(state, image, double(mesh.NumberOfTriangles()));
+  state.counters["vertices"] = double(points.size() / 3);
+  state.counters["cells_per_vertex"] = double(cells) / double(points.size() / 3);
+}
+
 /** The ITK filter, including the itk::Mesh it builds (one heap cell per triangle). */
-void
-BM_HullSurfaceFilter(benchmark::State & state, Phantom phantom)
+void BM_HullSurfaceFilter(benchmark::State & state, Phantom phantom)
 {
   const auto * image = PhantomImage(Phantom(phantom), unsigned(state.range(0)));
-  std::size_t  triangles = 0;
+  std::size_t triangles = 0;
   for (auto _ : state)
   {
     auto filter = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
@@ -128,14 +170,13 @@ BM_HullSurfaceFilter(benchmark::State & state, Phantom phantom)
   SetCounters(state, image, double(triangles));
 }
 
-template <typename TVtkFilter>
-void
-BM_Vtk(benchmark::State & state, Phantom phantom)
+template<typename TVtkFilter>
+void BM_Vtk(benchmark::State & state, Phantom phantom)
 {
   vtkSMPTools::Initialize(1);
   const auto * image = PhantomImage(Phantom(phantom), unsigned(state.range(0)));
-  auto         data = AsVtk(image);
-  vtkIdType    triangles = 0;
+  auto data = AsVtk(image);
+  vtkIdType triangles = 0;
   for (auto _ : state)
   {
     auto filter = vtkSmartPointer<TVtkFilter>::New();
@@ -151,19 +192,33 @@ BM_Vtk(benchmark::State & state, Phantom phantom)
 
 } // namespace
 
-int
-main(int argc, char ** argv)
+int main(int argc, char ** argv)
 {
   const std::pair<const char *, Phantom> phantoms[] = { { "ellipsoid", Ellipsoid }, { "bone", Bone } };
   for (const auto & [name, phantom] : phantoms)
   {
     const std::string suffix = std::string("/") + name;
-    for (auto * b : { benchmark::RegisterBenchmark(("HullSurfaceCore" + suffix).c_str(), BM_HullSurfaceCore, phantom),
-                      benchmark::RegisterBenchmark(("HullSurfaceFilter" + suffix).c_str(), BM_HullSurfaceFilter, phantom),
-                      benchmark::RegisterBenchmark(("vtkFlyingEdges3D" + suffix).c_str(), BM_Vtk<vtkFlyingEdges3D>, phantom),
-                      benchmark::RegisterBenchmark(("vtkMarchingCubes" + suffix).c_str(), BM_Vtk<vtkMarchingCubes>, phantom) })
+    for (auto * b :
+         { benchmark::RegisterBenchmark(("HullSurfaceCore" + suffix).c_str(), BM_HullSurfaceCore, phantom),
+           benchmark::RegisterBenchmark(("HullSurfaceFilter" + suffix).c_str(), BM_HullSurfaceFilter, phantom),
+           benchmark::RegisterBenchmark(("vtkFlyingEdges3D" + suffix).c_str(), BM_Vtk<vtkFlyingEdges3D>, phantom),
+           benchmark::RegisterBenchmark(("vtkMarchingCubes" + suffix).c_str(), BM_Vtk<vtkMarchingCubes>, phantom) })
     {
-      b->ArgName("n")->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN)->UseRealTime();
+      b->ArgName("n")
+        ->Arg(64)
+        ->Arg(128)
+        ->Arg(256)
+        ->Unit(benchmark::kMillisecond)
+        ->Complexity(benchmark::oN)
+        ->UseRealTime();
+    }
+    // Conforming mode against the triangulation it needs, same vertices, same run.
+    for (auto * b :
+         { benchmark::RegisterBenchmark(("ConformingSurfaceCore" + suffix).c_str(), BM_ConformingSurfaceCore, phantom),
+           benchmark::RegisterBenchmark(
+             ("DelaunayOfSurfaceVertices" + suffix).c_str(), BM_DelaunayOfSurfaceVertices, phantom) })
+    {
+      b->ArgName("n")->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
     }
   }
   benchmark::Initialize(&argc, argv);

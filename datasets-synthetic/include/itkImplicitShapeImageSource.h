@@ -23,7 +23,7 @@ namespace itk
  * can also render any shape given with SetShape().
  * \ingroup DcisoSyntheticDatasets
  */
-template <typename TOutputImage>
+template<typename TOutputImage>
 class ITK_TEMPLATE_EXPORT ImplicitShapeImageSource : public GenerateImageSource<TOutputImage>
 {
 public:
@@ -40,148 +40,110 @@ public:
   itkNewMacro(Self);
   itkTypeMacro(ImplicitShapeImageSource, GenerateImageSource);
 
-  void
-  SetShape(std::shared_ptr<const dciso::ImplicitShape> shape)
+  void SetShape(std::shared_ptr<const dciso::ImplicitShape> shape)
   {
     m_Shape = std::move(shape);
     this->Modified();
   }
 
-  void
-  SetRendering(RenderingType rendering)
+  void SetRendering(RenderingType rendering)
   {
     m_Rendering.rendering = rendering;
     this->Modified();
   }
-  RenderingType
-  GetRendering() const
-  {
-    return m_Rendering.rendering;
-  }
+  RenderingType GetRendering() const { return m_Rendering.rendering; }
   /** Grey rendering: value = GreyLevel + GreyScale * (distance to the boundary in voxels). */
-  void
-  SetGreyLevel(double level)
+  void SetGreyLevel(double level)
   {
     m_Rendering.greyLevel = level;
     this->Modified();
   }
-  void
-  SetGreyScale(double scale)
+  void SetGreyScale(double scale)
   {
     m_Rendering.greyScale = scale;
     this->Modified();
   }
   /** Partial volume: subsamples per axis (default 4). */
-  void
-  SetSupersampling(unsigned s)
+  void SetSupersampling(unsigned s)
   {
     m_Rendering.supersampling = s;
     this->Modified();
   }
   /** Partial volume: the value of a voxel wholly inside; 0 (default) picks 1 for real pixels,
    * 255 for 8-bit and 1000 for 16-bit ones. */
-  void
-  SetPartialVolumeScale(double scale)
+  void SetPartialVolumeScale(double scale)
   {
     m_PartialVolumeScale = scale;
     this->Modified();
   }
-  void
-  SetBlurSigma(double mm)
+  void SetBlurSigma(double mm)
   {
     m_Rendering.blurSigma = mm;
     this->Modified();
   }
-  void
-  SetNoiseSigma(double sigma)
+  void SetNoiseSigma(double sigma)
   {
     m_Rendering.noiseSigma = sigma;
     this->Modified();
   }
-  void
-  SetSeed(std::uint64_t seed)
+  void SetSeed(std::uint64_t seed)
   {
     m_Rendering.seed = seed;
     this->Modified();
   }
 
   /** Centre of the solid in physical space; by default the centre of the image grid. */
-  void
-  SetCenter(const dciso::Vector3 & center)
+  void SetCenter(const dciso::Vector3 & center)
   {
     m_Center = center;
     m_UseImageCenter = false;
     this->Modified();
   }
   /** Rotation of the solid, R = Rz Ry Rx, angles in degrees. */
-  void
-  SetRotationAngles(const dciso::Vector3 & degrees)
+  void SetRotationAngles(const dciso::Vector3 & degrees)
   {
     m_RotationAngles = degrees;
     this->Modified();
   }
 
   /** The rendering parameters in effect (with the partial-volume scale resolved). */
-  virtual dciso::RenderingParameters
-  GetRenderingParameters() const;
+  virtual dciso::RenderingParameters GetRenderingParameters() const;
   /** Inner voxels are those with value >= GetLevel(). */
-  double
-  GetLevel() const
-  {
-    return GetRenderingParameters().Level();
-  }
-  dciso::PhantomGeometry
-  GetGeometry() const;
+  double GetLevel() const { return GetRenderingParameters().Level(); }
+  dciso::PhantomGeometry GetGeometry() const;
   /** The JSON sidecar of the current parameters. */
-  std::string
-  GetSidecarJSON() const;
+  std::string GetSidecarJSON() const;
 
 protected:
   ImplicitShapeImageSource() = default;
   ~ImplicitShapeImageSource() override = default;
 
   /** The solid to render; subclasses build it from their parameters. */
-  virtual std::shared_ptr<const dciso::ImplicitShape>
-  MakeShape() const
-  {
-    return m_Shape;
-  }
-  virtual std::string
-  PhantomName() const;
+  virtual std::shared_ptr<const dciso::ImplicitShape> MakeShape() const { return m_Shape; }
+  virtual std::string PhantomName() const;
 
-  dciso::Vector3
-  ShapeCenter() const
-  {
-    return m_UseImageCenter ? GetGeometry().Center() : m_Center;
-  }
-  dciso::Matrix3
-  ShapeRotation() const
-  {
-    return dciso::RotationFromEulerAngles(m_RotationAngles);
-  }
+  dciso::Vector3 ShapeCenter() const { return m_UseImageCenter ? GetGeometry().Center() : m_Center; }
+  dciso::Matrix3 ShapeRotation() const { return dciso::RotationFromEulerAngles(m_RotationAngles); }
 
-  void
-  GenerateData() override;
+  void GenerateData() override;
   /** Renders into `values`; the noise source overrides it. */
-  virtual void
-  Render(const dciso::PhantomGeometry & geometry, const dciso::RenderingParameters & p, double * values);
+  virtual void Render(const dciso::PhantomGeometry & geometry, const dciso::RenderingParameters & p, double * values);
 
-  void
-  PrintSelf(std::ostream & os, Indent indent) const override;
+  void PrintSelf(std::ostream & os, Indent indent) const override;
 
 private:
   std::shared_ptr<const dciso::ImplicitShape> m_Shape;
-  dciso::RenderingParameters                  m_Rendering;
-  double                                      m_PartialVolumeScale{ 0.0 };
-  dciso::Vector3                              m_Center{ 0, 0, 0 };
-  bool                                        m_UseImageCenter{ true };
-  dciso::Vector3                              m_RotationAngles{ 0, 0, 0 };
+  dciso::RenderingParameters m_Rendering;
+  double m_PartialVolumeScale{ 0.0 };
+  dciso::Vector3 m_Center{ 0, 0, 0 };
+  bool m_UseImageCenter{ true };
+  dciso::Vector3 m_RotationAngles{ 0, 0, 0 };
 };
 
 /** \class EllipsoidImageSource
  * \brief x^2/a^2 + y^2/b^2 + z^2/c^2 <= 1, rotated and centred; a sphere when a = b = c.
  * \ingroup DcisoSyntheticDatasets */
-template <typename TOutputImage>
+template<typename TOutputImage>
 class ITK_TEMPLATE_EXPORT EllipsoidImageSource : public ImplicitShapeImageSource<TOutputImage>
 {
 public:
@@ -192,23 +154,17 @@ public:
   itkNewMacro(Self);
   itkTypeMacro(EllipsoidImageSource, ImplicitShapeImageSource);
 
-  void
-  SetSemiAxes(const dciso::Vector3 & axes)
+  void SetSemiAxes(const dciso::Vector3 & axes)
   {
     m_SemiAxes = axes;
     this->Modified();
   }
   /** A sphere of this radius. */
-  void
-  SetRadius(double r)
-  {
-    SetSemiAxes({ r, r, r });
-  }
+  void SetRadius(double r) { SetSemiAxes({ r, r, r }); }
 
 protected:
   EllipsoidImageSource() = default;
-  std::shared_ptr<const dciso::ImplicitShape>
-  MakeShape() const override
+  std::shared_ptr<const dciso::ImplicitShape> MakeShape() const override
   {
     return dciso::MakeEllipsoid(m_SemiAxes, this->ShapeCenter(), this->ShapeRotation());
   }
@@ -220,7 +176,7 @@ private:
 /** \class TorusImageSource
  * \brief A solid torus (genus 1), or with SetGenus(2) the double torus of two overlapping tori.
  * \ingroup DcisoSyntheticDatasets */
-template <typename TOutputImage>
+template<typename TOutputImage>
 class ITK_TEMPLATE_EXPORT TorusImageSource : public ImplicitShapeImageSource<TOutputImage>
 {
 public:
@@ -241,16 +197,16 @@ public:
 
 protected:
   TorusImageSource() = default;
-  std::shared_ptr<const dciso::ImplicitShape>
-  MakeShape() const override
+  std::shared_ptr<const dciso::ImplicitShape> MakeShape() const override
   {
-    return m_Genus == 1 ? dciso::MakeTorus(m_MajorRadius, m_MinorRadius, this->ShapeCenter(), this->ShapeRotation())
-                        : dciso::MakeDoubleTorus(m_MajorRadius, m_MinorRadius, this->ShapeCenter(), this->ShapeRotation());
+    return m_Genus == 1
+             ? dciso::MakeTorus(m_MajorRadius, m_MinorRadius, this->ShapeCenter(), this->ShapeRotation())
+             : dciso::MakeDoubleTorus(m_MajorRadius, m_MinorRadius, this->ShapeCenter(), this->ShapeRotation());
   }
 
 private:
-  double   m_MajorRadius{ 10.0 };
-  double   m_MinorRadius{ 4.0 };
+  double m_MajorRadius{ 10.0 };
+  double m_MinorRadius{ 4.0 };
   unsigned m_Genus{ 1 };
 };
 
@@ -258,7 +214,7 @@ private:
  * \brief A bone-like phantom: plates of a thresholded, noise-modulated gyroid inside a ball or a
  * cylinder, with a target porosity. Grey with blur and noise, it looks like a micro-CT.
  * \ingroup DcisoSyntheticDatasets */
-template <typename TOutputImage>
+template<typename TOutputImage>
 class ITK_TEMPLATE_EXPORT TrabecularBoneImageSource : public ImplicitShapeImageSource<TOutputImage>
 {
 public:
@@ -270,8 +226,7 @@ public:
   itkTypeMacro(TrabecularBoneImageSource, ImplicitShapeImageSource);
 
   /** Centre is taken from SetCenter() (or the image centre); the seed from SetSeed(). */
-  void
-  SetTrabecularParameters(const dciso::TrabecularParameters & p)
+  void SetTrabecularParameters(const dciso::TrabecularParameters & p)
   {
     m_Parameters = p;
     this->Modified();
@@ -279,8 +234,7 @@ public:
 
 protected:
   TrabecularBoneImageSource() = default;
-  std::shared_ptr<const dciso::ImplicitShape>
-  MakeShape() const override
+  std::shared_ptr<const dciso::ImplicitShape> MakeShape() const override
   {
     dciso::TrabecularParameters p = m_Parameters;
     p.center = this->ShapeCenter();
@@ -295,7 +249,7 @@ private:
 /** \class NoiseImageSource
  * \brief Uniform seeded noise in [Minimum, Maximum), optionally blurred: stress tests.
  * \ingroup DcisoSyntheticDatasets */
-template <typename TOutputImage>
+template<typename TOutputImage>
 class ITK_TEMPLATE_EXPORT NoiseImageSource : public ImplicitShapeImageSource<TOutputImage>
 {
 public:
@@ -312,8 +266,7 @@ public:
   itkGetConstMacro(Maximum, double);
 
   /** The level of a noise volume is the middle of its range. */
-  dciso::RenderingParameters
-  GetRenderingParameters() const override
+  dciso::RenderingParameters GetRenderingParameters() const override
   {
     dciso::RenderingParameters p = Superclass::GetRenderingParameters();
     p.rendering = dciso::PhantomRendering::Grey;
@@ -323,13 +276,8 @@ public:
 
 protected:
   NoiseImageSource() = default;
-  std::string
-  PhantomName() const override
-  {
-    return "noise";
-  }
-  void
-  Render(const dciso::PhantomGeometry & geometry, const dciso::RenderingParameters & p, double * values) override
+  std::string PhantomName() const override { return "noise"; }
+  void Render(const dciso::PhantomGeometry & geometry, const dciso::RenderingParameters & p, double * values) override
   {
     dciso::RenderNoise(geometry, m_Minimum, m_Maximum, p, values, this->GetMultiThreader());
   }
@@ -341,7 +289,7 @@ private:
 } // namespace itk
 
 #ifndef ITK_MANUAL_INSTANTIATION
-#  include "itkImplicitShapeImageSource.hxx"
+#include "itkImplicitShapeImageSource.hxx"
 #endif
 
 #include <itkImage.h>

@@ -15,9 +15,8 @@ namespace itk
 {
 namespace detail
 {
-template <typename T>
-std::string
-PixelTypeName()
+template<typename T>
+std::string PixelTypeName()
 {
   if constexpr (std::is_same_v<T, unsigned char>)
     return "uchar";
@@ -34,9 +33,8 @@ PixelTypeName()
 }
 } // namespace detail
 
-template <typename TOutputImage>
-dciso::RenderingParameters
-ImplicitShapeImageSource<TOutputImage>::GetRenderingParameters() const
+template<typename TOutputImage>
+dciso::RenderingParameters ImplicitShapeImageSource<TOutputImage>::GetRenderingParameters() const
 {
   dciso::RenderingParameters p = m_Rendering;
   p.partialVolumeScale = m_PartialVolumeScale;
@@ -47,9 +45,8 @@ ImplicitShapeImageSource<TOutputImage>::GetRenderingParameters() const
   return p;
 }
 
-template <typename TOutputImage>
-dciso::PhantomGeometry
-ImplicitShapeImageSource<TOutputImage>::GetGeometry() const
+template<typename TOutputImage>
+dciso::PhantomGeometry ImplicitShapeImageSource<TOutputImage>::GetGeometry() const
 {
   dciso::PhantomGeometry g;
   for (unsigned i = 0; i < 3; ++i)
@@ -65,28 +62,25 @@ ImplicitShapeImageSource<TOutputImage>::GetGeometry() const
   return g;
 }
 
-template <typename TOutputImage>
-std::string
-ImplicitShapeImageSource<TOutputImage>::PhantomName() const
+template<typename TOutputImage>
+std::string ImplicitShapeImageSource<TOutputImage>::PhantomName() const
 {
   const auto shape = MakeShape();
   return shape ? shape->Name() : "none";
 }
 
-template <typename TOutputImage>
-std::string
-ImplicitShapeImageSource<TOutputImage>::GetSidecarJSON() const
+template<typename TOutputImage>
+std::string ImplicitShapeImageSource<TOutputImage>::GetSidecarJSON() const
 {
   const auto shape = this->PhantomName() == "noise" ? nullptr : MakeShape();
   return dciso::PhantomSidecarJSON(
     this->PhantomName(), shape.get(), GetGeometry(), GetRenderingParameters(), detail::PixelTypeName<PixelType>());
 }
 
-template <typename TOutputImage>
-void
-ImplicitShapeImageSource<TOutputImage>::Render(const dciso::PhantomGeometry &     geometry,
-                                               const dciso::RenderingParameters & p,
-                                               double *                           values)
+template<typename TOutputImage>
+void ImplicitShapeImageSource<TOutputImage>::Render(const dciso::PhantomGeometry & geometry,
+                                                    const dciso::RenderingParameters & p,
+                                                    double * values)
 {
   const auto shape = MakeShape();
   if (!shape)
@@ -96,9 +90,8 @@ ImplicitShapeImageSource<TOutputImage>::Render(const dciso::PhantomGeometry &   
   dciso::RenderShape(*shape, geometry, p, values, this->GetMultiThreader());
 }
 
-template <typename TOutputImage>
-void
-ImplicitShapeImageSource<TOutputImage>::GenerateData()
+template<typename TOutputImage>
+void ImplicitShapeImageSource<TOutputImage>::GenerateData()
 {
   const dciso::PhantomGeometry geometry = GetGeometry();
   try
@@ -118,7 +111,7 @@ ImplicitShapeImageSource<TOutputImage>::GenerateData()
   output->SetBufferedRegion(output->GetRequestedRegion());
   output->Allocate();
 
-  const std::size_t   total = geometry.size[0] * geometry.size[1] * geometry.size[2];
+  const std::size_t total = geometry.size[0] * geometry.size[1] * geometry.size[2];
   std::vector<double> values(total);
   try
   {
@@ -144,9 +137,8 @@ ImplicitShapeImageSource<TOutputImage>::GenerateData()
   }
 }
 
-template <typename TOutputImage>
-void
-ImplicitShapeImageSource<TOutputImage>::PrintSelf(std::ostream & os, Indent indent) const
+template<typename TOutputImage>
+void ImplicitShapeImageSource<TOutputImage>::PrintSelf(std::ostream & os, Indent indent) const
 {
   Superclass::PrintSelf(os, indent);
   const auto p = GetRenderingParameters();
@@ -161,8 +153,8 @@ ImplicitShapeImageSource<TOutputImage>::PrintSelf(std::ostream & os, Indent inde
   os << indent << "Seed: " << p.seed << std::endl;
   os << indent << "UseImageCenter: " << m_UseImageCenter << std::endl;
   os << indent << "Center: " << m_Center[0] << " " << m_Center[1] << " " << m_Center[2] << std::endl;
-  os << indent << "RotationAngles: " << m_RotationAngles[0] << " " << m_RotationAngles[1] << " "
-     << m_RotationAngles[2] << std::endl;
+  os << indent << "RotationAngles: " << m_RotationAngles[0] << " " << m_RotationAngles[1] << " " << m_RotationAngles[2]
+     << std::endl;
 }
 } // namespace itk
 

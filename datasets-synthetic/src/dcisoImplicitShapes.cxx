@@ -14,8 +14,7 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-Vector3
-ToLocal(const Vector3 & p, const Vector3 & center, const Matrix3 & r)
+Vector3 ToLocal(const Vector3 & p, const Vector3 & center, const Matrix3 & r)
 {
   const Vector3 d{ p[0] - center[0], p[1] - center[1], p[2] - center[2] };
   // R^T d
@@ -24,21 +23,19 @@ ToLocal(const Vector3 & p, const Vector3 & center, const Matrix3 & r)
            r[0][2] * d[0] + r[1][2] * d[1] + r[2][2] * d[2] };
 }
 
-Vector3
-Column(const Matrix3 & r, int j)
+Vector3 Column(const Matrix3 & r, int j)
 {
   return { r[0][j], r[1][j], r[2][j] };
 }
 
-nlohmann::json
-ToJson(const Matrix3 & m)
+nlohmann::json ToJson(const Matrix3 & m)
 {
-  return nlohmann::json::array({ { m[0][0], m[0][1], m[0][2] }, { m[1][0], m[1][1], m[1][2] }, { m[2][0], m[2][1], m[2][2] } });
+  return nlohmann::json::array(
+    { { m[0][0], m[0][1], m[0][2] }, { m[1][0], m[1][1], m[1][2] }, { m[2][0], m[2][1], m[2][2] } });
 }
 
 /** Exact surface area of an ellipsoid with a >= b >= c (Legendre's elliptic-integral form). */
-double
-EllipsoidSurfaceArea(double a, double b, double c)
+double EllipsoidSurfaceArea(double a, double b, double c)
 {
   if (a - c <= 1e-12 * a)
   {
@@ -80,27 +77,20 @@ public:
       }
     }
   }
-  double
-  Evaluate(const Vector3 & p) const override
+  double Evaluate(const Vector3 & p) const override
   {
     const Vector3 q = ToLocal(p, m_Center, m_Rotation);
-    const double  r = std::sqrt((q[0] / m_Axes[0]) * (q[0] / m_Axes[0]) + (q[1] / m_Axes[1]) * (q[1] / m_Axes[1]) +
+    const double r = std::sqrt((q[0] / m_Axes[0]) * (q[0] / m_Axes[0]) + (q[1] / m_Axes[1]) * (q[1] / m_Axes[1]) +
                                (q[2] / m_Axes[2]) * (q[2] / m_Axes[2]));
     return (1.0 - r) * m_Scale;
   }
-  double
-  LipschitzBound() const override
-  {
-    return 1.0;
-  }
-  std::string
-  Name() const override
+  double LipschitzBound() const override { return 1.0; }
+  std::string Name() const override
   {
     const bool sphere = m_Axes[0] == m_Axes[1] && m_Axes[1] == m_Axes[2];
     return sphere ? "sphere" : "ellipsoid";
   }
-  void
-  DescribeFacts(nlohmann::json & facts) const override
+  void DescribeFacts(nlohmann::json & facts) const override
   {
     // Sort the semi-axes, keeping their directions.
     std::array<int, 3> order{ 0, 1, 2 };
@@ -115,7 +105,7 @@ public:
     facts["euler_characteristic_surface"] = 2;
     facts["genus"] = 0;
     nlohmann::json medial;
-    const double   tolerance = 1e-12 * a;
+    const double tolerance = 1e-12 * a;
     if (a - c <= tolerance)
     {
       medial["type"] = "point";
@@ -154,11 +144,10 @@ public:
 private:
   Vector3 m_Axes, m_Center;
   Matrix3 m_Rotation;
-  double  m_Scale;
+  double m_Scale;
 };
 
-void
-CheckTorusRadii(double major, double minor)
+void CheckTorusRadii(double major, double minor)
 {
   if (!(minor > 0) || !(major > minor) || !std::isfinite(major))
   {
@@ -166,8 +155,7 @@ CheckTorusRadii(double major, double minor)
   }
 }
 
-double
-TorusField(const Vector3 & q, double major, double minor)
+double TorusField(const Vector3 & q, double major, double minor)
 {
   const double rho = std::hypot(q[0], q[1]) - major;
   return minor - std::hypot(rho, q[2]);
@@ -184,23 +172,13 @@ public:
   {
     CheckTorusRadii(major, minor);
   }
-  double
-  Evaluate(const Vector3 & p) const override
+  double Evaluate(const Vector3 & p) const override
   {
     return TorusField(ToLocal(p, m_Center, m_Rotation), m_Major, m_Minor);
   }
-  double
-  LipschitzBound() const override
-  {
-    return 1.0;
-  }
-  std::string
-  Name() const override
-  {
-    return "torus";
-  }
-  void
-  DescribeFacts(nlohmann::json & facts) const override
+  double LipschitzBound() const override { return 1.0; }
+  std::string Name() const override { return "torus"; }
+  void DescribeFacts(nlohmann::json & facts) const override
   {
     facts["major_radius"] = m_Major;
     facts["minor_radius"] = m_Minor;
@@ -219,7 +197,7 @@ public:
   }
 
 private:
-  double  m_Major, m_Minor;
+  double m_Major, m_Minor;
   Vector3 m_Center;
   Matrix3 m_Rotation;
 };
@@ -236,26 +214,16 @@ public:
   {
     CheckTorusRadii(major, minor);
   }
-  double
-  Evaluate(const Vector3 & p) const override
+  double Evaluate(const Vector3 & p) const override
   {
     const Vector3 q = ToLocal(p, m_Center, m_Rotation);
-    const double  left = TorusField({ q[0] + m_Offset, q[1], q[2] }, m_Major, m_Minor);
-    const double  right = TorusField({ q[0] - m_Offset, q[1], q[2] }, m_Major, m_Minor);
+    const double left = TorusField({ q[0] + m_Offset, q[1], q[2] }, m_Major, m_Minor);
+    const double right = TorusField({ q[0] - m_Offset, q[1], q[2] }, m_Major, m_Minor);
     return std::max(left, right);
   }
-  double
-  LipschitzBound() const override
-  {
-    return 1.0;
-  }
-  std::string
-  Name() const override
-  {
-    return "double-torus";
-  }
-  void
-  DescribeFacts(nlohmann::json & facts) const override
+  double LipschitzBound() const override { return 1.0; }
+  std::string Name() const override { return "double-torus"; }
+  void DescribeFacts(nlohmann::json & facts) const override
   {
     facts["major_radius"] = m_Major;
     facts["minor_radius"] = m_Minor;
@@ -269,7 +237,7 @@ public:
   }
 
 private:
-  double  m_Major, m_Minor, m_Offset;
+  double m_Major, m_Minor, m_Offset;
   Vector3 m_Center;
   Matrix3 m_Rotation;
 };
@@ -305,7 +273,7 @@ public:
     }
     // Threshold tau such that |g| < tau on a share (1 - porosity) of a fixed sampling of the container.
     std::vector<double> samples;
-    const int           n = 64;
+    const int n = 64;
     for (int k = 0; k < n; ++k)
     {
       for (int j = 0; j < n; ++j)
@@ -327,25 +295,15 @@ public:
     m_Threshold = samples[rank];
     m_ContainerSamples = samples.size();
   }
-  double
-  Evaluate(const Vector3 & p) const override
+  double Evaluate(const Vector3 & p) const override
   {
     // Gradient of the gyroid is about 1.2 * frequency: scale to roughly mm.
     const double sheet = (m_Threshold - std::abs(Gyroid(p))) / (1.2 * m_Frequency);
     return std::min(Container(p), sheet);
   }
-  double
-  LipschitzBound() const override
-  {
-    return std::numeric_limits<double>::infinity();
-  }
-  std::string
-  Name() const override
-  {
-    return "bone";
-  }
-  void
-  DescribeFacts(nlohmann::json & facts) const override
+  double LipschitzBound() const override { return std::numeric_limits<double>::infinity(); }
+  std::string Name() const override { return "bone"; }
+  void DescribeFacts(nlohmann::json & facts) const override
   {
     const double R = m_P.containerRadius;
     facts["container"] = m_P.container;
@@ -362,8 +320,7 @@ public:
   }
 
 private:
-  double
-  Container(const Vector3 & p) const
+  double Container(const Vector3 & p) const
   {
     const double dx = p[0] - m_P.center[0], dy = p[1] - m_P.center[1], dz = p[2] - m_P.center[2];
     if (m_P.container == "ball")
@@ -372,12 +329,11 @@ private:
     }
     return std::min(m_P.containerRadius - std::hypot(dx, dy), m_P.containerRadius - std::abs(dz));
   }
-  double
-  Gyroid(const Vector3 & p) const
+  double Gyroid(const Vector3 & p) const
   {
     const double x = m_Frequency * p[0], y = m_Frequency * p[1], z = m_Frequency * p[2];
-    double       g = std::sin(x) * std::cos(y) + std::sin(y) * std::cos(z) + std::sin(z) * std::cos(x);
-    double       noise = 0.0;
+    double g = std::sin(x) * std::cos(y) + std::sin(y) * std::cos(z) + std::sin(z) * std::cos(x);
+    double noise = 0.0;
     for (int i = 0; i < 8; ++i)
     {
       noise += std::cos(m_Waves[i][0] * p[0] + m_Waves[i][1] * p[1] + m_Waves[i][2] * p[2] + m_Phases[i]);
@@ -385,23 +341,23 @@ private:
     return g + m_P.noiseAmplitude * noise / std::sqrt(8.0);
   }
 
-  TrabecularParameters   m_P;
-  double                 m_Frequency;
+  TrabecularParameters m_P;
+  double m_Frequency;
   std::array<Vector3, 8> m_Waves{};
-  std::array<double, 8>  m_Phases{};
-  double                 m_Threshold{ 0.0 };
-  std::size_t            m_ContainerSamples{ 0 };
+  std::array<double, 8> m_Phases{};
+  double m_Threshold{ 0.0 };
+  std::size_t m_ContainerSamples{ 0 };
 };
 } // namespace
 
-Matrix3
-RotationFromEulerAngles(const Vector3 & degrees)
+Matrix3 RotationFromEulerAngles(const Vector3 & degrees)
 {
   const double a = degrees[0] * Pi / 180.0, b = degrees[1] * Pi / 180.0, g = degrees[2] * Pi / 180.0;
   const Matrix3 rx{ { { 1, 0, 0 }, { 0, std::cos(a), -std::sin(a) }, { 0, std::sin(a), std::cos(a) } } };
   const Matrix3 ry{ { { std::cos(b), 0, std::sin(b) }, { 0, 1, 0 }, { -std::sin(b), 0, std::cos(b) } } };
   const Matrix3 rz{ { { std::cos(g), -std::sin(g), 0 }, { std::sin(g), std::cos(g), 0 }, { 0, 0, 1 } } };
-  auto          multiply = [](const Matrix3 & l, const Matrix3 & r) {
+  auto multiply = [](const Matrix3 & l, const Matrix3 & r)
+  {
     Matrix3 m{};
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
@@ -412,32 +368,33 @@ RotationFromEulerAngles(const Vector3 & degrees)
   return multiply(rz, multiply(ry, rx));
 }
 
-std::unique_ptr<ImplicitShape>
-MakeEllipsoid(const Vector3 & semiAxes, const Vector3 & center, const Matrix3 & rotation)
+std::unique_ptr<ImplicitShape> MakeEllipsoid(const Vector3 & semiAxes, const Vector3 & center, const Matrix3 & rotation)
 {
   return std::make_unique<Ellipsoid>(semiAxes, center, rotation);
 }
 
-std::unique_ptr<ImplicitShape>
-MakeTorus(double majorRadius, double minorRadius, const Vector3 & center, const Matrix3 & rotation)
+std::unique_ptr<ImplicitShape> MakeTorus(double majorRadius,
+                                         double minorRadius,
+                                         const Vector3 & center,
+                                         const Matrix3 & rotation)
 {
   return std::make_unique<Torus>(majorRadius, minorRadius, center, rotation);
 }
 
-std::unique_ptr<ImplicitShape>
-MakeDoubleTorus(double majorRadius, double minorRadius, const Vector3 & center, const Matrix3 & rotation)
+std::unique_ptr<ImplicitShape> MakeDoubleTorus(double majorRadius,
+                                               double minorRadius,
+                                               const Vector3 & center,
+                                               const Matrix3 & rotation)
 {
   return std::make_unique<DoubleTorus>(majorRadius, minorRadius, center, rotation);
 }
 
-std::unique_ptr<ImplicitShape>
-MakeTrabecularBone(const TrabecularParameters & parameters)
+std::unique_ptr<ImplicitShape> MakeTrabecularBone(const TrabecularParameters & parameters)
 {
   return std::make_unique<TrabecularBone>(parameters);
 }
 
-std::uint64_t
-HashCounter(std::uint64_t seed, std::uint64_t counter)
+std::uint64_t HashCounter(std::uint64_t seed, std::uint64_t counter)
 {
   std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + counter + 0x632BE59BD9B4E019ull;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -445,14 +402,12 @@ HashCounter(std::uint64_t seed, std::uint64_t counter)
   return z ^ (z >> 31);
 }
 
-double
-UniformFromCounter(std::uint64_t seed, std::uint64_t counter)
+double UniformFromCounter(std::uint64_t seed, std::uint64_t counter)
 {
   return static_cast<double>(HashCounter(seed, counter) >> 11) * (1.0 / 9007199254740992.0);
 }
 
-double
-NormalFromCounter(std::uint64_t seed, std::uint64_t counter)
+double NormalFromCounter(std::uint64_t seed, std::uint64_t counter)
 {
   const double u1 = 1.0 - UniformFromCounter(seed, 2 * counter); // in (0, 1]
   const double u2 = UniformFromCounter(seed, 2 * counter + 1);

@@ -12,9 +12,8 @@ namespace dciso
 {
 namespace
 {
-template <typename F>
-void
-ForEachSlice(itk::MultiThreaderBase * threader, std::size_t n, F && f)
+template<typename F>
+void ForEachSlice(itk::MultiThreaderBase * threader, std::size_t n, F && f)
 {
   if (threader == nullptr)
   {
@@ -24,11 +23,11 @@ ForEachSlice(itk::MultiThreaderBase * threader, std::size_t n, F && f)
     }
     return;
   }
-  threader->ParallelizeArray(0, n, [&f](itk::SizeValueType i) { f(static_cast<std::size_t>(i)); }, nullptr);
+  threader->ParallelizeArray(
+    0, n, [&f](itk::SizeValueType i) { f(static_cast<std::size_t>(i)); }, nullptr);
 }
 
-void
-GaussianBlur(const PhantomGeometry & g, double sigmaMm, double * values, itk::MultiThreaderBase * threader)
+void GaussianBlur(const PhantomGeometry & g, double sigmaMm, double * values, itk::MultiThreaderBase * threader)
 {
   const std::size_t nx = g.size[0], ny = g.size[1], nz = g.size[2];
   const std::size_t stride[3] = { 1, nx, nx * ny };
@@ -40,9 +39,9 @@ GaussianBlur(const PhantomGeometry & g, double sigmaMm, double * values, itk::Mu
     {
       continue;
     }
-    const int           radius = static_cast<int>(std::ceil(3.0 * sigma));
+    const int radius = static_cast<int>(std::ceil(3.0 * sigma));
     std::vector<double> kernel(2 * radius + 1);
-    double              sum = 0.0;
+    double sum = 0.0;
     for (int i = -radius; i <= radius; ++i)
     {
       sum += kernel[i + radius] = std::exp(-0.5 * i * i / (sigma * sigma));
@@ -52,36 +51,38 @@ GaussianBlur(const PhantomGeometry & g, double sigmaMm, double * values, itk::Mu
       k /= sum;
     }
     // Lines along `axis`, indexed by the other two coordinates; clamp-to-edge borders.
-    const int         u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;
-    ForEachSlice(threader, n[v], [&](std::size_t b) {
-      std::vector<double> line(n[axis]);
-      for (std::size_t a = 0; a < n[u]; ++a)
-      {
-        double * start = values + a * stride[u] + b * stride[v];
-        for (std::size_t i = 0; i < n[axis]; ++i)
-        {
-          line[i] = start[i * stride[axis]];
-        }
-        for (std::size_t i = 0; i < n[axis]; ++i)
-        {
-          double acc = 0.0;
-          for (int k = -radius; k <= radius; ++k)
-          {
-            const long j = std::clamp<long>(long(i) + k, 0, long(n[axis]) - 1);
-            acc += kernel[k + radius] * line[j];
-          }
-          start[i * stride[axis]] = acc;
-        }
-      }
-    });
+    const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;
+    ForEachSlice(threader,
+                 n[v],
+                 [&](std::size_t b)
+                 {
+                   std::vector<double> line(n[axis]);
+                   for (std::size_t a = 0; a < n[u]; ++a)
+                   {
+                     double * start = values + a * stride[u] + b * stride[v];
+                     for (std::size_t i = 0; i < n[axis]; ++i)
+                     {
+                       line[i] = start[i * stride[axis]];
+                     }
+                     for (std::size_t i = 0; i < n[axis]; ++i)
+                     {
+                       double acc = 0.0;
+                       for (int k = -radius; k <= radius; ++k)
+                       {
+                         const long j = std::clamp<long>(long(i) + k, 0, long(n[axis]) - 1);
+                         acc += kernel[k + radius] * line[j];
+                       }
+                       start[i * stride[axis]] = acc;
+                     }
+                   }
+                 });
   }
 }
 
-void
-BlurAndAddNoise(const PhantomGeometry &     g,
-                const RenderingParameters & p,
-                double *                    values,
-                itk::MultiThreaderBase *    threader)
+void BlurAndAddNoise(const PhantomGeometry & g,
+                     const RenderingParameters & p,
+                     double * values,
+                     itk::MultiThreaderBase * threader)
 {
   if (p.blurSigma > 0)
   {
@@ -97,8 +98,7 @@ BlurAndAddNoise(const PhantomGeometry &     g,
   }
 }
 
-void
-CheckGeometry(const PhantomGeometry & g)
+void CheckGeometry(const PhantomGeometry & g)
 {
   for (int i = 0; i < 3; ++i)
   {
@@ -114,8 +114,7 @@ CheckGeometry(const PhantomGeometry & g)
 }
 } // namespace
 
-std::string
-ToString(PhantomRendering rendering)
+std::string ToString(PhantomRendering rendering)
 {
   switch (rendering)
   {
@@ -129,8 +128,7 @@ ToString(PhantomRendering rendering)
   return "unknown";
 }
 
-PhantomRendering
-ParsePhantomRendering(const std::string & text)
+PhantomRendering ParsePhantomRendering(const std::string & text)
 {
   for (const auto r : { PhantomRendering::Grey, PhantomRendering::Binary, PhantomRendering::PartialVolume })
   {
@@ -142,11 +140,10 @@ ParsePhantomRendering(const std::string & text)
   throw std::invalid_argument("invalid rendering '" + text + "': expected grey, binary or partial-volume");
 }
 
-Vector3
-PhantomGeometry::IndexToPhysical(double i, double j, double k) const
+Vector3 PhantomGeometry::IndexToPhysical(double i, double j, double k) const
 {
   const double s[3] = { i * spacing[0], j * spacing[1], k * spacing[2] };
-  Vector3      p;
+  Vector3 p;
   for (int r = 0; r < 3; ++r)
   {
     p[r] = origin[r] + direction[r][0] * s[0] + direction[r][1] * s[1] + direction[r][2] * s[2];
@@ -154,20 +151,17 @@ PhantomGeometry::IndexToPhysical(double i, double j, double k) const
   return p;
 }
 
-Vector3
-PhantomGeometry::Center() const
+Vector3 PhantomGeometry::Center() const
 {
   return IndexToPhysical(0.5 * (double(size[0]) - 1), 0.5 * (double(size[1]) - 1), 0.5 * (double(size[2]) - 1));
 }
 
-Vector3
-PhantomGeometry::Extent() const
+Vector3 PhantomGeometry::Extent() const
 {
   return { spacing[0] * (double(size[0]) - 1), spacing[1] * (double(size[1]) - 1), spacing[2] * (double(size[2]) - 1) };
 }
 
-double
-RenderingParameters::Level() const
+double RenderingParameters::Level() const
 {
   switch (rendering)
   {
@@ -181,66 +175,67 @@ RenderingParameters::Level() const
   return 0.0;
 }
 
-void
-RenderShape(const ImplicitShape &       shape,
-            const PhantomGeometry &     g,
-            const RenderingParameters & p,
-            double *                    values,
-            itk::MultiThreaderBase *    threader)
+void RenderShape(const ImplicitShape & shape,
+                 const PhantomGeometry & g,
+                 const RenderingParameters & p,
+                 double * values,
+                 itk::MultiThreaderBase * threader)
 {
   CheckGeometry(g);
   const double minSpacing = std::min({ g.spacing[0], g.spacing[1], g.spacing[2] });
   const double halfDiagonal =
     0.5 * std::sqrt(g.spacing[0] * g.spacing[0] + g.spacing[1] * g.spacing[1] + g.spacing[2] * g.spacing[2]);
   const unsigned s = std::max(1u, p.supersampling);
-  const double   lipschitz = shape.LipschitzBound();
-  ForEachSlice(threader, g.size[2], [&](std::size_t k) {
-    for (std::size_t j = 0; j < g.size[1]; ++j)
-    {
-      double * row = values + g.size[0] * (j + g.size[1] * k);
-      for (std::size_t i = 0; i < g.size[0]; ++i)
-      {
-        const double f = shape.Evaluate(g.IndexToPhysical(double(i), double(j), double(k)));
-        switch (p.rendering)
-        {
-          case PhantomRendering::Grey:
-            row[i] = p.greyLevel + p.greyScale * f / minSpacing;
-            break;
-          case PhantomRendering::Binary:
-            row[i] = f >= 0 ? 1.0 : 0.0;
-            break;
-          case PhantomRendering::PartialVolume:
-          {
-            if (std::isfinite(lipschitz) && std::abs(f) > lipschitz * halfDiagonal)
-            {
-              row[i] = f > 0 ? p.partialVolumeScale : 0.0;
-              break;
-            }
-            unsigned inside = 0;
-            for (unsigned c = 0; c < s; ++c)
-              for (unsigned b = 0; b < s; ++b)
-                for (unsigned a = 0; a < s; ++a)
-                {
-                  const double o[3] = { (a + 0.5) / s - 0.5, (b + 0.5) / s - 0.5, (c + 0.5) / s - 0.5 };
-                  inside += shape.Evaluate(g.IndexToPhysical(i + o[0], j + o[1], k + o[2])) >= 0;
-                }
-            row[i] = p.partialVolumeScale * double(inside) / double(s * s * s);
-            break;
-          }
-        }
-      }
-    }
-  });
+  const double lipschitz = shape.LipschitzBound();
+  ForEachSlice(threader,
+               g.size[2],
+               [&](std::size_t k)
+               {
+                 for (std::size_t j = 0; j < g.size[1]; ++j)
+                 {
+                   double * row = values + g.size[0] * (j + g.size[1] * k);
+                   for (std::size_t i = 0; i < g.size[0]; ++i)
+                   {
+                     const double f = shape.Evaluate(g.IndexToPhysical(double(i), double(j), double(k)));
+                     switch (p.rendering)
+                     {
+                       case PhantomRendering::Grey:
+                         row[i] = p.greyLevel + p.greyScale * f / minSpacing;
+                         break;
+                       case PhantomRendering::Binary:
+                         row[i] = f >= 0 ? 1.0 : 0.0;
+                         break;
+                       case PhantomRendering::PartialVolume:
+                       {
+                         if (std::isfinite(lipschitz) && std::abs(f) > lipschitz * halfDiagonal)
+                         {
+                           row[i] = f > 0 ? p.partialVolumeScale : 0.0;
+                           break;
+                         }
+                         unsigned inside = 0;
+                         for (unsigned c = 0; c < s; ++c)
+                           for (unsigned b = 0; b < s; ++b)
+                             for (unsigned a = 0; a < s; ++a)
+                             {
+                               const double o[3] = { (a + 0.5) / s - 0.5, (b + 0.5) / s - 0.5, (c + 0.5) / s - 0.5 };
+                               inside += shape.Evaluate(g.IndexToPhysical(i + o[0], j + o[1], k + o[2])) >= 0;
+                             }
+                         row[i] = p.partialVolumeScale * double(inside) / double(s * s * s);
+                         break;
+                       }
+                     }
+                   }
+                 }
+               });
   BlurAndAddNoise(g, p, values, threader);
 }
 
-void
-RenderNoise(const PhantomGeometry &     g,
-            double                      minimum,
-            double                      maximum,
-            const RenderingParameters & p,
-            double *                    values,
-            itk::MultiThreaderBase *    threader)
+void RenderNoise(const PhantomGeometry & g,
+                 double minimum,
+                 double maximum,
+                 const RenderingParameters & p,
+                 double * values,
+                 itk::MultiThreaderBase * threader)
 {
   CheckGeometry(g);
   if (!(maximum > minimum))
@@ -255,12 +250,11 @@ RenderNoise(const PhantomGeometry &     g,
   BlurAndAddNoise(g, p, values, threader);
 }
 
-std::string
-PhantomSidecarJSON(const std::string &         phantomName,
-                   const ImplicitShape *       shape,
-                   const PhantomGeometry &     g,
-                   const RenderingParameters & p,
-                   const std::string &         pixelType)
+std::string PhantomSidecarJSON(const std::string & phantomName,
+                               const ImplicitShape * shape,
+                               const PhantomGeometry & g,
+                               const RenderingParameters & p,
+                               const std::string & pixelType)
 {
   nlohmann::json j;
   j["phantom"] = phantomName;

@@ -3,8 +3,7 @@
 
 #include <itkImage.h>
 
-#define DCISO_INSTANTIATE_SOURCES(T)                                                                                   \
-  template class itk::ImplicitShapeImageSource<itk::Image<T, 3>>;
+#define DCISO_INSTANTIATE_SOURCES(T) template class itk::ImplicitShapeImageSource<itk::Image<T, 3>>;
 DCISO_INSTANTIATE_SOURCES(unsigned char)
 DCISO_INSTANTIATE_SOURCES(short)
 DCISO_INSTANTIATE_SOURCES(unsigned short)

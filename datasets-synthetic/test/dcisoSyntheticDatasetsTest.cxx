@@ -15,11 +15,10 @@ constexpr double Pi = 3.14159265358979323846;
 using FloatImage = itk::Image<float, 3>;
 using ByteImage = itk::Image<unsigned char, 3>;
 
-template <typename TSource>
-void
-SetGeometry(TSource * source, std::array<unsigned, 3> size, std::array<double, 3> spacing)
+template<typename TSource>
+void SetGeometry(TSource * source, std::array<unsigned, 3> size, std::array<double, 3> spacing)
 {
-  typename TSource::SizeType    s;
+  typename TSource::SizeType s;
   typename TSource::SpacingType sp;
   for (int i = 0; i < 3; ++i)
   {
@@ -30,9 +29,8 @@ SetGeometry(TSource * source, std::array<unsigned, 3> size, std::array<double, 3
   source->SetSpacing(sp);
 }
 
-template <typename TImage>
-double
-SumOfValues(const TImage * image)
+template<typename TImage>
+double SumOfValues(const TImage * image)
 {
   double sum = 0;
   for (itk::ImageRegionConstIterator<TImage> it(image, image->GetLargestPossibleRegion()); !it.IsAtEnd(); ++it)
@@ -42,18 +40,16 @@ SumOfValues(const TImage * image)
   return sum;
 }
 
-double
-VoxelVolume(const itk::ImageBase<3> * image)
+double VoxelVolume(const itk::ImageBase<3> * image)
 {
   return image->GetSpacing()[0] * image->GetSpacing()[1] * image->GetSpacing()[2];
 }
 
 /** Area of an ellipsoid by midpoint quadrature of |r_theta x r_phi| (independent of Legendre's form). */
-double
-NumericEllipsoidArea(double a, double b, double c)
+double NumericEllipsoidArea(double a, double b, double c)
 {
   const int n = 2000;
-  double    area = 0;
+  double area = 0;
   for (int i = 0; i < n; ++i)
   {
     const double t = Pi * (i + 0.5) / n;
@@ -105,7 +101,7 @@ TEST(EllipsoidPhantom, SidecarHoldsTheAnalyticFacts)
 TEST(EllipsoidPhantom, BinaryAndPartialVolumeMatchTheAnalyticVolume)
 {
   const double volume = 4.0 / 3.0 * Pi * 12 * 8 * 5;
-  auto         binary = itk::EllipsoidImageSource<ByteImage>::New();
+  auto binary = itk::EllipsoidImageSource<ByteImage>::New();
   SetGeometry(binary.GetPointer(), { 64, 48, 30 }, { 0.5, 0.5, 0.5 });
   binary->SetSemiAxes({ 12, 8, 5 });
   binary->SetRendering(dciso::PhantomRendering::Binary);
@@ -152,7 +148,7 @@ TEST(EllipsoidPhantom, HonoursSpacingOriginAndRotatedFlippedDirection)
   EXPECT_EQ(image->GetOrigin(), origin);
   EXPECT_EQ(image->GetDirection(), direction);
   const double c = std::cos(Pi / 6), s = std::sin(Pi / 6);
-  std::size_t  inside = 0, agree = 0;
+  std::size_t inside = 0, agree = 0;
   for (itk::ImageRegionConstIteratorWithIndex<FloatImage> it(image, image->GetLargestPossibleRegion()); !it.IsAtEnd();
        ++it)
   {
@@ -160,7 +156,7 @@ TEST(EllipsoidPhantom, HonoursSpacingOriginAndRotatedFlippedDirection)
     image->TransformIndexToPhysicalPoint(it.GetIndex(), p);
     const double dx = p[0] + 14, dy = p[1] - 17, dz = p[2] + 13;
     const double x = c * dx + s * dy, y = -s * dx + c * dy; // R^T d
-    const bool   analytic = x * x / 81 + y * y / 36 + dz * dz / 16 <= 1;
+    const bool analytic = x * x / 81 + y * y / 36 + dz * dz / 16 <= 1;
     inside += analytic;
     agree += analytic == (it.Get() >= 100.0f);
   }
@@ -170,7 +166,8 @@ TEST(EllipsoidPhantom, HonoursSpacingOriginAndRotatedFlippedDirection)
 
 TEST(EllipsoidPhantom, IsTheSameForAnyNumberOfThreads)
 {
-  auto render = [](unsigned threads) {
+  auto render = [](unsigned threads)
+  {
     auto source = itk::EllipsoidImageSource<FloatImage>::New();
     SetGeometry(source.GetPointer(), { 30, 30, 30 }, { 1, 1, 1 });
     source->SetNumberOfWorkUnits(threads);
@@ -198,8 +195,8 @@ TEST(TorusPhantom, VolumesAndTopologyFacts)
   const auto facts = nlohmann::json::parse(torus->GetSidecarJSON());
   EXPECT_EQ(facts["genus"], 1);
   EXPECT_EQ(facts["euler_characteristic_surface"], 0);
-  EXPECT_NEAR(SumOfValues(torus->GetOutput()) * VoxelVolume(torus->GetOutput()) / facts["volume"].get<double>(), 1.0,
-              0.02);
+  EXPECT_NEAR(
+    SumOfValues(torus->GetOutput()) * VoxelVolume(torus->GetOutput()) / facts["volume"].get<double>(), 1.0, 0.02);
   torus->SetGenus(2);
   const auto doubleFacts = nlohmann::json::parse(torus->GetSidecarJSON());
   EXPECT_EQ(doubleFacts["phantom"], "double-torus");
@@ -218,7 +215,7 @@ TEST(TrabecularPhantom, MeetsItsPorosityAndIsSeeded)
   bone->SetRendering(dciso::PhantomRendering::Binary);
   bone->SetSeed(3);
   bone->Update();
-  const auto   facts = nlohmann::json::parse(bone->GetSidecarJSON());
+  const auto facts = nlohmann::json::parse(bone->GetSidecarJSON());
   const double boneVolume = SumOfValues(bone->GetOutput()) * VoxelVolume(bone->GetOutput());
   EXPECT_NEAR(boneVolume / facts["container_volume"].get<double>(), 0.25, 0.03);
   const double threshold = facts["gyroid_threshold"].get<double>();
@@ -235,7 +232,7 @@ TEST(NoisePhantom, DeterministicRangeAndLevel)
   noise->SetSeed(11);
   noise->Update();
   const FloatImage * image = noise->GetOutput();
-  float              lo = 1e9f, hi = -1e9f;
+  float lo = 1e9f, hi = -1e9f;
   for (std::size_t i = 0; i < 1000; ++i)
   {
     lo = std::min(lo, image->GetBufferPointer()[i]);

@@ -29,8 +29,7 @@ const char * const Help =
   "why, and no partial output is left), 2 bad command line.\n";
 } // namespace
 
-int
-main(int argc, char * argv[])
+int main(int argc, char * argv[])
 {
   // ITK warnings go to stderr through our own messages, not ITK's window.
   itk::OutputWindow::SetGlobalWarningDisplay(false);
@@ -39,7 +38,7 @@ main(int argc, char * argv[])
     std::cout << Help;
     return argc < 2 ? 2 : 0;
   }
-  const std::string              command = argv[1];
+  const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   try
   {

@@ -11,10 +11,10 @@ Arguments::Arguments(std::string command, std::vector<OptionSpec> options, std::
   : m_Command(std::move(command))
   , m_Options(std::move(options))
   , m_PositionalNames(std::move(positionalNames))
-{}
+{
+}
 
-void
-Arguments::Parse(const std::vector<std::string> & args)
+void Arguments::Parse(const std::vector<std::string> & args)
 {
   for (std::size_t i = 0; i < args.size(); ++i)
   {
@@ -27,8 +27,8 @@ Arguments::Parse(const std::vector<std::string> & args)
     if (arg.size() > 1 && arg[0] == '-' && !(std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.'))
     {
       std::string value;
-      bool        hasValue = false;
-      const auto  equals = arg.find('=');
+      bool hasValue = false;
+      const auto equals = arg.find('=');
       if (equals != std::string::npos)
       {
         value = arg.substr(equals + 1);
@@ -88,8 +88,7 @@ Arguments::Parse(const std::vector<std::string> & args)
   }
 }
 
-std::string
-Arguments::Get(const std::string & name, const std::string & fallback) const
+std::string Arguments::Get(const std::string & name, const std::string & fallback) const
 {
   const auto it = m_Values.find(name);
   return it == m_Values.end() ? fallback : it->second;
@@ -97,11 +96,10 @@ Arguments::Get(const std::string & name, const std::string & fallback) const
 
 namespace
 {
-double
-ParseNumber(const std::string & option, const std::string & text)
+double ParseNumber(const std::string & option, const std::string & text)
 {
   errno = 0;
-  char *       end = nullptr;
+  char * end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(v))
   {
@@ -111,14 +109,15 @@ ParseNumber(const std::string & option, const std::string & text)
 }
 } // namespace
 
-double
-Arguments::GetDouble(const std::string & name, double fallback) const
+double Arguments::GetDouble(const std::string & name, double fallback) const
 {
   return Has(name) ? ParseNumber(name, Get(name)) : fallback;
 }
 
-long long
-Arguments::GetInteger(const std::string & name, long long fallback, long long minimum, long long maximum) const
+long long Arguments::GetInteger(const std::string & name,
+                                long long fallback,
+                                long long minimum,
+                                long long maximum) const
 {
   if (!Has(name))
   {
@@ -133,13 +132,12 @@ Arguments::GetInteger(const std::string & name, long long fallback, long long mi
   return static_cast<long long>(v);
 }
 
-std::vector<double>
-Arguments::GetList(const std::string & name, std::size_t count) const
+std::vector<double> Arguments::GetList(const std::string & name, std::size_t count) const
 {
-  const std::string   text = Get(name);
+  const std::string text = Get(name);
   std::vector<double> values;
-  std::stringstream   stream(text);
-  std::string         item;
+  std::stringstream stream(text);
+  std::string item;
   while (std::getline(stream, item, ','))
   {
     values.push_back(ParseNumber(name, item));
@@ -152,8 +150,7 @@ Arguments::GetList(const std::string & name, std::size_t count) const
   return values;
 }
 
-std::array<double, 3>
-Arguments::GetTriple(const std::string & name, const std::array<double, 3> & fallback) const
+std::array<double, 3> Arguments::GetTriple(const std::string & name, const std::array<double, 3> & fallback) const
 {
   if (!Has(name))
   {
@@ -163,8 +160,7 @@ Arguments::GetTriple(const std::string & name, const std::array<double, 3> & fal
   return { v[0], v[1], v[2] };
 }
 
-std::array<double, 2>
-Arguments::GetPair(const std::string & name, const std::array<double, 2> & fallback) const
+std::array<double, 2> Arguments::GetPair(const std::string & name, const std::array<double, 2> & fallback) const
 {
   if (!Has(name))
   {
@@ -174,8 +170,7 @@ Arguments::GetPair(const std::string & name, const std::array<double, 2> & fallb
   return { v[0], v[1] };
 }
 
-std::string
-Arguments::Usage(const std::string & summary) const
+std::string Arguments::Usage(const std::string & summary) const
 {
   std::ostringstream out;
   out << "usage: dciso " << m_Command;

@@ -13,9 +13,8 @@ namespace
 struct PrintValueRange
 {
   const std::string & path;
-  template <typename TPixel>
-  int
-  operator()() const
+  template<typename TPixel>
+  int operator()() const
   {
     const auto image = dciso::ReadScalarImage<TPixel>(path);
     const auto stats = dciso::ComputeValueStatistics<TPixel>(image);
@@ -30,8 +29,7 @@ struct PrintValueRange
 };
 } // namespace
 
-int
-RunInfo(const std::vector<std::string> & argv)
+int RunInfo(const std::vector<std::string> & argv)
 {
   Arguments args("info", {}, { "IMAGE" });
   args.Parse(argv);
@@ -42,7 +40,7 @@ RunInfo(const std::vector<std::string> & argv)
     return 0;
   }
   const std::string path = args.Positionals()[0];
-  const auto        info = dciso::ReadImageInformation(path);
+  const auto info = dciso::ReadImageInformation(path);
   std::cout << std::setprecision(10);
   std::cout << "image:        " << path << " (" << info.format << ")\n";
   std::cout << "size:         " << info.size[0] << " x " << info.size[1] << " x " << info.size[2] << " voxels\n";
@@ -55,16 +53,15 @@ RunInfo(const std::vector<std::string> & argv)
   }
   const double error = dciso::OrthogonalityError(info.direction);
   std::cout << "] ("
-            << (error > 1e-4                                   ? "NOT orthogonal: dciso will refuse it"
+            << (error > 1e-4                             ? "NOT orthogonal: dciso will refuse it"
                 : dciso::Determinant(info.direction) < 0 ? "rotation with a flip"
-                                                               : "rotation")
+                                                         : "rotation")
             << ")\n";
   std::cout << "pixel type:   " << info.componentType << " (read as " << dciso::ToString(info.pixelType) << ")\n";
   return dciso::DispatchScalarPixelType(info.pixelType, PrintValueRange{ path });
 }
 
-int
-RunNotAvailableYet(const std::string & command, const std::vector<std::string> & argv)
+int RunNotAvailableYet(const std::string & command, const std::vector<std::string> & argv)
 {
   for (const auto & a : argv)
   {

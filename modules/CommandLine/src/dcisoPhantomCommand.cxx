@@ -18,8 +18,7 @@ const char * const Summary =
   "SHAPE is one of: ellipsoid, sphere, torus, double-torus, bone, noise.\n"
   "Shape sizes are in mm; by default the shape is centred in the image and sized from its extent.";
 
-Arguments
-MakeArguments()
+Arguments MakeArguments()
 {
   return Arguments("phantom",
                    { { "-o", "IMAGE", "output image (.nrrd, .nii, .nii.gz, .mha, .mhd); the sidecar is IMAGE.json" },
@@ -51,29 +50,28 @@ MakeArguments()
 
 struct PhantomRequest
 {
-  std::string            shape;
-  const Arguments *      args;
+  std::string shape;
+  const Arguments * args;
   dciso::PhantomGeometry geometry;
-  std::string            output;
-  std::string            pixelType;
+  std::string output;
+  std::string pixelType;
 };
 
 struct WritePhantom
 {
   const PhantomRequest & request;
 
-  template <typename TPixel>
-  int
-  operator()() const
+  template<typename TPixel>
+  int operator()() const
   {
     using ImageType = itk::Image<TPixel, 3>;
     using SourceType = itk::ImplicitShapeImageSource<ImageType>;
     const Arguments & a = *request.args;
-    const auto &      g = request.geometry;
-    const auto        extent = g.Extent();
-    const double      minExtent = std::min({ extent[0], extent[1], extent[2] });
+    const auto & g = request.geometry;
+    const auto extent = g.Extent();
+    const double minExtent = std::min({ extent[0], extent[1], extent[2] });
     typename SourceType::Pointer source;
-    const std::string &          shape = request.shape;
+    const std::string & shape = request.shape;
     if (shape == "ellipsoid" || shape == "sphere")
     {
       auto s = itk::EllipsoidImageSource<ImageType>::New();
@@ -89,10 +87,11 @@ struct WritePhantom
     }
     else if (shape == "torus" || shape == "double-torus")
     {
-      auto         s = itk::TorusImageSource<ImageType>::New();
+      auto s = itk::TorusImageSource<ImageType>::New();
       const double scale = shape == "torus" ? std::min(extent[0], extent[1]) : extent[0];
-      const auto   radii = a.GetPair("--radii", shape == "torus" ? std::array<double, 2>{ 0.25 * scale, 0.1 * scale }
-                                                                 : std::array<double, 2>{ 0.16 * scale, 0.07 * scale });
+      const auto radii = a.GetPair("--radii",
+                                   shape == "torus" ? std::array<double, 2>{ 0.25 * scale, 0.1 * scale }
+                                                    : std::array<double, 2>{ 0.16 * scale, 0.07 * scale });
       s->SetMajorRadius(radii[0]);
       s->SetMinorRadius(radii[1]);
       s->SetGenus(shape == "torus" ? 1 : 2);
@@ -100,7 +99,7 @@ struct WritePhantom
     }
     else if (shape == "bone")
     {
-      auto                        s = itk::TrabecularBoneImageSource<ImageType>::New();
+      auto s = itk::TrabecularBoneImageSource<ImageType>::New();
       dciso::TrabecularParameters p;
       p.container = a.Get("--container", "cylinder");
       p.containerRadius = a.GetDouble("--radius", 0.45 * minExtent);
@@ -112,9 +111,9 @@ struct WritePhantom
     }
     else if (shape == "noise")
     {
-      auto       s = itk::NoiseImageSource<ImageType>::New();
-      const auto range = a.GetPair("--range", sizeof(TPixel) == 1 ? std::array<double, 2>{ 0, 255 }
-                                                                  : std::array<double, 2>{ 0, 1000 });
+      auto s = itk::NoiseImageSource<ImageType>::New();
+      const auto range =
+        a.GetPair("--range", sizeof(TPixel) == 1 ? std::array<double, 2>{ 0, 255 } : std::array<double, 2>{ 0, 1000 });
       s->SetMinimum(range[0]);
       s->SetMaximum(range[1]);
       source = s;
@@ -124,9 +123,9 @@ struct WritePhantom
       throw UsageError("unknown phantom '" + shape +
                        "': expected ellipsoid, sphere, torus, double-torus, bone or noise");
     }
-    typename ImageType::SizeType      size;
-    typename ImageType::SpacingType   spacing;
-    typename ImageType::PointType     origin;
+    typename ImageType::SizeType size;
+    typename ImageType::SpacingType spacing;
+    typename ImageType::PointType origin;
     typename ImageType::DirectionType direction;
     for (unsigned i = 0; i < 3; ++i)
     {
@@ -155,7 +154,7 @@ struct WritePhantom
     }
     source->SetRotationAngles(a.GetTriple("--rotation", { 0, 0, 0 }));
     const std::string sidecar = source->GetSidecarJSON(); // validates the shape parameters first
-    auto              progress = ProgressBar::Attach(source, "phantom " + shape, a.Has("--quiet"));
+    auto progress = ProgressBar::Attach(source, "phantom " + shape, a.Has("--quiet"));
     source->Update();
     dciso::WriteScalarImage<TPixel>(source->GetOutput(), request.output);
     const std::string sidecarPath = dciso::StripExtension(request.output) + ".json";
@@ -176,8 +175,7 @@ struct WritePhantom
 };
 } // namespace
 
-int
-RunPhantom(const std::vector<std::string> & argv)
+int RunPhantom(const std::vector<std::string> & argv)
 {
   Arguments args = MakeArguments();
   args.Parse(argv);
@@ -225,7 +223,7 @@ RunPhantom(const std::vector<std::string> & argv)
       request.geometry.direction[i / 3][i % 3] = d[i];
     }
   }
-  const std::string      rendering = args.Get("--rendering", "grey");
+  const std::string rendering = args.Get("--rendering", "grey");
   request.pixelType = args.Get("--pixel-type", rendering == "binary" ? "uchar" : "float");
   dciso::ScalarPixelType type;
   try

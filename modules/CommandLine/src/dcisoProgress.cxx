@@ -5,8 +5,7 @@
 
 namespace dciso::cli
 {
-ProgressBar::Pointer
-ProgressBar::Attach(itk::ProcessObject * process, const std::string & label, bool quiet)
+ProgressBar::Pointer ProgressBar::Attach(itk::ProcessObject * process, const std::string & label, bool quiet)
 {
   if (quiet || !isatty(STDERR_FILENO))
   {
@@ -19,14 +18,12 @@ ProgressBar::Attach(itk::ProcessObject * process, const std::string & label, boo
   return bar;
 }
 
-void
-ProgressBar::Execute(itk::Object * caller, const itk::EventObject & event)
+void ProgressBar::Execute(itk::Object * caller, const itk::EventObject & event)
 {
   Execute(static_cast<const itk::Object *>(caller), event);
 }
 
-void
-ProgressBar::Execute(const itk::Object * caller, const itk::EventObject & event)
+void ProgressBar::Execute(const itk::Object * caller, const itk::EventObject & event)
 {
   const auto * process = dynamic_cast<const itk::ProcessObject *>(caller);
   if (process == nullptr)
@@ -46,8 +43,12 @@ ProgressBar::Execute(const itk::Object * caller, const itk::EventObject & event)
   }
   m_LastPercent = percent;
   const int filled = percent * 40 / 100;
-  std::fprintf(stderr, "\r%-20s [%s%s] %3d%%", m_Label.c_str(), std::string(filled, '#').c_str(),
-               std::string(40 - filled, '.').c_str(), percent);
+  std::fprintf(stderr,
+               "\r%-20s [%s%s] %3d%%",
+               m_Label.c_str(),
+               std::string(filled, '#').c_str(),
+               std::string(40 - filled, '.').c_str(),
+               percent);
   std::fflush(stderr);
 }
 

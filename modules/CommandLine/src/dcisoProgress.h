@@ -17,17 +17,14 @@ public:
   using Pointer = itk::SmartPointer<Self>;
   itkNewMacro(Self);
 
-  static Pointer
-  Attach(itk::ProcessObject * process, const std::string & label, bool quiet);
+  static Pointer Attach(itk::ProcessObject * process, const std::string & label, bool quiet);
 
-  void
-  Execute(itk::Object * caller, const itk::EventObject & event) override;
-  void
-  Execute(const itk::Object * caller, const itk::EventObject & event) override;
+  void Execute(itk::Object * caller, const itk::EventObject & event) override;
+  void Execute(const itk::Object * caller, const itk::EventObject & event) override;
 
 private:
   std::string m_Label;
-  int         m_LastPercent{ -1 };
+  int m_LastPercent{ -1 };
 };
 
 } // namespace dciso::cli

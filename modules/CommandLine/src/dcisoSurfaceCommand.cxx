@@ -25,8 +25,7 @@ const char * const Summary =
   "inner voxels (value >= C, or == N with --label) from the others, with the topology of the chosen\n"
   "connectedness pair (inner,outer). Coordinates are physical (spacing, origin, direction).";
 
-Arguments
-MakeArguments()
+Arguments MakeArguments()
 {
   return Arguments("surface",
                    { { "-o", "MESH", "output mesh: .vtp .vtu .vtk .obj .ply .stl .off" },
@@ -40,26 +39,24 @@ MakeArguments()
                    { "IMAGE" });
 }
 
-double
-Seconds(std::chrono::steady_clock::time_point since)
+double Seconds(std::chrono::steady_clock::time_point since)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
 struct SurfaceJob
 {
-  const Arguments &       args;
-  std::string             input;
-  std::string             output;
+  const Arguments & args;
+  std::string input;
+  std::string output;
   dciso::ConnectednessPair pair;
   dciso::TriangulationMode mode;
 
-  template <typename TPixel>
-  int
-  operator()() const
+  template<typename TPixel>
+  int operator()() const
   {
     using ImageType = itk::Image<TPixel, 3>;
-    auto       start = std::chrono::steady_clock::now();
+    auto start = std::chrono::steady_clock::now();
     const auto image = dciso::ReadScalarImage<TPixel>(input);
     const auto stats = dciso::ComputeValueStatistics<TPixel>(image);
     const double readSeconds = Seconds(start);
@@ -68,7 +65,7 @@ struct SurfaceJob
       throw std::runtime_error("image '" + input + "' has " + std::to_string(stats.nanVoxels) +
                                " NaN voxels; replace them (e.g. by the background value) first");
     }
-    const bool   byLabel = args.Has("--label");
+    const bool byLabel = args.Has("--label");
     const double level = byLabel ? args.GetDouble("--label", 0) : args.GetDouble("--level", 0);
     if (!(level >= stats.minimum && level <= stats.maximum))
     {
@@ -97,11 +94,12 @@ struct SurfaceJob
     const auto * mesh = filter->GetOutput();
     if (mesh->GetNumberOfCells() == 0)
     {
-      throw std::runtime_error("the surface is empty: no voxel of '" + input + "' is inner at this level; nothing written");
+      throw std::runtime_error("the surface is empty: no voxel of '" + input +
+                               "' is inner at this level; nothing written");
     }
 
     start = std::chrono::steady_clock::now();
-    std::vector<double>        points;
+    std::vector<double> points;
     std::vector<std::uint32_t> triangles;
     points.reserve(3 * mesh->GetNumberOfPoints());
     for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
@@ -123,7 +121,7 @@ struct SurfaceJob
       const double v = static_cast<double>(image->GetBufferPointer()[i]);
       inner[i] = byLabel ? v == level : v >= level;
     }
-    const auto      size = image->GetLargestPossibleRegion().GetSize();
+    const auto size = image->GetLargestPossibleRegion().GetSize();
     const long long digital = dciso::DigitalEulerCharacteristic(inner, { size[0], size[1], size[2] }, pair);
     // Delaunay conformity: the conforming mode's own triangulation, or (hull mode) a new one.
     const dciso::DelaunayConformity conformity =
@@ -138,8 +136,8 @@ struct SurfaceJob
 
     std::cout << "wrote " << output << ": " << report.numberOfPoints << " vertices, " << report.numberOfTriangles
               << " triangles, area " << report.area << " mm^2, volume " << report.volume << " mm^3, Euler "
-              << report.eulerCharacteristic << " (" << report.Summary() << "; digital topology predicts "
-              << 2 * digital << "); Delaunay facets " << conformity.facets << " of " << conformity.triangles << " ("
+              << report.eulerCharacteristic << " (" << report.Summary() << "; digital topology predicts " << 2 * digital
+              << "); Delaunay facets " << conformity.facets << " of " << conformity.triangles << " ("
               << 100.0 * conformity.FacetShare() << " %)"
               << (mode == dciso::TriangulationMode::Conforming
                     ? ", Steiner points " + std::to_string(filter->GetNumberOfSteinerPoints())
@@ -191,8 +189,7 @@ struct SurfaceJob
 };
 } // namespace
 
-int
-RunSurface(const std::vector<std::string> & argv)
+int RunSurface(const std::vector<std::string> & argv)
 {
   Arguments args = MakeArguments();
   args.Parse(argv);
@@ -211,7 +208,7 @@ RunSurface(const std::vector<std::string> & argv)
   }
   args.GetDouble(args.Has("--level") ? "--level" : "--label", 0); // usage check of the number
   const std::string output = args.Get("-o");
-  const auto &      known = dciso::SupportedMeshExtensions();
+  const auto & known = dciso::SupportedMeshExtensions();
   if (std::find(known.begin(), known.end(), dciso::LowerCaseExtension(output)) == known.end())
   {
     throw UsageError("output mesh '" + output + "': use .vtp, .vtu, .vtk, .obj, .ply, .stl or .off");

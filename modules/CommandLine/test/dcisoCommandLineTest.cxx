@@ -22,18 +22,18 @@ namespace
 {
 struct Result
 {
-  int         exitCode{ -1 };
+  int exitCode{ -1 };
   std::string out;
   std::string err;
 };
 
-fs::path
-Scratch()
+fs::path Scratch()
 {
   // One folder per test: ctest runs the tests of this file in parallel processes.
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / "dciso-cli-test" /
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  static const fs::path dir = []
+  {
+    const fs::path d =
+      fs::temp_directory_path() / "dciso-cli-test" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(d);
     fs::create_directories(d);
     return d;
@@ -41,23 +41,21 @@ Scratch()
   return dir;
 }
 
-std::string
-Slurp(const fs::path & path)
+std::string Slurp(const fs::path & path)
 {
-  std::ifstream      in(path);
+  std::ifstream in(path);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
 
-Result
-RunDciso(const std::string & arguments)
+Result RunDciso(const std::string & arguments)
 {
   const fs::path out = Scratch() / "stdout.txt", err = Scratch() / "stderr.txt";
-  const std::string command = std::string(DCISO_EXECUTABLE) + " " + arguments + " > " + out.string() + " 2> " +
-                              err.string() + " < /dev/null";
+  const std::string command =
+    std::string(DCISO_EXECUTABLE) + " " + arguments + " > " + out.string() + " 2> " + err.string() + " < /dev/null";
   const int status = std::system(command.c_str());
-  Result    r;
+  Result r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   r.out = Slurp(out);
   r.err = Slurp(err);
@@ -65,8 +63,10 @@ RunDciso(const std::string & arguments)
 }
 
 /** A bad input: non-zero exit, a message holding `fragment`, no crash, and `output` not written. */
-void
-ExpectRefused(const std::string & arguments, int exitCode, const std::string & fragment, const fs::path & output = {})
+void ExpectRefused(const std::string & arguments,
+                   int exitCode,
+                   const std::string & fragment,
+                   const fs::path & output = {})
 {
   const Result r = RunDciso(arguments);
   SCOPED_TRACE(arguments);
@@ -82,8 +82,7 @@ ExpectRefused(const std::string & arguments, int exitCode, const std::string & f
   }
 }
 
-std::string
-P(const std::string & name)
+std::string P(const std::string & name)
 {
   return (Scratch() / name).string();
 }
@@ -106,7 +105,8 @@ TEST(CommandLine, PhantomWritesTheImageAndItsAnalyticSidecar)
   EXPECT_NE(info.out.find("(rotation)"), std::string::npos) << info.out;
   for (const char * shape : { "sphere", "torus", "double-torus", "bone", "noise" })
   {
-    const Result s = RunDciso(std::string("phantom ") + shape + " --size 24,24,24 --quiet -o " + P(std::string(shape) + ".nii.gz"));
+    const Result s =
+      RunDciso(std::string("phantom ") + shape + " --size 24,24,24 --quiet -o " + P(std::string(shape) + ".nii.gz"));
     EXPECT_EQ(s.exitCode, 0) << shape << ": " << s.err;
     EXPECT_TRUE(fs::exists(P(std::string(shape) + ".json"))) << shape;
   }
@@ -115,8 +115,8 @@ TEST(CommandLine, PhantomWritesTheImageAndItsAnalyticSidecar)
 TEST(CommandLine, SurfaceWritesAMeshAndAReport)
 {
   ASSERT_EQ(RunDciso("phantom torus --size 48,48,20 --radii 12,5 -o " + P("t.nrrd")).exitCode, 0);
-  const Result r = RunDciso("surface " + P("t.nrrd") + " --level 100 --connectivity 18,6 -o " + P("t.vtp") + " --report " +
-                       P("t-report.json"));
+  const Result r = RunDciso("surface " + P("t.nrrd") + " --level 100 --connectivity 18,6 -o " + P("t.vtp") +
+                            " --report " + P("t-report.json"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto report = nlohmann::json::parse(Slurp(P("t-report.json")));
   EXPECT_EQ(report["euler_characteristic"], 0);
@@ -153,8 +153,8 @@ TEST(CommandLine, UsageErrorsExitTwoAndNameTheArgument)
   ExpectRefused("phantom ellipsoid --sise 4,4,4 -o " + P("u.nrrd"), 2, "unknown option '--sise'", P("u.nrrd"));
   ExpectRefused("phantom cube -o " + P("u.nrrd"), 2, "unknown phantom 'cube'", P("u.nrrd"));
   ExpectRefused("phantom ellipsoid --pixel-type int -o " + P("u.nrrd"), 2, "invalid pixel type 'int'", P("u.nrrd"));
-  ExpectRefused("surface x.nrrd --level 1 --connectivity 6,6 -o " + P("u.vtp"), 2, "invalid connectedness pair '6,6'",
-                P("u.vtp"));
+  ExpectRefused(
+    "surface x.nrrd --level 1 --connectivity 6,6 -o " + P("u.vtp"), 2, "invalid connectedness pair '6,6'", P("u.vtp"));
   ExpectRefused("surface x.nrrd --level abc -o " + P("u.vtp"), 2, "'--level' expects a number", P("u.vtp"));
   ExpectRefused("surface x.nrrd --level 1 -o " + P("u.xyz"), 2, "use .vtp", P("u.xyz"));
   ExpectRefused("surface x.nrrd -o " + P("u.vtp"), 2, "exactly one of --level C or --label N", P("u.vtp"));
@@ -222,11 +222,14 @@ TEST(CommandLine, BadInputIsRefusedClearlyWithoutPartialFiles)
                                      "0 0 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"
                                   << std::string(8, '\1');
   ExpectRefused("surface " + P("sheared.mha") + " --level 1 -o " + out, 1, "not orthogonal", out);
-  ExpectRefused("phantom sphere --size 8,8,8 --direction 1,0.5,0,0,1,0,0,0,1 -o " + P("sh.nrrd"), 1, "not orthogonal",
+  ExpectRefused("phantom sphere --size 8,8,8 --direction 1,0.5,0,0,1,0,0,0,1 -o " + P("sh.nrrd"),
+                1,
+                "not orthogonal",
                 P("sh.nrrd"));
 
   // Sizes that would not fit in memory.
-  ExpectRefused("phantom ellipsoid --size 100000,100000,100000 -o " + P("huge.nrrd"), 1, "GiB of memory", P("huge.nrrd"));
+  ExpectRefused(
+    "phantom ellipsoid --size 100000,100000,100000 -o " + P("huge.nrrd"), 1, "GiB of memory", P("huge.nrrd"));
   std::ofstream(P("huge.mha")) << "ObjectType = Image\nNDims = 3\nDimSize = 100000 100000 100000\n"
                                   "ElementType = MET_FLOAT\nElementDataFile = huge.raw\n";
   ExpectRefused("surface " + P("huge.mha") + " --level 1 -o " + out, 1, "GiB of memory", out);
@@ -237,6 +240,8 @@ TEST(CommandLine, BadInputIsRefusedClearlyWithoutPartialFiles)
   // Announced commands say they are not there yet.
   ExpectRefused("volume " + P("s.nrrd") + " -o " + P("v.vtu"), 1, "not available yet", P("v.vtu"));
   ExpectRefused("skeleton " + P("s.nrrd") + " -o " + P("k.vtp"), 1, "not available yet", P("k.vtp"));
-  ExpectRefused("surface " + P("s.nrrd") + " --level 100 --triangulation delaunay -o " + out, 2,
-                "invalid triangulation mode 'delaunay'", out);
+  ExpectRefused("surface " + P("s.nrrd") + " --level 100 --triangulation delaunay -o " + out,
+                2,
+                "invalid triangulation mode 'delaunay'",
+                out);
 }

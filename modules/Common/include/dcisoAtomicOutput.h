@@ -19,41 +19,28 @@ public:
   AtomicOutput(const AtomicOutput &) = delete;
   AtomicOutput & operator=(const AtomicOutput &) = delete;
 
-  const std::string &
-  TemporaryPath() const
-  {
-    return m_TemporaryPath;
-  }
-  const std::string &
-  Destination() const
-  {
-    return m_Destination;
-  }
+  const std::string & TemporaryPath() const { return m_TemporaryPath; }
+  const std::string & Destination() const { return m_Destination; }
   /** Moves the written file(s) into place; throws std::runtime_error if nothing was written. */
-  void
-  Commit();
+  void Commit();
 
 private:
-  void
-  RemoveTemporaryFolder() noexcept;
+  void RemoveTemporaryFolder() noexcept;
 
   std::string m_Destination;
   std::string m_TemporaryFolder;
   std::string m_TemporaryPath;
-  bool        m_Committed{ false };
+  bool m_Committed{ false };
 };
 
 /** Writes a small text file (JSON sidecar, report) atomically. */
-void
-WriteTextFileAtomically(const std::string & destination, const std::string & contents);
+void WriteTextFileAtomically(const std::string & destination, const std::string & contents);
 
 /** The file name's extension in lower case, with double extensions kept: ".nii.gz", ".vtp". */
-std::string
-LowerCaseExtension(const std::string & path);
+std::string LowerCaseExtension(const std::string & path);
 
 /** The path without its extension (as LowerCaseExtension sees it). */
-std::string
-StripExtension(const std::string & path);
+std::string StripExtension(const std::string & path);
 
 } // namespace dciso
 

@@ -23,25 +23,20 @@ constexpr std::array<ConnectednessPair, 4> AllConnectednessPairs = { Connectedne
                                                                      ConnectednessPair::Pair26_6 };
 
 /** Parses exactly "6,18", "6,26", "18,6" or "26,6"; throws std::invalid_argument otherwise. */
-ConnectednessPair
-ParseConnectednessPair(const std::string & text);
+ConnectednessPair ParseConnectednessPair(const std::string & text);
 
 /** "6,18" etc. */
-std::string
-ToString(ConnectednessPair pair);
+std::string ToString(ConnectednessPair pair);
 
 /** kappa: 6, 18 or 26. */
-int
-InnerAdjacency(ConnectednessPair pair);
+int InnerAdjacency(ConnectednessPair pair);
 
 /** lambda: 6, 18 or 26. */
-int
-OuterAdjacency(ConnectednessPair pair);
+int OuterAdjacency(ConnectednessPair pair);
 
 /** True when the inner voxels are the "fat" side (kappa in {18, 26}): C-edges on an ambiguous face
  * cut off the outer corners and loops are triangulated on the hull of the inner voxels. */
-inline bool
-InnerIsFat(ConnectednessPair pair)
+inline bool InnerIsFat(ConnectednessPair pair)
 {
   return InnerAdjacency(pair) != 6;
 }

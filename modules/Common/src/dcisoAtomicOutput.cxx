@@ -56,8 +56,7 @@ AtomicOutput::~AtomicOutput()
   RemoveTemporaryFolder();
 }
 
-void
-AtomicOutput::Commit()
+void AtomicOutput::Commit()
 {
   if (m_Committed)
   {
@@ -68,8 +67,8 @@ AtomicOutput::Commit()
   {
     throw std::runtime_error("writing '" + m_Destination + "' produced no file");
   }
-  const fs::path parent = fs::path(m_Destination).parent_path().empty() ? fs::path(".")
-                                                                        : fs::path(m_Destination).parent_path();
+  const fs::path parent =
+    fs::path(m_Destination).parent_path().empty() ? fs::path(".") : fs::path(m_Destination).parent_path();
   // Companion files first (e.g. .raw of a .mhd), the named file last.
   std::vector<fs::path> files;
   for (const auto & entry : fs::directory_iterator(m_TemporaryFolder))
@@ -92,8 +91,7 @@ AtomicOutput::Commit()
   RemoveTemporaryFolder();
 }
 
-void
-AtomicOutput::RemoveTemporaryFolder() noexcept
+void AtomicOutput::RemoveTemporaryFolder() noexcept
 {
   if (!m_TemporaryFolder.empty())
   {
@@ -103,8 +101,7 @@ AtomicOutput::RemoveTemporaryFolder() noexcept
   }
 }
 
-void
-WriteTextFileAtomically(const std::string & destination, const std::string & contents)
+void WriteTextFileAtomically(const std::string & destination, const std::string & contents)
 {
   AtomicOutput output(destination);
   {
@@ -119,8 +116,7 @@ WriteTextFileAtomically(const std::string & destination, const std::string & con
   output.Commit();
 }
 
-std::string
-LowerCaseExtension(const std::string & path)
+std::string LowerCaseExtension(const std::string & path)
 {
   std::string name = fs::path(path).filename().string();
   std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -136,8 +132,7 @@ LowerCaseExtension(const std::string & path)
   return (dot == std::string::npos || dot == 0) ? std::string() : name.substr(dot);
 }
 
-std::string
-StripExtension(const std::string & path)
+std::string StripExtension(const std::string & path)
 {
   return path.substr(0, path.size() - LowerCaseExtension(path).size());
 }

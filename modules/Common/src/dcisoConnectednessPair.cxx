@@ -4,8 +4,7 @@
 
 namespace dciso
 {
-ConnectednessPair
-ParseConnectednessPair(const std::string & text)
+ConnectednessPair ParseConnectednessPair(const std::string & text)
 {
   for (const ConnectednessPair pair : AllConnectednessPairs)
   {
@@ -18,8 +17,7 @@ ParseConnectednessPair(const std::string & text)
                               "': expected one of 6,18 6,26 18,6 26,6 (inner,outer adjacency)");
 }
 
-std::string
-ToString(ConnectednessPair pair)
+std::string ToString(ConnectednessPair pair)
 {
   switch (pair)
   {
@@ -35,8 +33,7 @@ ToString(ConnectednessPair pair)
   throw std::invalid_argument("invalid connectedness pair value");
 }
 
-int
-InnerAdjacency(ConnectednessPair pair)
+int InnerAdjacency(ConnectednessPair pair)
 {
   switch (pair)
   {
@@ -51,8 +48,7 @@ InnerAdjacency(ConnectednessPair pair)
   throw std::invalid_argument("invalid connectedness pair value");
 }
 
-int
-OuterAdjacency(ConnectednessPair pair)
+int OuterAdjacency(ConnectednessPair pair)
 {
   switch (pair)
   {

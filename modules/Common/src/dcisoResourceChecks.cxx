@@ -9,13 +9,12 @@
 
 namespace dciso
 {
-std::uint64_t
-AvailableMemoryBytes()
+std::uint64_t AvailableMemoryBytes()
 {
   std::ifstream meminfo("/proc/meminfo");
-  std::string   key;
+  std::string key;
   std::uint64_t kib = 0;
-  std::string   unit;
+  std::string unit;
   while (meminfo >> key >> kib >> unit)
   {
     if (key == "MemAvailable:")
@@ -32,8 +31,9 @@ AvailableMemoryBytes()
   return std::numeric_limits<std::uint64_t>::max();
 }
 
-std::uint64_t
-CheckedByteCount(const std::array<std::uint64_t, 3> & size, std::uint64_t bytesPerElement, const std::string & what)
+std::uint64_t CheckedByteCount(const std::array<std::uint64_t, 3> & size,
+                               std::uint64_t bytesPerElement,
+                               const std::string & what)
 {
   std::uint64_t total = bytesPerElement;
   for (const std::uint64_t n : size)
@@ -47,22 +47,19 @@ CheckedByteCount(const std::array<std::uint64_t, 3> & size, std::uint64_t bytesP
   return total;
 }
 
-void
-CheckAllocationFits(std::uint64_t bytes, const std::string & what)
+void CheckAllocationFits(std::uint64_t bytes, const std::string & what)
 {
   const std::uint64_t available = AvailableMemoryBytes();
   if (bytes > available)
   {
     std::ostringstream message;
-    message << what << " needs " << static_cast<double>(bytes) / (1024.0 * 1024.0 * 1024.0)
-            << " GiB but only " << static_cast<double>(available) / (1024.0 * 1024.0 * 1024.0)
-            << " GiB of memory are available";
+    message << what << " needs " << static_cast<double>(bytes) / (1024.0 * 1024.0 * 1024.0) << " GiB but only "
+            << static_cast<double>(available) / (1024.0 * 1024.0 * 1024.0) << " GiB of memory are available";
     throw std::length_error(message.str());
   }
 }
 
-double
-OrthogonalityError(const std::array<std::array<double, 3>, 3> & d)
+double OrthogonalityError(const std::array<std::array<double, 3>, 3> & d)
 {
   double worst = 0.0;
   for (int i = 0; i < 3; ++i)
@@ -81,8 +78,7 @@ OrthogonalityError(const std::array<std::array<double, 3>, 3> & d)
   return worst;
 }
 
-void
-CheckDirectionIsOrthogonal(const std::array<std::array<double, 3>, 3> & direction)
+void CheckDirectionIsOrthogonal(const std::array<std::array<double, 3>, 3> & direction)
 {
   const double error = OrthogonalityError(direction);
   if (!(error <= 1e-4))
@@ -94,8 +90,7 @@ CheckDirectionIsOrthogonal(const std::array<std::array<double, 3>, 3> & directio
   }
 }
 
-double
-Determinant(const std::array<std::array<double, 3>, 3> & m)
+double Determinant(const std::array<std::array<double, 3>, 3> & m)
 {
   return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
          m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);

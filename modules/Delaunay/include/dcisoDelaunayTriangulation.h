@@ -17,41 +17,37 @@ namespace dciso
 class DelaunayTriangulation
 {
 public:
-  /** `points` holds x, y, z per point, all distinct. Throws std::length_error if it would not
-   * fit in memory. */
-  static std::shared_ptr<DelaunayTriangulation>
-  Build(const double * points, std::size_t numberOfPoints);
+  /** `points` holds x, y, z per point, all distinct. With `facetIndex`, a sorted index of all
+   * facets is built too, so that IsFacet is a binary search until the first Insert (CGAL's own
+   * is_facet walks the cells around a vertex). Throws std::length_error if it would not fit in
+   * memory. */
+  static std::shared_ptr<DelaunayTriangulation> Build(const double * points,
+                                                      std::size_t numberOfPoints,
+                                                      bool facetIndex = false);
 
   ~DelaunayTriangulation();
   DelaunayTriangulation(const DelaunayTriangulation &) = delete;
-  DelaunayTriangulation &
-  operator=(const DelaunayTriangulation &) = delete;
+  DelaunayTriangulation & operator=(const DelaunayTriangulation &) = delete;
 
   /** Adds a point (a Steiner point of the surface); it gets the next id. Throws
    * std::invalid_argument if the point is already a vertex. Not thread-safe. */
-  std::uint32_t
-  Insert(double x, double y, double z);
+  std::uint32_t Insert(double x, double y, double z);
 
   /** Removes the vertex inserted last (a rejected Steiner candidate). Not thread-safe. */
-  void
-  RemoveLast();
+  void RemoveLast();
 
-  std::size_t
-  NumberOfVertices() const;
-  std::size_t
-  NumberOfFiniteCells() const;
+  /** The vertices joined to vertex `id` by an edge. An insertion only destroys facets whose three
+   * vertices all become neighbours of the new vertex. */
+  std::vector<std::uint32_t> Neighbours(std::uint32_t id) const;
+
+  std::size_t NumberOfVertices() const;
+  std::size_t NumberOfFiniteCells() const;
   /** Is (a, b) an edge, (a, b, c) a facet of the triangulation? */
-  bool
-  IsEdge(std::uint32_t a, std::uint32_t b) const;
-  bool
-  IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
+  bool IsEdge(std::uint32_t a, std::uint32_t b) const;
+  bool IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
 
   struct Impl;
-  const Impl &
-  Implementation() const
-  {
-    return *m_Impl;
-  }
+  const Impl & Implementation() const { return *m_Impl; }
 
 private:
   DelaunayTriangulation();
@@ -66,30 +62,26 @@ struct DelaunayConformity
   std::size_t edges{ 0 };
   std::size_t delaunayEdges{ 0 };
 
-  double
-  FacetShare() const
-  {
-    return triangles ? double(facets) / double(triangles) : 1.0;
-  }
-  double
-  EdgeShare() const
-  {
-    return edges ? double(delaunayEdges) / double(edges) : 1.0;
-  }
+  double FacetShare() const { return triangles ? double(facets) / double(triangles) : 1.0; }
+  double EdgeShare() const { return edges ? double(delaunayEdges) / double(edges) : 1.0; }
 };
 
 /** Share of the triangles (three vertex ids each) that are facets, and of their edges that are
  * edges, of `delaunay`. */
-DelaunayConformity
-MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
-                          const std::uint32_t *         triangles,
-                          std::size_t                   numberOfTriangles);
-DelaunayConformity
-MeasureDelaunayConformity(const DelaunayTriangulation & delaunay, const std::vector<std::uint32_t> & triangles);
+DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
+                                             const std::uint32_t * triangles,
+                                             std::size_t numberOfTriangles);
+DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
+                                             const std::vector<std::uint32_t> & triangles);
+
+/** Facets only (no edge check): the hot path of the conforming mode. */
+std::size_t CountDelaunayFacets(const DelaunayTriangulation & delaunay,
+                                const std::uint32_t * triangles,
+                                std::size_t numberOfTriangles);
 
 /** The same, building the triangulation of `points` (x, y, z per point) first. */
-DelaunayConformity
-MeasureDelaunayConformity(const std::vector<double> & points, const std::vector<std::uint32_t> & triangles);
+DelaunayConformity MeasureDelaunayConformity(const std::vector<double> & points,
+                                             const std::vector<std::uint32_t> & triangles);
 
 } // namespace dciso
 

@@ -3,6 +3,8 @@
 #include "dcisoResourceChecks.h"
 
 #include <algorithm>
+#include <iterator>
+#include <array>
 #include <stdexcept>
 #include <utility>
 
@@ -10,12 +12,14 @@ namespace dciso
 {
 DelaunayTriangulation::DelaunayTriangulation()
   : m_Impl(std::make_unique<Impl>())
-{}
+{
+}
 
 DelaunayTriangulation::~DelaunayTriangulation() = default;
 
-std::shared_ptr<DelaunayTriangulation>
-DelaunayTriangulation::Build(const double * points, std::size_t numberOfPoints)
+std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double * points,
+                                                                    std::size_t numberOfPoints,
+                                                                    bool facetIndex)
 {
   // About 6.7 cells per vertex and 0.5 kB per point (CGAL's figures); count 1 kB to be safe.
   CheckAllocationFits(std::uint64_t(numberOfPoints) * 1024, "the Delaunay triangulation of the surface vertices");
@@ -38,73 +42,110 @@ DelaunayTriangulation::Build(const double * points, std::size_t numberOfPoints)
   {
     throw std::invalid_argument("the Delaunay triangulation needs distinct points");
   }
+  if (!facetIndex)
+  {
+    return result;
+  }
+  impl.facetIndex.reserve(2 * impl.triangulation.number_of_finite_cells() + 64);
+  for (auto f = impl.triangulation.finite_facets_begin(); f != impl.triangulation.finite_facets_end(); ++f)
+  {
+    std::array<std::uint32_t, 3> ids;
+    int k = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      if (i != f->second)
+      {
+        ids[k++] = f->first->vertex(i)->info();
+      }
+    }
+    std::sort(ids.begin(), ids.end());
+    impl.facetIndex.emplace_back((std::uint64_t(ids[0]) << 32) | ids[1], ids[2]);
+  }
+  std::sort(impl.facetIndex.begin(), impl.facetIndex.end());
+  impl.facetIndexValid = true;
   return result;
 }
 
-std::uint32_t
-DelaunayTriangulation::Insert(double x, double y, double z)
+std::uint32_t DelaunayTriangulation::Insert(double x, double y, double z)
 {
-  Impl &              impl = *m_Impl;
-  const std::size_t   before = impl.triangulation.number_of_vertices();
-  const auto          id = static_cast<std::uint32_t>(impl.vertex.size());
-  const auto          v = impl.triangulation.insert(DelaunayKernel::Point_3(x, y, z));
+  Impl & impl = *m_Impl;
+  const std::size_t before = impl.triangulation.number_of_vertices();
+  const auto id = static_cast<std::uint32_t>(impl.vertex.size());
+  const auto v = impl.triangulation.insert(DelaunayKernel::Point_3(x, y, z));
   if (impl.triangulation.number_of_vertices() == before)
   {
     throw std::invalid_argument("a Steiner point coincides with a surface vertex");
   }
   v->info() = id;
   impl.vertex.push_back(v);
+  impl.facetIndexValid = false;
+  impl.facetIndex = {};
   return id;
 }
 
-void
-DelaunayTriangulation::RemoveLast()
+void DelaunayTriangulation::RemoveLast()
 {
   Impl & impl = *m_Impl;
   impl.triangulation.remove(impl.vertex.back());
   impl.vertex.pop_back();
+  impl.facetIndexValid = false;
 }
 
-std::size_t
-DelaunayTriangulation::NumberOfVertices() const
+std::vector<std::uint32_t> DelaunayTriangulation::Neighbours(std::uint32_t id) const
+{
+  std::vector<CgalDelaunay::Vertex_handle> adjacent;
+  m_Impl->triangulation.finite_adjacent_vertices(m_Impl->vertex[id], std::back_inserter(adjacent));
+  std::vector<std::uint32_t> ids;
+  ids.reserve(adjacent.size());
+  for (const auto & v : adjacent)
+  {
+    ids.push_back(v->info());
+  }
+  return ids;
+}
+
+std::size_t DelaunayTriangulation::NumberOfVertices() const
 {
   return m_Impl->triangulation.number_of_vertices();
 }
 
-std::size_t
-DelaunayTriangulation::NumberOfFiniteCells() const
+std::size_t DelaunayTriangulation::NumberOfFiniteCells() const
 {
   return m_Impl->triangulation.number_of_finite_cells();
 }
 
-bool
-DelaunayTriangulation::IsEdge(std::uint32_t a, std::uint32_t b) const
+bool DelaunayTriangulation::IsEdge(std::uint32_t a, std::uint32_t b) const
 {
   CgalDelaunay::Cell_handle cell;
-  int                       i, j;
+  int i, j;
   return m_Impl->triangulation.is_edge(m_Impl->vertex[a], m_Impl->vertex[b], cell, i, j);
 }
 
-bool
-DelaunayTriangulation::IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const
+bool DelaunayTriangulation::IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const
 {
+  if (m_Impl->facetIndexValid)
+  {
+    std::array<std::uint32_t, 3> ids{ a, b, c };
+    std::sort(ids.begin(), ids.end());
+    const std::pair<std::uint64_t, std::uint32_t> key((std::uint64_t(ids[0]) << 32) | ids[1], ids[2]);
+    return std::binary_search(m_Impl->facetIndex.begin(), m_Impl->facetIndex.end(), key);
+  }
   CgalDelaunay::Cell_handle cell;
-  int                       i, j, k;
+  int i, j, k;
   return m_Impl->triangulation.is_facet(m_Impl->vertex[a], m_Impl->vertex[b], m_Impl->vertex[c], cell, i, j, k);
 }
 
-DelaunayConformity
-MeasureDelaunayConformity(const DelaunayTriangulation & delaunay, const std::vector<std::uint32_t> & triangles)
+DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
+                                             const std::vector<std::uint32_t> & triangles)
 {
   return MeasureDelaunayConformity(delaunay, triangles.data(), triangles.size() / 3);
 }
 
-DelaunayConformity
-MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
-                          const std::uint32_t *         triangles,
-                          std::size_t                   numberOfTriangles)
+DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
+                                             const std::uint32_t * triangles,
+                                             std::size_t numberOfTriangles)
 {
-  DelaunayConformity                                   c;
+  DelaunayConformity c;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   edges.reserve(3 * numberOfTriangles);
   for (std::size_t t = 0; t < 3 * numberOfTriangles; t += 3)
@@ -127,10 +168,22 @@ MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
   return c;
 }
 
-DelaunayConformity
-MeasureDelaunayConformity(const std::vector<double> & points, const std::vector<std::uint32_t> & triangles)
+std::size_t CountDelaunayFacets(const DelaunayTriangulation & delaunay,
+                                const std::uint32_t * triangles,
+                                std::size_t numberOfTriangles)
 {
-  const auto delaunay = DelaunayTriangulation::Build(points.data(), points.size() / 3);
+  std::size_t facets = 0;
+  for (std::size_t t = 0; t < 3 * numberOfTriangles; t += 3)
+  {
+    facets += delaunay.IsFacet(triangles[t], triangles[t + 1], triangles[t + 2]);
+  }
+  return facets;
+}
+
+DelaunayConformity MeasureDelaunayConformity(const std::vector<double> & points,
+                                             const std::vector<std::uint32_t> & triangles)
+{
+  const auto delaunay = DelaunayTriangulation::Build(points.data(), points.size() / 3, true);
   return MeasureDelaunayConformity(*delaunay, triangles);
 }
 

@@ -19,8 +19,13 @@ using CgalDelaunay = CGAL::Delaunay_triangulation_3<DelaunayKernel, DelaunayData
 
 struct DelaunayTriangulation::Impl
 {
-  CgalDelaunay                            triangulation;
+  CgalDelaunay triangulation;
   std::vector<CgalDelaunay::Vertex_handle> vertex; // by input point id
+  /** Every finite facet as its sorted vertex ids (a, b, c) packed into (a << 32 | b, c), sorted:
+   * a binary search answers IsFacet faster than CGAL's walk over incident cells. Valid until the
+   * first Insert. */
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> facetIndex;
+  bool facetIndexValid{ false };
 };
 } // namespace dciso
 

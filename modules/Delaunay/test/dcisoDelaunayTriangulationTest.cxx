@@ -23,7 +23,7 @@ TEST(DelaunayTriangulation, ConvexHullFacetsAreFacetsAndADiagonalIsNot)
   EXPECT_FALSE(dt->IsFacet(0, 1, 4));
   // A surface using the non-Delaunay diagonal (0, 1): its triangles are not facets.
   const std::vector<std::uint32_t> bad{ 0, 1, 4, 1, 0, 5 };
-  const auto                       b = dciso::MeasureDelaunayConformity(points, bad);
+  const auto b = dciso::MeasureDelaunayConformity(points, bad);
   EXPECT_EQ(b.facets, 0u);
   EXPECT_NEAR(b.FacetShare(), 0.0, 0.0);
 }

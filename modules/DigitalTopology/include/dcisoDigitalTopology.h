@@ -21,10 +21,9 @@ namespace dciso
  *    2x2x2 cubes, all inner;
  *  - (6,18): that plus the 2x2x2 blocks whose only outer voxels are two opposite corners.
  * A closed surface bounding X then has chi(surface) = 2 chi(X). */
-long long
-DigitalEulerCharacteristic(const std::vector<std::uint8_t> & inner,
-                           const std::array<std::size_t, 3> & size,
-                           ConnectednessPair                  pair);
+long long DigitalEulerCharacteristic(const std::vector<std::uint8_t> & inner,
+                                     const std::array<std::size_t, 3> & size,
+                                     ConnectednessPair pair);
 
 } // namespace dciso
 

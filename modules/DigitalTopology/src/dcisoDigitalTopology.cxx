@@ -19,8 +19,7 @@ public:
       throw std::invalid_argument("inner flags do not match the image size");
     }
   }
-  bool
-  operator()(long x, long y, long z) const
+  bool operator()(long x, long y, long z) const
   {
     if (x < 0 || y < 0 || z < 0 || x >= m_N[0] || y >= m_N[1] || z >= m_N[2])
     {
@@ -28,22 +27,17 @@ public:
     }
     return m_Inner[x + m_N[0] * (y + m_N[1] * z)] != 0;
   }
-  long
-  N(int axis) const
-  {
-    return m_N[axis];
-  }
+  long N(int axis) const { return m_N[axis]; }
 
 private:
   const std::vector<std::uint8_t> & m_Inner;
-  std::array<long, 3>               m_N;
+  std::array<long, 3> m_N;
 };
 
 /** Calls f(mask) for every 2x2x2 block of the padded image; bit i of mask is corner
  * (i&1, (i>>1)&1, (i>>2)&1) of the block. */
-template <typename F>
-void
-ForEachBlock(const PaddedImage & image, F && f)
+template<typename F>
+void ForEachBlock(const PaddedImage & image, F && f)
 {
   for (long z = -1; z < image.N(2); ++z)
   {
@@ -62,16 +56,14 @@ ForEachBlock(const PaddedImage & image, F && f)
   }
 }
 
-bool
-IsOppositePair(unsigned mask)
+bool IsOppositePair(unsigned mask)
 {
   return mask == 0x81u || mask == 0x42u || mask == 0x24u || mask == 0x18u;
 }
 
 /** chi of the union of closed unit cubes centred on the inner voxels. A lattice k-cell of the
  * dual grid belongs to the union iff one of the 2^(3-k) voxels sharing it is inner. */
-long long
-EulerOfCubeUnion(const PaddedImage & image)
+long long EulerOfCubeUnion(const PaddedImage & image)
 {
   long long vertices = 0, edges = 0, faces = 0, cubes = 0;
   // Vertices: one per 2x2x2 block with an inner voxel.
@@ -99,8 +91,7 @@ EulerOfCubeUnion(const PaddedImage & image)
 }
 
 /** chi of the complex of inner voxels, 6-adjacent pairs, planar 2x2 squares and 2x2x2 cubes. */
-long long
-EulerOfVoxelComplex(const PaddedImage & image)
+long long EulerOfVoxelComplex(const PaddedImage & image)
 {
   long long vertices = 0, edges = 0, squares = 0, cubes = 0;
   for (long z = -1; z <= image.N(2); ++z)
@@ -126,13 +117,12 @@ EulerOfVoxelComplex(const PaddedImage & image)
 }
 } // namespace
 
-long long
-DigitalEulerCharacteristic(const std::vector<std::uint8_t> & inner,
-                           const std::array<std::size_t, 3> & size,
-                           ConnectednessPair                  pair)
+long long DigitalEulerCharacteristic(const std::vector<std::uint8_t> & inner,
+                                     const std::array<std::size_t, 3> & size,
+                                     ConnectednessPair pair)
 {
   const PaddedImage image(inner, size);
-  long long         opposite = 0;
+  long long opposite = 0;
   switch (pair)
   {
     case ConnectednessPair::Pair26_6:

@@ -6,8 +6,7 @@ using dciso::ConnectednessPair;
 
 namespace
 {
-long long
-Chi(const std::vector<std::uint8_t> & v, std::array<std::size_t, 3> s, ConnectednessPair p)
+long long Chi(const std::vector<std::uint8_t> & v, std::array<std::size_t, 3> s, ConnectednessPair p)
 {
   return dciso::DigitalEulerCharacteristic(v, s, p);
 }

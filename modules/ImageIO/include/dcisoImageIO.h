@@ -20,61 +20,54 @@ enum class ScalarPixelType
   Float64
 };
 
-std::string
-ToString(ScalarPixelType type);
+std::string ToString(ScalarPixelType type);
 /** "uchar", "short", "ushort", "float" or "double"; throws std::invalid_argument otherwise. */
-ScalarPixelType
-ParseScalarPixelType(const std::string & text);
+ScalarPixelType ParseScalarPixelType(const std::string & text);
 
 /** What an image file (or DICOM folder) holds, read from its header without the voxels. */
 struct ImageInformation
 {
-  std::string                          path;
-  std::string                          format; // e.g. "NrrdImageIO", "GDCM series (120 files)"
-  unsigned                             dimension{ 0 };
-  unsigned                             components{ 0 };
-  std::string                          componentType; // ITK's name: "unsigned_char", "float", ...
-  ScalarPixelType                      pixelType{ ScalarPixelType::Float32 };
-  std::array<std::uint64_t, 3>         size{ 0, 0, 0 };
-  std::array<double, 3>                spacing{ 1, 1, 1 };
-  std::array<double, 3>                origin{ 0, 0, 0 };
+  std::string path;
+  std::string format; // e.g. "NrrdImageIO", "GDCM series (120 files)"
+  unsigned dimension{ 0 };
+  unsigned components{ 0 };
+  std::string componentType; // ITK's name: "unsigned_char", "float", ...
+  ScalarPixelType pixelType{ ScalarPixelType::Float32 };
+  std::array<std::uint64_t, 3> size{ 0, 0, 0 };
+  std::array<double, 3> spacing{ 1, 1, 1 };
+  std::array<double, 3> origin{ 0, 0, 0 };
   std::array<std::array<double, 3>, 3> direction{ { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } };
 };
 
 /** Reads the header of `path` (a file ITK reads, or a folder holding a DICOM series) and checks that
  * it is one 3D scalar image that fits in memory. Throws std::runtime_error naming the problem:
  * missing or unreadable file, unknown format, 2D, 4D, vector/RGB, too large. */
-ImageInformation
-ReadImageInformation(const std::string & path);
+ImageInformation ReadImageInformation(const std::string & path);
 
 /** Reads a 3D scalar image as pixel type TPixel (ITK converts the component type). */
-template <typename TPixel>
-typename itk::Image<TPixel, 3>::Pointer
-ReadScalarImage(const std::string & path);
+template<typename TPixel>
+typename itk::Image<TPixel, 3>::Pointer ReadScalarImage(const std::string & path);
 
 /** Writes an image atomically, the format chosen by the extension. */
-template <typename TPixel>
-void
-WriteScalarImage(const itk::Image<TPixel, 3> * image, const std::string & path);
+template<typename TPixel>
+void WriteScalarImage(const itk::Image<TPixel, 3> * image, const std::string & path);
 
 /** Range and non-finite voxels of an image. */
 struct ValueStatistics
 {
-  double        minimum{ 0 };
-  double        maximum{ 0 };
+  double minimum{ 0 };
+  double maximum{ 0 };
   std::uint64_t nanVoxels{ 0 };
   std::uint64_t infiniteVoxels{ 0 };
   std::uint64_t voxels{ 0 };
 };
 
-template <typename TPixel>
-ValueStatistics
-ComputeValueStatistics(const itk::Image<TPixel, 3> * image);
+template<typename TPixel>
+ValueStatistics ComputeValueStatistics(const itk::Image<TPixel, 3> * image);
 
 /** Calls f.template operator()<TPixel>() with the pixel type of `type`. */
-template <typename F>
-decltype(auto)
-DispatchScalarPixelType(ScalarPixelType type, F && f)
+template<typename F>
+decltype(auto) DispatchScalarPixelType(ScalarPixelType type, F && f)
 {
   switch (type)
   {

@@ -23,21 +23,18 @@ namespace dciso
 {
 namespace
 {
-std::string
-FirstLine(const std::string & text)
+std::string FirstLine(const std::string & text)
 {
   const auto end = text.find('\n');
   return end == std::string::npos ? text : text.substr(0, end);
 }
 
-std::runtime_error
-ReadError(const std::string & path, const std::string & why)
+std::runtime_error ReadError(const std::string & path, const std::string & why)
 {
   return std::runtime_error("cannot read image '" + path + "': " + why);
 }
 
-std::vector<std::string>
-DicomSeriesFiles(const std::string & folder, std::size_t & numberOfSeries)
+std::vector<std::string> DicomSeriesFiles(const std::string & folder, std::size_t & numberOfSeries)
 {
   auto names = itk::GDCMSeriesFileNames::New();
   names->SetUseSeriesDetails(true);
@@ -61,8 +58,7 @@ DicomSeriesFiles(const std::string & folder, std::size_t & numberOfSeries)
   return best;
 }
 
-ScalarPixelType
-ReadAs(itk::IOComponentEnum component)
+ScalarPixelType ReadAs(itk::IOComponentEnum component)
 {
   using C = itk::IOComponentEnum;
   switch (component)
@@ -81,8 +77,7 @@ ReadAs(itk::IOComponentEnum component)
   }
 }
 
-void
-CheckUsable(const ImageInformation & info, const std::string & path)
+void CheckUsable(const ImageInformation & info, const std::string & path)
 {
   if (info.components != 1)
   {
@@ -108,10 +103,10 @@ CheckUsable(const ImageInformation & info, const std::string & path)
       throw ReadError(path, "its spacing must be positive");
     }
   }
-  const std::size_t bytes = info.pixelType == ScalarPixelType::UInt8                                        ? 1
-                            : info.pixelType == ScalarPixelType::Float64                                    ? 8
-                            : info.pixelType == ScalarPixelType::Float32                                    ? 4
-                                                                                                            : 2;
+  const std::size_t bytes = info.pixelType == ScalarPixelType::UInt8     ? 1
+                            : info.pixelType == ScalarPixelType::Float64 ? 8
+                            : info.pixelType == ScalarPixelType::Float32 ? 4
+                                                                         : 2;
   std::ostringstream what;
   what << "the image " << info.size[0] << "x" << info.size[1] << "x" << info.size[2];
   try
@@ -124,9 +119,8 @@ CheckUsable(const ImageInformation & info, const std::string & path)
   }
 }
 
-template <typename TImage>
-void
-CopyGeometry(const TImage * image, ImageInformation & info)
+template<typename TImage>
+void CopyGeometry(const TImage * image, ImageInformation & info)
 {
   for (unsigned i = 0; i < 3; ++i)
   {
@@ -141,8 +135,7 @@ CopyGeometry(const TImage * image, ImageInformation & info)
 }
 } // namespace
 
-std::string
-ToString(ScalarPixelType type)
+std::string ToString(ScalarPixelType type)
 {
   switch (type)
   {
@@ -160,8 +153,7 @@ ToString(ScalarPixelType type)
   return "unknown";
 }
 
-ScalarPixelType
-ParseScalarPixelType(const std::string & text)
+ScalarPixelType ParseScalarPixelType(const std::string & text)
 {
   for (const auto t : { ScalarPixelType::UInt8,
                         ScalarPixelType::Int16,
@@ -177,8 +169,7 @@ ParseScalarPixelType(const std::string & text)
   throw std::invalid_argument("invalid pixel type '" + text + "': expected uchar, short, ushort, float or double");
 }
 
-ImageInformation
-ReadImageInformation(const std::string & path)
+ImageInformation ReadImageInformation(const std::string & path)
 {
   ImageInformation info;
   info.path = path;
@@ -196,8 +187,8 @@ ReadImageInformation(const std::string & path)
     if (fs::is_directory(path, ec))
     {
       std::size_t series = 0;
-      const auto  files = DicomSeriesFiles(path, series);
-      auto        io = itk::GDCMImageIO::New();
+      const auto files = DicomSeriesFiles(path, series);
+      auto io = itk::GDCMImageIO::New();
       io->SetFileName(files.front());
       io->ReadImageInformation();
       info.components = io->GetNumberOfComponents();
@@ -252,9 +243,8 @@ ReadImageInformation(const std::string & path)
   return info;
 }
 
-template <typename TPixel>
-typename itk::Image<TPixel, 3>::Pointer
-ReadScalarImage(const std::string & path)
+template<typename TPixel>
+typename itk::Image<TPixel, 3>::Pointer ReadScalarImage(const std::string & path)
 {
   using ImageType = itk::Image<TPixel, 3>;
   const ImageInformation info = ReadImageInformation(path);
@@ -264,7 +254,7 @@ ReadScalarImage(const std::string & path)
     if (fs::is_directory(path))
     {
       std::size_t series = 0;
-      auto        reader = itk::ImageSeriesReader<ImageType>::New();
+      auto reader = itk::ImageSeriesReader<ImageType>::New();
       reader->SetImageIO(itk::GDCMImageIO::New());
       reader->SetFileNames(DicomSeriesFiles(path, series));
       reader->Update();
@@ -286,9 +276,8 @@ ReadScalarImage(const std::string & path)
   }
 }
 
-template <typename TPixel>
-void
-WriteScalarImage(const itk::Image<TPixel, 3> * image, const std::string & path)
+template<typename TPixel>
+void WriteScalarImage(const itk::Image<TPixel, 3> * image, const std::string & path)
 {
   AtomicOutput output(path);
   try
@@ -306,15 +295,14 @@ WriteScalarImage(const itk::Image<TPixel, 3> * image, const std::string & path)
   output.Commit();
 }
 
-template <typename TPixel>
-ValueStatistics
-ComputeValueStatistics(const itk::Image<TPixel, 3> * image)
+template<typename TPixel>
+ValueStatistics ComputeValueStatistics(const itk::Image<TPixel, 3> * image)
 {
   ValueStatistics s;
   s.minimum = std::numeric_limits<double>::infinity();
   s.maximum = -std::numeric_limits<double>::infinity();
   const std::size_t n = image->GetBufferedRegion().GetNumberOfPixels();
-  const TPixel *    buffer = image->GetBufferPointer();
+  const TPixel * buffer = image->GetBufferPointer();
   s.voxels = n;
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -336,8 +324,8 @@ ComputeValueStatistics(const itk::Image<TPixel, 3> * image)
 
 #define DCISO_INSTANTIATE_IMAGE_IO(T)                                                                                  \
   template itk::Image<T, 3>::Pointer ReadScalarImage<T>(const std::string &);                                          \
-  template void                      WriteScalarImage<T>(const itk::Image<T, 3> *, const std::string &);               \
-  template ValueStatistics           ComputeValueStatistics<T>(const itk::Image<T, 3> *);
+  template void WriteScalarImage<T>(const itk::Image<T, 3> *, const std::string &);                                    \
+  template ValueStatistics ComputeValueStatistics<T>(const itk::Image<T, 3> *);
 DCISO_INSTANTIATE_IMAGE_IO(unsigned char)
 DCISO_INSTANTIATE_IMAGE_IO(short)
 DCISO_INSTANTIATE_IMAGE_IO(unsigned short)

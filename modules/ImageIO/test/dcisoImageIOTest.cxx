@@ -18,16 +18,14 @@ namespace
 {
 struct SizeOfPixel
 {
-  template <typename T>
-  int
-  operator()() const
+  template<typename T>
+  int operator()() const
   {
     return static_cast<int>(sizeof(T));
   }
 };
 
-fs::path
-Scratch(const std::string & name)
+fs::path Scratch(const std::string & name)
 {
   const fs::path dir = fs::temp_directory_path() / "dciso-imageio-test" / name;
   fs::remove_all(dir);
@@ -35,10 +33,9 @@ Scratch(const std::string & name)
   return dir;
 }
 
-itk::Image<short, 3>::Pointer
-Ramp(unsigned nx, unsigned ny, unsigned nz)
+itk::Image<short, 3>::Pointer Ramp(unsigned nx, unsigned ny, unsigned nz)
 {
-  auto                         image = itk::Image<short, 3>::New();
+  auto image = itk::Image<short, 3>::New();
   itk::Image<short, 3>::SizeType s{ { nx, ny, nz } };
   image->SetRegions(s);
   image->Allocate();
@@ -59,9 +56,8 @@ Ramp(unsigned nx, unsigned ny, unsigned nz)
   return image;
 }
 
-template <typename TImage>
-void
-WriteWithItk(const TImage * image, const fs::path & path)
+template<typename TImage>
+void WriteWithItk(const TImage * image, const fs::path & path)
 {
   auto writer = itk::ImageFileWriter<TImage>::New();
   writer->SetInput(image);
@@ -69,8 +65,7 @@ WriteWithItk(const TImage * image, const fs::path & path)
   writer->Update();
 }
 
-void
-ExpectReadError(const fs::path & path, const std::string & fragment)
+void ExpectReadError(const fs::path & path, const std::string & fragment)
 {
   try
   {
@@ -87,7 +82,7 @@ ExpectReadError(const fs::path & path, const std::string & fragment)
 TEST(ImageIO, RoundTripsEveryFormatWithItsGeometry)
 {
   const fs::path dir = Scratch("formats");
-  auto           image = Ramp(9, 8, 7);
+  auto image = Ramp(9, 8, 7);
   for (const char * name : { "a.nrrd", "a.nii.gz", "a.nii", "a.mha", "a.mhd" })
   {
     const fs::path path = dir / name;
@@ -114,13 +109,13 @@ TEST(ImageIO, RoundTripsEveryFormatWithItsGeometry)
 TEST(ImageIO, ReadsADicomSeriesFromAFolder)
 {
   const fs::path dir = Scratch("dicom");
-  auto           image = Ramp(16, 12, 5);
+  auto image = Ramp(16, 12, 5);
   using Writer = itk::ImageSeriesWriter<itk::Image<short, 3>, itk::Image<short, 2>>;
-  auto                              writer = Writer::New();
-  auto                              io = itk::GDCMImageIO::New();
-  Writer::DictionaryArrayType       dictionaries;
+  auto writer = Writer::New();
+  auto io = itk::GDCMImageIO::New();
+  Writer::DictionaryArrayType dictionaries;
   std::vector<itk::MetaDataDictionary> storage(5);
-  std::vector<std::string>          names;
+  std::vector<std::string> names;
   for (unsigned z = 0; z < 5; ++z)
   {
     std::ostringstream position;
@@ -161,21 +156,21 @@ TEST(ImageIO, RejectsWhatIsNotOne3DScalarImage)
   fs::create_directories(dir / "empty-folder");
   ExpectReadError(dir / "empty-folder", "no DICOM series");
 
-  auto                           flat = itk::Image<float, 2>::New();
+  auto flat = itk::Image<float, 2>::New();
   itk::Image<float, 2>::SizeType s2{ { 4, 4 } };
   flat->SetRegions(s2);
   flat->Allocate(true);
   WriteWithItk(flat.GetPointer(), dir / "flat.nrrd");
   ExpectReadError(dir / "flat.nrrd", "2D image");
 
-  auto                           movie = itk::Image<float, 4>::New();
+  auto movie = itk::Image<float, 4>::New();
   itk::Image<float, 4>::SizeType s4{ { 3, 3, 3, 2 } };
   movie->SetRegions(s4);
   movie->Allocate(true);
   WriteWithItk(movie.GetPointer(), dir / "movie.nii.gz");
   ExpectReadError(dir / "movie.nii.gz", "4D image");
 
-  auto                                 vectors = itk::VectorImage<float, 3>::New();
+  auto vectors = itk::VectorImage<float, 3>::New();
   itk::VectorImage<float, 3>::SizeType s3{ { 3, 3, 3 } };
   vectors->SetRegions(s3);
   vectors->SetNumberOfComponentsPerPixel(3);
@@ -189,9 +184,10 @@ TEST(ImageIO, RejectsWhatIsNotOne3DScalarImage)
   ExpectReadError(dir / "huge.mha", "GiB of memory are available");
 
   // A sheared direction is read, and refused by the orthogonality check the filters run.
-  std::ofstream(dir / "sheared.mha") << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nTransformMatrix = 1 0 0 0.5 1 0 "
-                                        "0 0 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"
-                                     << std::string(8, '\1');
+  std::ofstream(dir / "sheared.mha")
+    << "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nTransformMatrix = 1 0 0 0.5 1 0 "
+       "0 0 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"
+    << std::string(8, '\1');
   const auto sheared = dciso::ReadImageInformation((dir / "sheared.mha").string());
   EXPECT_THROW(dciso::CheckDirectionIsOrthogonal(sheared.direction), std::invalid_argument);
 }

@@ -28,20 +28,19 @@ struct ConformingCubeOutcome
  * `ids[e]` is the surface vertex id of the C-vertex on cube edge e. `triangles` holds the cube's
  * triangles as vertex ids, three per triangle, loop after loop as TriangulateCube writes them; the
  * loops that have a facet triangulation are overwritten in place, the others are left alone. */
-ConformingCubeOutcome
-RetriangulateCubeOnDelaunay(unsigned                       configuration,
-                            const CubeConfigurationTable & table,
-                            const std::uint32_t *          ids,
-                            const DelaunayTriangulation &  delaunay,
-                            std::uint32_t *                triangles);
+ConformingCubeOutcome RetriangulateCubeOnDelaunay(unsigned configuration,
+                                                  const CubeConfigurationTable & table,
+                                                  const std::uint32_t * ids,
+                                                  const DelaunayTriangulation & delaunay,
+                                                  std::uint32_t * triangles);
 
 /** One surface cube as the extractor wrote it: where its triangles start, its configuration and
  * the vertex ids of its C-vertices by cube edge. */
 struct SurfaceCubeRecord
 {
-  std::uint64_t                 firstTriangle;
+  std::uint64_t firstTriangle;
   std::array<std::uint32_t, 12> ids;
-  std::uint8_t                  configuration;
+  std::uint8_t configuration;
 };
 
 struct SteinerRefinementOutcome
@@ -49,7 +48,7 @@ struct SteinerRefinementOutcome
   std::uint64_t steinerPoints{ 0 };
   /** Loops (or tubes) still not made of Delaunay facets after the last round. */
   std::uint64_t residualLoops{ 0 };
-  int           rounds{ 0 };
+  int rounds{ 0 };
 };
 
 /** \brief Local refinement until every triangle is a Delaunay facet (docs/design-conforming.md).
@@ -63,15 +62,14 @@ struct SteinerRefinementOutcome
  * `spacing`). Rounds stop when nothing is left to fix, or after `maximumRounds`. `triangles` is
  * rebuilt, loop after loop in cube order, so the result is deterministic. Tubes are not refined
  * (counted as residual if defective). */
-template <typename TPointVector, typename TTriangleVector>
-SteinerRefinementOutcome
-RefineWithSteinerPoints(const CubeConfigurationTable &         table,
-                        const std::vector<SurfaceCubeRecord> & cubes,
-                        const std::array<double, 3> &          spacing,
-                        DelaunayTriangulation &                delaunay,
-                        TPointVector &                         points,
-                        TTriangleVector &                      triangles,
-                        int                                    maximumRounds = 8);
+template<typename TPointVector, typename TTriangleVector>
+SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & table,
+                                                 const std::vector<SurfaceCubeRecord> & cubes,
+                                                 const std::array<double, 3> & spacing,
+                                                 DelaunayTriangulation & delaunay,
+                                                 TPointVector & points,
+                                                 TTriangleVector & triangles,
+                                                 int maximumRounds = 8);
 
 } // namespace dciso
 

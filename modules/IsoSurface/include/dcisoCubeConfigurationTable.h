@@ -19,13 +19,11 @@ struct CubeEdge
 };
 
 /** The 12 cube edges, e = 4 * axis + (bit of the lower other axis) + 2 * (bit of the higher). */
-const std::array<CubeEdge, 12> &
-CubeEdges();
+const std::array<CubeEdge, 12> & CubeEdges();
 
 /** Do two cube edges lie on a common face of the cube? A chord between C-vertices on a common
  * face lies on that face, which the neighbouring cube shares. */
-bool
-CubeEdgesShareAFace(int e1, int e2);
+bool CubeEdgesShareAFace(int e1, int e2);
 
 constexpr int MaximumLoopsPerCube = 4;
 constexpr int MaximumLoopSize = 12;
@@ -35,7 +33,7 @@ constexpr int MaximumLoopSize = 12;
  * outward, from the inner to the outer voxels. */
 struct CLoop
 {
-  std::uint8_t                              size{ 0 };
+  std::uint8_t size{ 0 };
   std::array<std::uint8_t, MaximumLoopSize> edges{};
 };
 
@@ -43,11 +41,11 @@ struct CLoop
  * corners) under one connectedness pair. */
 struct CubeConfiguration
 {
-  std::uint8_t                          numberOfLoops{ 0 };
+  std::uint8_t numberOfLoops{ 0 };
   std::array<CLoop, MaximumLoopsPerCube> loops{};
   /** Special case of figure 1(d): loops[0] and loops[1] (two 3-loops around opposite corners)
    * are joined by a tube of 6 triangles instead of being closed by one triangle each. */
-  bool         tube{ false };
+  bool tube{ false };
   /** k - 2 per loop of k C-vertices, or 6 for a tube: the count does not depend on geometry. */
   std::uint8_t numberOfTriangles{ 0 };
   /** Largest loop in this configuration: loops of 4 or more depend on the C-vertex geometry. */
@@ -69,31 +67,20 @@ struct CubeConfiguration
 class CubeConfigurationTable
 {
 public:
-  static CubeConfigurationTable
-  Generate(ConnectednessPair pair);
+  static CubeConfigurationTable Generate(ConnectednessPair pair);
 
   /** The table of a pair, generated once (thread-safe) on first use. */
-  static const CubeConfigurationTable &
-  Get(ConnectednessPair pair);
+  static const CubeConfigurationTable & Get(ConnectednessPair pair);
 
-  const CubeConfiguration &
-  operator[](unsigned configuration) const
-  {
-    return m_Configurations[configuration];
-  }
+  const CubeConfiguration & operator[](unsigned configuration) const { return m_Configurations[configuration]; }
 
-  ConnectednessPair
-  Pair() const
-  {
-    return m_Pair;
-  }
+  ConnectednessPair Pair() const { return m_Pair; }
 
   /** A human-readable listing of the whole table (for docs/ and for review). */
-  std::string
-  Describe() const;
+  std::string Describe() const;
 
 private:
-  ConnectednessPair                    m_Pair{ ConnectednessPair::Pair6_18 };
+  ConnectednessPair m_Pair{ ConnectednessPair::Pair6_18 };
   std::array<CubeConfiguration, 256> m_Configurations{};
 };
 

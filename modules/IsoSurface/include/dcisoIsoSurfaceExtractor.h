@@ -35,39 +35,38 @@ constexpr double EdgeParameterEpsilon = 1.0 / 1024.0;
 struct IsoSurfaceParameters
 {
   /** Inner voxels: value >= Level. */
-  double            level{ 0.0 };
+  double level{ 0.0 };
   ConnectednessPair pair{ ConnectednessPair::Pair6_18 };
   TriangulationMode mode{ TriangulationMode::Hull };
   /** When true, inner voxels are those with value == Label, and C-vertices sit at edge midpoints. */
-  bool              selectLabel{ false };
-  double            label{ 1.0 };
+  bool selectLabel{ false };
+  double label{ 1.0 };
   /** Voxel spacing: the Delaunay triangulation is built on index * spacing (conforming mode). */
   std::array<double, 3> spacing{ 1.0, 1.0, 1.0 };
 };
 
 /** An allocator that leaves new elements uninitialised: the extractor writes every element, and
  * zero-filling large outputs first would cost a pass over memory. */
-template <typename T>
+template<typename T>
 struct UninitialisedAllocator : std::allocator<T>
 {
-  template <typename U>
+  template<typename U>
   struct rebind
   {
     using other = UninitialisedAllocator<U>;
   };
   UninitialisedAllocator() = default;
-  template <typename U>
+  template<typename U>
   UninitialisedAllocator(const UninitialisedAllocator<U> &) noexcept
-  {}
-  template <typename U>
-  void
-  construct(U * p) noexcept
+  {
+  }
+  template<typename U>
+  void construct(U * p) noexcept
   {
     ::new (static_cast<void *>(p)) U;
   }
-  template <typename U, typename... Args>
-  void
-  construct(U * p, Args &&... args)
+  template<typename U, typename... Args>
+  void construct(U * p, Args &&... args)
   {
     ::new (static_cast<void *>(p)) U(std::forward<Args>(args)...);
   }
@@ -78,42 +77,35 @@ struct IsoSurfaceMesh
 {
   /** x, y, z per C-vertex. One vertex per grid edge; ids go by plane z, then the plane's x- and
    * y-edges by (y, x, axis), then its z-edges by (y, x). */
-  std::vector<double, UninitialisedAllocator<double>>               points;
+  std::vector<double, UninitialisedAllocator<double>> points;
   /** Three vertex ids per triangle, oriented outward in index space. */
   std::vector<std::uint32_t, UninitialisedAllocator<std::uint32_t>> triangles;
-  std::uint64_t              surfaceCubes{ 0 };
-  std::uint64_t              loopsOfFourOrMore{ 0 };
-  std::uint64_t              tubes{ 0 };
+  std::uint64_t surfaceCubes{ 0 };
+  std::uint64_t loopsOfFourOrMore{ 0 };
+  std::uint64_t tubes{ 0 };
   /** Triangles chosen through an exact tie of the hull test (coplanar C-vertices). */
-  std::uint64_t              tieTriangles{ 0 };
+  std::uint64_t tieTriangles{ 0 };
   /** Loops for which no hull triangulation passed (never observed; a fan was used). */
-  std::uint64_t              triangulationFailures{ 0 };
+  std::uint64_t triangulationFailures{ 0 };
 
   // Conforming mode only.
   /** The Delaunay triangulation of the C-vertices (index * spacing), for the next stages. */
   std::shared_ptr<DelaunayTriangulation> delaunay;
   /** Loops of 4 or more (and tubes) triangulated with Delaunay facets, and those that could not be. */
-  std::uint64_t                          conformingLoops{ 0 };
-  std::uint64_t                          nonConformingLoops{ 0 };
+  std::uint64_t conformingLoops{ 0 };
+  std::uint64_t nonConformingLoops{ 0 };
   /** Steiner points added so that every triangle is a Delaunay facet (appended after the C-vertices),
    * the loops still not conforming after the refinement, and the rounds it took. */
-  std::uint64_t                          steinerPoints{ 0 };
-  std::uint64_t                          residualNonConformingLoops{ 0 };
-  int                                    refinementRounds{ 0 };
-  /** The share of the final triangles that are Delaunay facets. */
-  DelaunayConformity                     conformity;
-  double                                 delaunaySeconds{ 0.0 };
+  std::uint64_t steinerPoints{ 0 };
+  std::uint64_t residualNonConformingLoops{ 0 };
+  int refinementRounds{ 0 };
+  /** The share of the final triangles that are Delaunay facets (triangles and facets; the edge
+   * counts are left at 0 here, MeasureDelaunayConformity gives them). */
+  DelaunayConformity conformity;
+  double delaunaySeconds{ 0.0 };
 
-  std::size_t
-  NumberOfPoints() const
-  {
-    return points.size() / 3;
-  }
-  std::size_t
-  NumberOfTriangles() const
-  {
-    return triangles.size() / 3;
-  }
+  std::size_t NumberOfPoints() const { return points.size() / 3; }
+  std::size_t NumberOfTriangles() const { return triangles.size() / 3; }
 };
 
 /** \brief The iso-surface of section 3 over a whole image.
@@ -123,13 +115,12 @@ struct IsoSurfaceMesh
  * half a voxel out. The work runs in slabs of z on `threader` (may be null: one thread); the
  * result is the same for any number of threads. `progress` (may be null) receives ITK progress
  * events. Throws std::invalid_argument on NaN voxels. */
-template <typename TPixel>
-IsoSurfaceMesh
-ExtractIsoSurface(const TPixel *                      buffer,
-                  const std::array<std::size_t, 3> & size,
-                  const IsoSurfaceParameters &        parameters,
-                  itk::MultiThreaderBase *            threader,
-                  itk::ProcessObject *                progress);
+template<typename TPixel>
+IsoSurfaceMesh ExtractIsoSurface(const TPixel * buffer,
+                                 const std::array<std::size_t, 3> & size,
+                                 const IsoSurfaceParameters & parameters,
+                                 itk::MultiThreaderBase * threader,
+                                 itk::ProcessObject * progress);
 
 } // namespace dciso
 

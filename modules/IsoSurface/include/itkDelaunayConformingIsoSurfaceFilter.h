@@ -12,13 +12,10 @@
 
 namespace dciso
 {
-std::ostream &
-operator<<(std::ostream & os, ConnectednessPair pair);
-std::ostream &
-operator<<(std::ostream & os, TriangulationMode mode);
+std::ostream & operator<<(std::ostream & os, ConnectednessPair pair);
+std::ostream & operator<<(std::ostream & os, TriangulationMode mode);
 /** "hull" or "conforming"; throws std::invalid_argument otherwise. */
-TriangulationMode
-ParseTriangulationMode(const std::string & text);
+TriangulationMode ParseTriangulationMode(const std::string & text);
 } // namespace dciso
 
 namespace itk
@@ -44,7 +41,7 @@ namespace itk
  *
  * \ingroup DcisoIsoSurface
  */
-template <typename TInputImage, typename TOutputMesh = dciso::SurfaceMesh>
+template<typename TInputImage, typename TOutputMesh = dciso::SurfaceMesh>
 class ITK_TEMPLATE_EXPORT DelaunayConformingIsoSurfaceFilter : public ImageToMeshFilter<TInputImage, TOutputMesh>
 {
 public:
@@ -74,8 +71,7 @@ public:
   itkSetMacro(ConnectednessPair, ConnectednessPairType);
   itkGetConstMacro(ConnectednessPair, ConnectednessPairType);
   /** "6,18", "6,26", "18,6" or "26,6"; anything else throws itk::ExceptionObject. */
-  void
-  SetConnectednessPair(const std::string & pair);
+  void SetConnectednessPair(const std::string & pair);
 
   itkSetMacro(TriangulationMode, TriangulationModeType);
   itkGetConstMacro(TriangulationMode, TriangulationModeType);
@@ -103,8 +99,7 @@ public:
   itkGetConstMacro(DelaunaySeconds, double);
   /** Conforming mode: the Delaunay triangulation of the output points (index * spacing
    * coordinates; point i is output point i), for the volume and skeleton stages. */
-  std::shared_ptr<const dciso::DelaunayTriangulation>
-  GetDelaunayTriangulation() const
+  std::shared_ptr<const dciso::DelaunayTriangulation> GetDelaunayTriangulation() const
   {
     return m_DelaunayTriangulation;
   }
@@ -113,33 +108,31 @@ protected:
   DelaunayConformingIsoSurfaceFilter();
   ~DelaunayConformingIsoSurfaceFilter() override = default;
 
-  void
-  GenerateData() override;
+  void GenerateData() override;
 
-  void
-  PrintSelf(std::ostream & os, Indent indent) const override;
+  void PrintSelf(std::ostream & os, Indent indent) const override;
 
 private:
-  double                m_Level{ 0.0 };
+  double m_Level{ 0.0 };
   ConnectednessPairType m_ConnectednessPair{ ConnectednessPairType::Pair6_18 };
   TriangulationModeType m_TriangulationMode{ TriangulationModeType::Hull };
-  bool                  m_SelectLabel{ false };
-  double                m_Label{ 1.0 };
-  SizeValueType         m_NumberOfSurfaceCubes{ 0 };
-  SizeValueType         m_NumberOfTubes{ 0 };
-  SizeValueType         m_NumberOfTieTriangles{ 0 };
-  SizeValueType         m_NumberOfTriangulationFailures{ 0 };
-  SizeValueType         m_NumberOfConformingLoops{ 0 };
-  SizeValueType         m_NumberOfNonConformingLoops{ 0 };
-  SizeValueType         m_NumberOfSteinerPoints{ 0 };
-  SizeValueType         m_NumberOfDelaunayFacets{ 0 };
-  double                m_DelaunaySeconds{ 0.0 };
+  bool m_SelectLabel{ false };
+  double m_Label{ 1.0 };
+  SizeValueType m_NumberOfSurfaceCubes{ 0 };
+  SizeValueType m_NumberOfTubes{ 0 };
+  SizeValueType m_NumberOfTieTriangles{ 0 };
+  SizeValueType m_NumberOfTriangulationFailures{ 0 };
+  SizeValueType m_NumberOfConformingLoops{ 0 };
+  SizeValueType m_NumberOfNonConformingLoops{ 0 };
+  SizeValueType m_NumberOfSteinerPoints{ 0 };
+  SizeValueType m_NumberOfDelaunayFacets{ 0 };
+  double m_DelaunaySeconds{ 0.0 };
   std::shared_ptr<const dciso::DelaunayTriangulation> m_DelaunayTriangulation;
 };
 } // namespace itk
 
 #ifndef ITK_MANUAL_INSTANTIATION
-#  include "itkDelaunayConformingIsoSurfaceFilter.hxx"
+#include "itkDelaunayConformingIsoSurfaceFilter.hxx"
 #endif
 
 #include <itkImage.h>

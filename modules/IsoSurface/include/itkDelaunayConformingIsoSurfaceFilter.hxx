@@ -12,15 +12,14 @@
 
 namespace itk
 {
-template <typename TInputImage, typename TOutputMesh>
+template<typename TInputImage, typename TOutputMesh>
 DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::DelaunayConformingIsoSurfaceFilter()
 {
   this->SetNumberOfRequiredInputs(1);
 }
 
-template <typename TInputImage, typename TOutputMesh>
-void
-DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::SetConnectednessPair(const std::string & pair)
+template<typename TInputImage, typename TOutputMesh>
+void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::SetConnectednessPair(const std::string & pair)
 {
   try
   {
@@ -32,12 +31,11 @@ DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::SetConnectednessPa
   }
 }
 
-template <typename TInputImage, typename TOutputMesh>
-void
-DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData()
+template<typename TInputImage, typename TOutputMesh>
+void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData()
 {
   const InputImageType * input = this->GetInput();
-  OutputMeshType *       output = this->GetOutput();
+  OutputMeshType * output = this->GetOutput();
   if (input == nullptr)
   {
     itkExceptionMacro(<< "no input image");
@@ -71,7 +69,7 @@ DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData()
     {
       parameters.spacing[i] = input->GetSpacing()[i];
     }
-    const auto                       size = region.GetSize();
+    const auto size = region.GetSize();
     const std::array<std::size_t, 3> dimensions{ size[0], size[1], size[2] };
     this->GetMultiThreader()->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
     surface = dciso::ExtractIsoSurface<InputPixelType>(
@@ -92,8 +90,8 @@ DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData()
   m_DelaunaySeconds = surface.delaunaySeconds;
   m_DelaunayTriangulation = surface.delaunay;
 
-  const auto &                         spacing = input->GetSpacing();
-  const auto &                         origin = input->GetOrigin();
+  const auto & spacing = input->GetSpacing();
+  const auto & origin = input->GetOrigin();
   std::array<std::array<double, 3>, 3> m;
   for (unsigned i = 0; i < 3; ++i)
   {
@@ -115,7 +113,7 @@ DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData()
   for (std::size_t v = 0; v < numberOfPoints; ++v)
   {
     const double * q = &surface.points[3 * v];
-    PointType      p;
+    PointType p;
     for (unsigned i = 0; i < 3; ++i)
     {
       p[i] = origin[i] + m[i][0] * q[0] + m[i][1] * q[1] + m[i][2] * q[2];
@@ -127,7 +125,7 @@ DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData()
   cells->Reserve(numberOfTriangles);
   for (std::size_t t = 0; t < numberOfTriangles; ++t)
   {
-    auto *                triangle = new TriangleType;
+    auto * triangle = new TriangleType;
     const std::uint32_t * ids = &surface.triangles[3 * t];
     triangle->SetPointId(0, ids[0]);
     triangle->SetPointId(1, flipped ? ids[2] : ids[1]);
@@ -140,9 +138,8 @@ DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData()
   output->SetCells(cells);
 }
 
-template <typename TInputImage, typename TOutputMesh>
-void
-DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::PrintSelf(std::ostream & os, Indent indent) const
+template<typename TInputImage, typename TOutputMesh>
+void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::PrintSelf(std::ostream & os, Indent indent) const
 {
   Superclass::PrintSelf(os, indent);
   os << indent << "Level: " << m_Level << std::endl;

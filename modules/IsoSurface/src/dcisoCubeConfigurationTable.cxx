@@ -9,8 +9,7 @@ namespace dciso
 {
 namespace
 {
-std::array<CubeEdge, 12>
-MakeCubeEdges()
+std::array<CubeEdge, 12> MakeCubeEdges()
 {
   std::array<CubeEdge, 12> edges{};
   for (int axis = 0; axis < 3; ++axis)
@@ -28,8 +27,7 @@ MakeCubeEdges()
   return edges;
 }
 
-int
-EdgeBetweenCorners(int a, int b)
+int EdgeBetweenCorners(int a, int b)
 {
   const auto & edges = CubeEdges();
   for (int e = 0; e < 12; ++e)
@@ -44,47 +42,40 @@ EdgeBetweenCorners(int a, int b)
 
 using Vec = std::array<double, 3>;
 
-Vec
-CornerPoint(int c)
+Vec CornerPoint(int c)
 {
   return { double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1) };
 }
 
-Vec
-EdgeMidpoint(int e)
+Vec EdgeMidpoint(int e)
 {
   const auto & edge = CubeEdges()[e];
-  Vec          p = CornerPoint(edge.corner0);
+  Vec p = CornerPoint(edge.corner0);
   p[edge.axis] = 0.5;
   return p;
 }
 
-Vec
-Sub(const Vec & a, const Vec & b)
+Vec Sub(const Vec & a, const Vec & b)
 {
   return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
 }
 
-Vec
-Cross(const Vec & a, const Vec & b)
+Vec Cross(const Vec & a, const Vec & b)
 {
   return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
 }
 
-double
-Dot(const Vec & a, const Vec & b)
+double Dot(const Vec & a, const Vec & b)
 {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-bool
-IsInner(unsigned configuration, int corner)
+bool IsInner(unsigned configuration, int corner)
 {
   return (configuration >> corner) & 1u;
 }
 
-CubeConfiguration
-GenerateConfiguration(unsigned configuration, ConnectednessPair pair)
+CubeConfiguration GenerateConfiguration(unsigned configuration, ConnectednessPair pair)
 {
   // successor[e] = the C-vertex that follows e along its loop, -1 where e carries no C-vertex.
   std::array<int, 12> successor;
@@ -99,7 +90,7 @@ GenerateConfiguration(unsigned configuration, ConnectednessPair pair)
       Vec normal{ 0, 0, 0 };
       normal[axis] = side ? 1.0 : -1.0; // outward normal of the face
       std::array<int, 4> corner;
-      const int          cyclic[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+      const int cyclic[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
       for (int i = 0; i < 4; ++i)
       {
         corner[i] = (side << axis) | (cyclic[i][0] << u) | (cyclic[i][1] << v);
@@ -122,7 +113,7 @@ GenerateConfiguration(unsigned configuration, ConnectednessPair pair)
       if (cut.size() == 2)
       {
         const int a = cut[0], b = cut[1];
-        int       shared = -1;
+        int shared = -1;
         if ((a + 1) % 4 == b)
         {
           shared = corner[b];
@@ -147,8 +138,8 @@ GenerateConfiguration(unsigned configuration, ConnectednessPair pair)
       }
       for (const FaceCEdge & ce : cEdges)
       {
-        int       e1 = EdgeBetweenCorners(corner[ce.first], corner[(ce.first + 1) % 4]);
-        int       e2 = EdgeBetweenCorners(corner[ce.second], corner[(ce.second + 1) % 4]);
+        int e1 = EdgeBetweenCorners(corner[ce.first], corner[(ce.first + 1) % 4]);
+        int e2 = EdgeBetweenCorners(corner[ce.second], corner[(ce.second + 1) % 4]);
         const int reference = ce.cutCorner >= 0 ? ce.cutCorner : corner[0];
         const Vec m1 = EdgeMidpoint(e1);
         const Vec m2 = EdgeMidpoint(e2);
@@ -168,7 +159,7 @@ GenerateConfiguration(unsigned configuration, ConnectednessPair pair)
     }
   }
 
-  CubeConfiguration   result;
+  CubeConfiguration result;
   std::array<bool, 12> visited{};
   for (int start = 0; start < 12; ++start)
   {
@@ -191,7 +182,7 @@ GenerateConfiguration(unsigned configuration, ConnectednessPair pair)
   }
 
   // Figure 1(d): two opposite corners of the 26-connected side, and nothing else on that side.
-  const unsigned tubeSide = InnerAdjacency(pair) == 26 ? configuration
+  const unsigned tubeSide = InnerAdjacency(pair) == 26   ? configuration
                             : OuterAdjacency(pair) == 26 ? (~configuration & 0xFFu)
                                                          : 0u;
   if (std::bitset<8>(tubeSide).count() == 2)
@@ -209,8 +200,7 @@ GenerateConfiguration(unsigned configuration, ConnectednessPair pair)
 }
 } // namespace
 
-bool
-CubeEdgesShareAFace(int e1, int e2)
+bool CubeEdgesShareAFace(int e1, int e2)
 {
   const CubeEdge & a = CubeEdges()[e1];
   const CubeEdge & b = CubeEdges()[e2];
@@ -222,15 +212,13 @@ CubeEdgesShareAFace(int e1, int e2)
   return ((a.corner0 >> normal) & 1) == ((b.corner0 >> normal) & 1);
 }
 
-const std::array<CubeEdge, 12> &
-CubeEdges()
+const std::array<CubeEdge, 12> & CubeEdges()
 {
   static const std::array<CubeEdge, 12> edges = MakeCubeEdges();
   return edges;
 }
 
-CubeConfigurationTable
-CubeConfigurationTable::Generate(ConnectednessPair pair)
+CubeConfigurationTable CubeConfigurationTable::Generate(ConnectednessPair pair)
 {
   CubeConfigurationTable table;
   table.m_Pair = pair;
@@ -241,8 +229,7 @@ CubeConfigurationTable::Generate(ConnectednessPair pair)
   return table;
 }
 
-const CubeConfigurationTable &
-CubeConfigurationTable::Get(ConnectednessPair pair)
+const CubeConfigurationTable & CubeConfigurationTable::Get(ConnectednessPair pair)
 {
   static const std::array<CubeConfigurationTable, 4> tables = { Generate(AllConnectednessPairs[0]),
                                                                 Generate(AllConnectednessPairs[1]),
@@ -258,8 +245,7 @@ CubeConfigurationTable::Get(ConnectednessPair pair)
   throw std::invalid_argument("invalid connectedness pair");
 }
 
-std::string
-CubeConfigurationTable::Describe() const
+std::string CubeConfigurationTable::Describe() const
 {
   std::ostringstream out;
   out << "# C-loops per configuration, connectedness pair (" << ToString(m_Pair) << ")\n";

@@ -28,9 +28,8 @@ namespace
 using Index = std::ptrdiff_t;
 
 /** Runs f(i) for i in [0, n), on the threader when there is one. */
-template <typename F>
-void
-ForEach(itk::MultiThreaderBase * threader, std::size_t n, F && f, itk::ProcessObject * progress = nullptr)
+template<typename F>
+void ForEach(itk::MultiThreaderBase * threader, std::size_t n, F && f, itk::ProcessObject * progress = nullptr)
 {
   if (n == 0)
   {
@@ -49,8 +48,7 @@ ForEach(itk::MultiThreaderBase * threader, std::size_t n, F && f, itk::ProcessOb
 }
 
 /** 8 flags at once (unaligned load). */
-std::uint64_t
-Word(const std::uint8_t * p)
+std::uint64_t Word(const std::uint8_t * p)
 {
   std::uint64_t w;
   std::memcpy(&w, p, sizeof w);
@@ -60,8 +58,7 @@ Word(const std::uint8_t * p)
 constexpr std::uint64_t AllOnes = 0x0101010101010101ull;
 
 /** True when the 8 flags of w are all 0 or all 1. */
-bool
-UniformWord(std::uint64_t w)
+bool UniformWord(std::uint64_t w)
 {
   return w == 0 || w == AllOnes;
 }
@@ -94,7 +91,7 @@ struct SlabCounts
   std::uint64_t inPlane{ 0 }, zEdges{ 0 }, triangles{ 0 };
 };
 
-template <typename TPixel>
+template<typename TPixel>
 class IsoSurfaceExtractor
 {
 public:
@@ -108,10 +105,10 @@ public:
     , m_Parameters(p)
     , m_Table(CubeConfigurationTable::Get(p.pair))
     , m_Threshold(p.selectLabel ? LabelInPixelType(p.label) : LevelInPixelType(p.level))
-  {}
+  {
+  }
 
-  IsoSurfaceMesh
-  Run(itk::MultiThreaderBase * threader, itk::ProcessObject * progress)
+  IsoSurfaceMesh Run(itk::MultiThreaderBase * threader, itk::ProcessObject * progress)
   {
     if (m_NX <= 0 || m_NY <= 0 || m_NZ <= 0)
     {
@@ -122,15 +119,25 @@ public:
     // then z-edges of p by (y, x). So a slab needs the flags of planes p and p + 1 only.
     const std::size_t slabs = static_cast<std::size_t>(m_NZ + 1);
     const std::size_t chunks = (slabs + SlabsPerChunk - 1) / SlabsPerChunk;
-    std::vector<SlabCounts>    counts(slabs);
+    std::vector<SlabCounts> counts(slabs);
     std::vector<std::uint64_t> nans(chunks, 0);
-    ForEach(threader, chunks, [&](std::size_t chunk) {
-      ForEachSlabOfChunk(chunk, slabs, nans[chunk], [&](std::size_t s, const PlaneFlags & a, const PlaneFlags & b) {
-        counts[s].inPlane = CountInPlaneVertices(a);
-        counts[s].zEdges = CountZVertices(a, b);
-        ForEachSurfaceCube(a, b, [&](Index, Index, unsigned c) { counts[s].triangles += m_Table[c].numberOfTriangles; });
-      });
-    });
+    ForEach(threader,
+            chunks,
+            [&](std::size_t chunk)
+            {
+              ForEachSlabOfChunk(chunk,
+                                 slabs,
+                                 nans[chunk],
+                                 [&](std::size_t s, const PlaneFlags & a, const PlaneFlags & b)
+                                 {
+                                   counts[s].inPlane = CountInPlaneVertices(a);
+                                   counts[s].zEdges = CountZVertices(a, b);
+                                   ForEachSurfaceCube(a,
+                                                      b,
+                                                      [&](Index, Index, unsigned c)
+                                                      { counts[s].triangles += m_Table[c].numberOfTriangles; });
+                                 });
+            });
     const std::uint64_t nanVoxels = std::accumulate(nans.begin(), nans.end(), std::uint64_t{ 0 });
     if (nanVoxels > 0)
     {
@@ -163,30 +170,36 @@ public:
     ForEach(
       threader,
       chunks,
-      [&](std::size_t chunk) {
+      [&](std::size_t chunk)
+      {
         WorkSpaceLease lease(*this);
         PlaneVertexIds & current = lease.space->current;
         PlaneVertexIds & next = lease.space->next;
         std::uint64_t unused = 0;
-        bool          first = true;
-        ForEachSlabOfChunk(chunk, slabs, unused, [&](std::size_t s, const PlaneFlags & a, const PlaneFlags & b) {
-          const Index p = static_cast<Index>(s) - 1;
-          if (first)
-          {
-            FillInPlaneIds(p, a, vertexBase[s], current, true);
-            first = false;
-          }
-          else
-          {
-            std::swap(current.ids[0], next.ids[0]);
-            std::swap(current.ids[1], next.ids[1]);
-          }
-          FillZIds(p, a, b, vertexBase[s] + counts[s].inPlane, current);
-          // Plane p + 1's in-plane ids; its points are written here if its slab s + 1 is in this chunk.
-          const bool ownsNext = s + 1 < slabs && (s + 1) / SlabsPerChunk == chunk;
-          FillInPlaneIds(p + 1, b, vertexBase[s + 1], next, ownsNext);
-          EmitSlab(p, a, b, current, next, triangleBase[s], triangleBase[s + 1], statistics[chunk]);
-        });
+        bool first = true;
+        ForEachSlabOfChunk(chunk,
+                           slabs,
+                           unused,
+                           [&](std::size_t s, const PlaneFlags & a, const PlaneFlags & b)
+                           {
+                             const Index p = static_cast<Index>(s) - 1;
+                             if (first)
+                             {
+                               FillInPlaneIds(p, a, vertexBase[s], current, true);
+                               first = false;
+                             }
+                             else
+                             {
+                               std::swap(current.ids[0], next.ids[0]);
+                               std::swap(current.ids[1], next.ids[1]);
+                             }
+                             FillZIds(p, a, b, vertexBase[s] + counts[s].inPlane, current);
+                             // Plane p + 1's in-plane ids; its points are written here if its slab s + 1 is in this
+                             // chunk.
+                             const bool ownsNext = s + 1 < slabs && (s + 1) / SlabsPerChunk == chunk;
+                             FillInPlaneIds(p + 1, b, vertexBase[s + 1], next, ownsNext);
+                             EmitSlab(p, a, b, current, next, triangleBase[s], triangleBase[s + 1], statistics[chunk]);
+                           });
       },
       progress);
 
@@ -214,7 +227,7 @@ private:
   struct WorkSpace
   {
     PlaneVertexIds current, next;
-    PlaneFlags     a, b;
+    PlaneFlags a, b;
   };
   struct WorkSpaceLease
   {
@@ -245,7 +258,7 @@ private:
       extractor.m_Pool.push_back(std::move(space));
     }
     const IsoSurfaceExtractor & extractor;
-    std::unique_ptr<WorkSpace>  space;
+    std::unique_ptr<WorkSpace> space;
   };
 
   struct SlabStatistics
@@ -258,33 +271,48 @@ private:
 
   /** The conforming mode: the Delaunay triangulation of every C-vertex, then each recorded cube's
    * loops re-triangulated with its facets (read-only queries, in parallel). */
-  void
-  Conform(IsoSurfaceMesh & mesh, std::vector<SlabStatistics> & statistics, itk::MultiThreaderBase * threader) const
+  void Conform(IsoSurfaceMesh & mesh, std::vector<SlabStatistics> & statistics, itk::MultiThreaderBase * threader) const
   {
-    const auto        start = std::chrono::steady_clock::now();
+    const auto start = std::chrono::steady_clock::now();
     const std::size_t n = mesh.NumberOfPoints();
     std::vector<double> scaled(3 * n);
     for (std::size_t i = 0; i < 3 * n; ++i)
     {
       scaled[i] = mesh.points[i] * m_Parameters.spacing[i % 3];
     }
-    mesh.delaunay = DelaunayTriangulation::Build(scaled.data(), n);
+    mesh.delaunay = DelaunayTriangulation::Build(scaled.data(), n, true);
     const DelaunayTriangulation & delaunay = *mesh.delaunay;
-    ForEach(threader, statistics.size(), [&](std::size_t chunk) {
-      SlabStatistics & st = statistics[chunk];
-      for (const SurfaceCubeRecord & job : st.jobs)
-      {
-        const CubeConfiguration & conf = m_Table[job.configuration];
-        if (conf.tube || conf.largestLoop >= 4)
-        {
-          const ConformingCubeOutcome o = RetriangulateCubeOnDelaunay(
-            job.configuration, m_Table, job.ids.data(), delaunay, m_Triangles + 3 * job.firstTriangle);
-          st.conformingLoops += o.conformingLoops;
-          st.nonConformingLoops += o.nonConformingLoops;
-        }
-      }
-    });
-    mesh.conformity = MeasureDelaunayConformity(delaunay, mesh.triangles.data(), mesh.NumberOfTriangles());
+    ForEach(threader,
+            statistics.size(),
+            [&](std::size_t chunk)
+            {
+              SlabStatistics & st = statistics[chunk];
+              for (const SurfaceCubeRecord & job : st.jobs)
+              {
+                const CubeConfiguration & conf = m_Table[job.configuration];
+                if (conf.tube || conf.largestLoop >= 4)
+                {
+                  const ConformingCubeOutcome o = RetriangulateCubeOnDelaunay(
+                    job.configuration, m_Table, job.ids.data(), delaunay, m_Triangles + 3 * job.firstTriangle);
+                  st.conformingLoops += o.conformingLoops;
+                  st.nonConformingLoops += o.nonConformingLoops;
+                }
+              }
+            });
+    // Facets only here (the edge share is the validation suite's business).
+    mesh.conformity = {};
+    mesh.conformity.triangles = mesh.NumberOfTriangles();
+    std::vector<std::size_t> facets(statistics.size(), 0);
+    const std::size_t perChunk = (mesh.NumberOfTriangles() + statistics.size() - 1) / statistics.size();
+    ForEach(threader,
+            statistics.size(),
+            [&](std::size_t chunk)
+            {
+              const std::size_t first = std::min(mesh.NumberOfTriangles(), chunk * perChunk);
+              const std::size_t last = std::min(mesh.NumberOfTriangles(), first + perChunk);
+              facets[chunk] = CountDelaunayFacets(delaunay, m_Triangles + 3 * first, last - first);
+            });
+    mesh.conformity.facets = std::accumulate(facets.begin(), facets.end(), std::size_t{ 0 });
     if (mesh.conformity.facets != mesh.conformity.triangles)
     {
       // Steiner refinement, sequential and in output order: deterministic.
@@ -298,7 +326,8 @@ private:
       mesh.steinerPoints = refined.steinerPoints;
       mesh.residualNonConformingLoops = refined.residualLoops;
       mesh.refinementRounds = refined.rounds;
-      mesh.conformity = MeasureDelaunayConformity(delaunay, mesh.triangles.data(), mesh.NumberOfTriangles());
+      mesh.conformity.triangles = mesh.NumberOfTriangles();
+      mesh.conformity.facets = CountDelaunayFacets(delaunay, mesh.triangles.data(), mesh.NumberOfTriangles());
     }
     for (SlabStatistics & st : statistics)
     {
@@ -307,27 +336,17 @@ private:
     mesh.delaunaySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
-  Index
-  PlaneOffset(Index x, Index y) const
-  {
-    return (x + 1) + m_PX * (y + 1);
-  }
+  Index PlaneOffset(Index x, Index y) const { return (x + 1) + m_PX * (y + 1); }
 
-  bool
-  InImage(Index x, Index y, Index z) const
+  bool InImage(Index x, Index y, Index z) const
   {
     return x >= 0 && y >= 0 && z >= 0 && x < m_NX && y < m_NY && z < m_NZ;
   }
 
-  double
-  Value(Index x, Index y, Index z) const
-  {
-    return static_cast<double>(m_Buffer[x + m_NX * (y + m_NY * z)]);
-  }
+  double Value(Index x, Index y, Index z) const { return static_cast<double>(m_Buffer[x + m_NX * (y + m_NY * z)]); }
 
   /** Classifies padded plane z (z in [-1, nz]); counts its NaN voxels. */
-  void
-  ClassifyPlane(Index z, PlaneFlags & plane, std::uint64_t & nans) const
+  void ClassifyPlane(Index z, PlaneFlags & plane, std::uint64_t & nans) const
   {
     // The padding (x = -1, x = nx, rows y = -1 and y = ny) is written once, when the plane is
     // sized, and never changes: only the image voxels are classified each time.
@@ -348,11 +367,11 @@ private:
     {
       const TPixel * row = m_Buffer + m_NX * (y + m_NY * z);
       std::uint8_t * flags = &plane.flags[PlaneOffset(0, y)];
-      unsigned       inner = 0;
+      unsigned inner = 0;
       if (m_Parameters.selectLabel)
       {
         const TPixel label = m_Threshold.value;
-        const bool   possible = m_Threshold.representable;
+        const bool possible = m_Threshold.representable;
         for (Index x = 0; x < m_NX; ++x)
         {
           const std::uint8_t f = possible && row[x] == label;
@@ -363,7 +382,7 @@ private:
       else
       {
         const TPixel threshold = m_Threshold.value;
-        const bool   none = !m_Threshold.representable; // the level is above every value of the type
+        const bool none = !m_Threshold.representable; // the level is above every value of the type
         for (Index x = 0; x < m_NX; ++x)
         {
           const std::uint8_t f = !none && row[x] >= threshold;
@@ -388,16 +407,15 @@ private:
   }
 
   /** Runs f(s, planeFlags(s - 1), planeFlags(s)) for the slabs of one chunk, classifying each plane once. */
-  template <typename F>
-  void
-  ForEachSlabOfChunk(std::size_t chunk, std::size_t slabs, std::uint64_t & nans, F && f) const
+  template<typename F>
+  void ForEachSlabOfChunk(std::size_t chunk, std::size_t slabs, std::uint64_t & nans, F && f) const
   {
     const std::size_t first = chunk * SlabsPerChunk;
     const std::size_t last = std::min(slabs, first + SlabsPerChunk);
-    WorkSpaceLease    lease(*this);
-    PlaneFlags &      a = lease.space->a;
-    PlaneFlags &      b = lease.space->b;
-    std::uint64_t     ignored = 0;
+    WorkSpaceLease lease(*this);
+    PlaneFlags & a = lease.space->a;
+    PlaneFlags & b = lease.space->b;
+    std::uint64_t ignored = 0;
     // Each plane's NaNs are counted by the chunk whose slabs start with it.
     ClassifyPlane(static_cast<Index>(first) - 1, a, first == 0 ? nans : ignored);
     for (std::size_t s = first; s < last; ++s)
@@ -410,8 +428,7 @@ private:
 
   /** Row ranges that matter: when all the rows involved are uniform and equal, only the two
    * padded ends of the row can hold C-vertices or surface cubes. */
-  static bool
-  UniformRows(std::initializer_list<std::uint8_t> states, bool & allOuter)
+  static bool UniformRows(std::initializer_list<std::uint8_t> states, bool & allOuter)
   {
     const std::uint8_t s0 = *states.begin();
     for (const std::uint8_t s : states)
@@ -426,22 +443,22 @@ private:
   }
 
   /** Calls f(x, y, axis) for each C-vertex on an x- or y-edge of the plane, in id order. */
-  template <typename F>
-  void
-  ForEachInPlaneVertex(const PlaneFlags & a, F && f) const
+  template<typename F>
+  void ForEachInPlaneVertex(const PlaneFlags & a, F && f) const
   {
     for (Index y = -1; y <= m_NY; ++y)
     {
       const std::uint8_t * here = &a.flags[PlaneOffset(-1, y)];
       const std::uint8_t * front = y < m_NY ? here + m_PX : nullptr;
-      bool                 allOuter = false;
-      const bool           uniform = front ? UniformRows({ a.rowState[y + 1], a.rowState[y + 2] }, allOuter)
-                                           : UniformRows({ a.rowState[y + 1] }, allOuter);
+      bool allOuter = false;
+      const bool uniform = front ? UniformRows({ a.rowState[y + 1], a.rowState[y + 2] }, allOuter)
+                                 : UniformRows({ a.rowState[y + 1] }, allOuter);
       if (uniform && allOuter)
       {
         continue;
       }
-      auto visit = [&](Index i) {
+      auto visit = [&](Index i)
+      {
         const std::uint8_t f0 = here[i];
         if (i + 1 < m_PX && here[i + 1] != f0)
         {
@@ -476,9 +493,8 @@ private:
   }
 
   /** Calls f(x, y) for each C-vertex on a z-edge from plane a to plane b, in id order. */
-  template <typename F>
-  void
-  ForEachZVertex(const PlaneFlags & a, const PlaneFlags & b, F && f) const
+  template<typename F>
+  void ForEachZVertex(const PlaneFlags & a, const PlaneFlags & b, F && f) const
   {
     for (Index y = -1; y <= m_NY; ++y)
     {
@@ -505,16 +521,14 @@ private:
     }
   }
 
-  std::uint64_t
-  CountInPlaneVertices(const PlaneFlags & a) const
+  std::uint64_t CountInPlaneVertices(const PlaneFlags & a) const
   {
     std::uint64_t n = 0;
     ForEachInPlaneVertex(a, [&n](Index, Index, int) { ++n; });
     return n;
   }
 
-  std::uint64_t
-  CountZVertices(const PlaneFlags & a, const PlaneFlags & b) const
+  std::uint64_t CountZVertices(const PlaneFlags & a, const PlaneFlags & b) const
   {
     std::uint64_t n = 0;
     ForEachZVertex(a, b, [&n](Index, Index) { ++n; });
@@ -522,14 +536,13 @@ private:
   }
 
   /** Calls f(x, y, configuration) for every surface cube between planes a and b. */
-  template <typename F>
-  void
-  ForEachSurfaceCube(const PlaneFlags & a, const PlaneFlags & b, F && f) const
+  template<typename F>
+  void ForEachSurfaceCube(const PlaneFlags & a, const PlaneFlags & b, F && f) const
   {
     const Index dy = m_PX;
     for (Index y = -1; y < m_NY; ++y)
     {
-      bool       allOuter = false;
+      bool allOuter = false;
       const bool uniform =
         UniformRows({ a.rowState[y + 1], a.rowState[y + 2], b.rowState[y + 1], b.rowState[y + 2] }, allOuter);
       if (uniform && allOuter)
@@ -538,7 +551,8 @@ private:
       }
       const std::uint8_t * ra = &a.flags[PlaneOffset(-1, y)];
       const std::uint8_t * rb = &b.flags[PlaneOffset(-1, y)];
-      auto                 visit = [&](Index i) {
+      auto visit = [&](Index i)
+      {
         const unsigned c = unsigned(ra[i]) | unsigned(ra[i + 1]) << 1 | unsigned(ra[i + dy]) << 2 |
                            unsigned(ra[i + dy + 1]) << 3 | unsigned(rb[i]) << 4 | unsigned(rb[i + 1]) << 5 |
                            unsigned(rb[i + dy]) << 6 | unsigned(rb[i + dy + 1]) << 7;
@@ -559,7 +573,7 @@ private:
         if (i + 9 <= m_PX)
         {
           const std::uint64_t w = Word(ra + i);
-          const std::uint8_t  f = static_cast<std::uint8_t>(w & 1u);
+          const std::uint8_t f = static_cast<std::uint8_t>(w & 1u);
           if (UniformWord(w) && Word(ra + i + dy) == w && Word(rb + i) == w && Word(rb + i + dy) == w &&
               ra[i + 8] == f && ra[i + dy + 8] == f && rb[i + 8] == f && rb[i + dy + 8] == f)
           {
@@ -572,8 +586,7 @@ private:
     }
   }
 
-  double
-  EdgeParameter(Index x, Index y, Index z, int axis) const
+  double EdgeParameter(Index x, Index y, Index z, int axis) const
   {
     const Index xb = x + (axis == 0), yb = y + (axis == 1), zb = z + (axis == 2);
     if (m_Parameters.selectLabel || !InImage(x, y, z) || !InImage(xb, yb, zb))
@@ -585,33 +598,35 @@ private:
     return std::clamp(t, EdgeParameterEpsilon, 1.0 - EdgeParameterEpsilon);
   }
 
-  void
-  FillInPlaneIds(Index p, const PlaneFlags & a, std::uint64_t base, PlaneVertexIds & plane, bool writePoints) const
+  void FillInPlaneIds(Index p, const PlaneFlags & a, std::uint64_t base, PlaneVertexIds & plane, bool writePoints) const
   {
     std::uint64_t id = base;
-    ForEachInPlaneVertex(a, [&](Index x, Index y, int axis) {
-      plane.ids[axis][PlaneOffset(x, y)] = static_cast<std::uint32_t>(id);
-      if (writePoints)
-      {
-        WritePoint(id, x, y, p, axis);
-      }
-      ++id;
-    });
+    ForEachInPlaneVertex(a,
+                         [&](Index x, Index y, int axis)
+                         {
+                           plane.ids[axis][PlaneOffset(x, y)] = static_cast<std::uint32_t>(id);
+                           if (writePoints)
+                           {
+                             WritePoint(id, x, y, p, axis);
+                           }
+                           ++id;
+                         });
   }
 
-  void
-  FillZIds(Index p, const PlaneFlags & a, const PlaneFlags & b, std::uint64_t base, PlaneVertexIds & plane) const
+  void FillZIds(Index p, const PlaneFlags & a, const PlaneFlags & b, std::uint64_t base, PlaneVertexIds & plane) const
   {
     std::uint64_t id = base;
-    ForEachZVertex(a, b, [&](Index x, Index y) {
-      plane.ids[2][PlaneOffset(x, y)] = static_cast<std::uint32_t>(id);
-      WritePoint(id, x, y, p, 2);
-      ++id;
-    });
+    ForEachZVertex(a,
+                   b,
+                   [&](Index x, Index y)
+                   {
+                     plane.ids[2][PlaneOffset(x, y)] = static_cast<std::uint32_t>(id);
+                     WritePoint(id, x, y, p, 2);
+                     ++id;
+                   });
   }
 
-  void
-  WritePoint(std::uint64_t id, Index x, Index y, Index z, int axis) const
+  void WritePoint(std::uint64_t id, Index x, Index y, Index z, int axis) const
   {
     double * point = m_Points + 3 * id;
     point[0] = static_cast<double>(x);
@@ -620,72 +635,74 @@ private:
     point[axis] += EdgeParameter(x, y, z, axis);
   }
 
-  void
-  EmitSlab(Index                  p,
-           const PlaneFlags &     a,
-           const PlaneFlags &     b,
-           const PlaneVertexIds & current,
-           const PlaneVertexIds & next,
-           std::uint64_t          firstTriangle,
-           std::uint64_t          endTriangle,
-           SlabStatistics &       statistics) const
+  void EmitSlab(Index p,
+                const PlaneFlags & a,
+                const PlaneFlags & b,
+                const PlaneVertexIds & current,
+                const PlaneVertexIds & next,
+                std::uint64_t firstTriangle,
+                std::uint64_t endTriangle,
+                SlabStatistics & statistics) const
   {
-    const auto &    edges = CubeEdges();
+    const auto & edges = CubeEdges();
     std::uint32_t * out = m_Triangles + 3 * firstTriangle;
-    ForEachSurfaceCube(a, b, [&](Index x, Index y, unsigned c) {
-      const CubeConfiguration &     conf = m_Table[c];
-      std::array<LocalPoint, 12>    local;
-      std::array<std::uint32_t, 12> ids;
-      for (int l = 0; l < conf.numberOfLoops; ++l)
+    ForEachSurfaceCube(
+      a,
+      b,
+      [&](Index x, Index y, unsigned c)
       {
-        for (int i = 0; i < conf.loops[l].size; ++i)
+        const CubeConfiguration & conf = m_Table[c];
+        std::array<LocalPoint, 12> local;
+        std::array<std::uint32_t, 12> ids;
+        for (int l = 0; l < conf.numberOfLoops; ++l)
         {
-          const int        e = conf.loops[l].edges[i];
-          const CubeEdge & edge = edges[e];
-          const int        cx = edge.corner0 & 1, cy = (edge.corner0 >> 1) & 1, cz = (edge.corner0 >> 2) & 1;
-          const Index      vx = x + cx, vy = y + cy;
-          ids[e] = (cz ? next : current).ids[edge.axis][PlaneOffset(vx, vy)];
-          local[e] = { double(cx), double(cy), double(cz) };
-          local[e][edge.axis] = EdgeParameter(vx, vy, p + cz, edge.axis);
+          for (int i = 0; i < conf.loops[l].size; ++i)
+          {
+            const int e = conf.loops[l].edges[i];
+            const CubeEdge & edge = edges[e];
+            const int cx = edge.corner0 & 1, cy = (edge.corner0 >> 1) & 1, cz = (edge.corner0 >> 2) & 1;
+            const Index vx = x + cx, vy = y + cy;
+            ids[e] = (cz ? next : current).ids[edge.axis][PlaneOffset(vx, vy)];
+            local[e] = { double(cx), double(cy), double(cz) };
+            local[e][edge.axis] = EdgeParameter(vx, vy, p + cz, edge.axis);
+          }
         }
-      }
-      if (m_Parameters.mode == TriangulationMode::Conforming)
-      {
-        statistics.jobs.push_back({ static_cast<std::uint64_t>(out - m_Triangles) / 3, ids, std::uint8_t(c) });
-      }
-      std::array<LoopTriangle, 12>   triangles;
-      const CubeTriangulationOutcome o = TriangulateCube(c, m_Table, local.data(), triangles.data());
-      for (int t = 0; t < o.numberOfTriangles; ++t)
-      {
-        for (int k = 0; k < 3; ++k)
+        if (m_Parameters.mode == TriangulationMode::Conforming)
         {
-          *out++ = ids[triangles[t][k]];
+          statistics.jobs.push_back({ static_cast<std::uint64_t>(out - m_Triangles) / 3, ids, std::uint8_t(c) });
         }
-      }
-      ++statistics.surfaceCubes;
-      statistics.tubes += conf.tube;
-      statistics.loopsOfFourOrMore += o.loopsOfFourOrMore;
-      statistics.tieTriangles += o.ties;
-      statistics.failures += o.failures;
-    });
+        std::array<LoopTriangle, 12> triangles;
+        const CubeTriangulationOutcome o = TriangulateCube(c, m_Table, local.data(), triangles.data());
+        for (int t = 0; t < o.numberOfTriangles; ++t)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            *out++ = ids[triangles[t][k]];
+          }
+        }
+        ++statistics.surfaceCubes;
+        statistics.tubes += conf.tube;
+        statistics.loopsOfFourOrMore += o.loopsOfFourOrMore;
+        statistics.tieTriangles += o.ties;
+        statistics.failures += o.failures;
+      });
     if (out != m_Triangles + 3 * endTriangle)
     {
       throw std::logic_error("triangle count of a slab differs from the configuration table");
     }
   }
 
-  const TPixel *                 m_Buffer;
-  const Index                    m_NX, m_NY, m_NZ, m_PX, m_PY;
-  const IsoSurfaceParameters     m_Parameters;
+  const TPixel * m_Buffer;
+  const Index m_NX, m_NY, m_NZ, m_PX, m_PY;
+  const IsoSurfaceParameters m_Parameters;
   /** The level (or label) in the pixel type: v >= value exactly when double(v) >= level. */
   struct PixelThreshold
   {
     TPixel value{};
-    bool   representable{ true };
+    bool representable{ true };
   };
 
-  static PixelThreshold
-  LevelInPixelType(double level)
+  static PixelThreshold LevelInPixelType(double level)
   {
     using Limits = std::numeric_limits<TPixel>;
     if (std::isnan(level))
@@ -716,8 +733,7 @@ private:
     }
   }
 
-  static PixelThreshold
-  LabelInPixelType(double label)
+  static PixelThreshold LabelInPixelType(double label)
   {
     using Limits = std::numeric_limits<TPixel>;
     if (!(label >= double(Limits::lowest()) && label <= double(Limits::max())))
@@ -729,30 +745,31 @@ private:
   }
 
   const CubeConfigurationTable & m_Table;
-  const PixelThreshold           m_Threshold;
-  double *                       m_Points{ nullptr };
-  std::uint32_t *                m_Triangles{ nullptr };
-  mutable std::mutex                              m_PoolMutex;
+  const PixelThreshold m_Threshold;
+  double * m_Points{ nullptr };
+  std::uint32_t * m_Triangles{ nullptr };
+  mutable std::mutex m_PoolMutex;
   mutable std::vector<std::unique_ptr<WorkSpace>> m_Pool;
 };
 } // namespace
 
-template <typename TPixel>
-IsoSurfaceMesh
-ExtractIsoSurface(const TPixel *                      buffer,
-                  const std::array<std::size_t, 3> & size,
-                  const IsoSurfaceParameters &        parameters,
-                  itk::MultiThreaderBase *            threader,
-                  itk::ProcessObject *                progress)
+template<typename TPixel>
+IsoSurfaceMesh ExtractIsoSurface(const TPixel * buffer,
+                                 const std::array<std::size_t, 3> & size,
+                                 const IsoSurfaceParameters & parameters,
+                                 itk::MultiThreaderBase * threader,
+                                 itk::ProcessObject * progress)
 {
   IsoSurfaceExtractor<TPixel> extractor(buffer, size, parameters);
   return extractor.Run(threader, progress);
 }
 
 #define DCISO_INSTANTIATE_EXTRACTOR(T)                                                                                 \
-  template IsoSurfaceMesh ExtractIsoSurface<T>(                                                                        \
-    const T *, const std::array<std::size_t, 3> &, const IsoSurfaceParameters &, itk::MultiThreaderBase *,             \
-    itk::ProcessObject *);
+  template IsoSurfaceMesh ExtractIsoSurface<T>(const T *,                                                              \
+                                               const std::array<std::size_t, 3> &,                                     \
+                                               const IsoSurfaceParameters &,                                           \
+                                               itk::MultiThreaderBase *,                                               \
+                                               itk::ProcessObject *);
 DCISO_INSTANTIATE_EXTRACTOR(unsigned char)
 DCISO_INSTANTIATE_EXTRACTOR(short)
 DCISO_INSTANTIATE_EXTRACTOR(unsigned short)

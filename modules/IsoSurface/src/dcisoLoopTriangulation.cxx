@@ -12,16 +12,14 @@ namespace
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 
-Point
-ToPoint(const LocalPoint & p)
+Point ToPoint(const LocalPoint & p)
 {
   return Point(p[0], p[1], p[2]);
 }
 
 /** CGAL's orientation(a, b, c, d), exact: a floating-point determinant whose sign is certified by
  * Shewchuk's error bound for orient3d (stage A), and CGAL's exact predicate where it is not. */
-int
-ExactOrientation(const Point & a, const Point & b, const Point & c, const Point & d)
+int ExactOrientation(const Point & a, const Point & b, const Point & c, const Point & d)
 {
   // Shewchuk's orient3d(a, b, c, d) = det[a - d; b - d; c - d] = -CGAL::orientation(a, b, c, d).
   const double adx = a.x() - d.x(), bdx = b.x() - d.x(), cdx = c.x() - d.x();
@@ -36,7 +34,7 @@ ExactOrientation(const Point & a, const Point & b, const Point & c, const Point 
                            (std::abs(adxbdy) + std::abs(bdxady)) * std::abs(cdz);
   constexpr double epsilon = 1.1102230246251565e-16; // 2^-53
   constexpr double boundA = (7.0 + 56.0 * epsilon) * epsilon;
-  const double     bound = boundA * permanent;
+  const double bound = boundA * permanent;
   if (det > bound)
   {
     return -1;
@@ -49,22 +47,22 @@ ExactOrientation(const Point & a, const Point & b, const Point & c, const Point 
 }
 
 /** +1 when `other` lies on the fat side of the outward triangle (a, b, c), 0 on its plane, -1 otherwise. */
-int
-FatSide(const Point & a, const Point & b, const Point & c, const Point & other, bool innerIsFat)
+int FatSide(const Point & a, const Point & b, const Point & c, const Point & other, bool innerIsFat)
 {
   const int o = ExactOrientation(a, b, c, other);
   return innerIsFat ? -o : o;
 }
 } // namespace
 
-int
-Orientation(const LocalPoint & a, const LocalPoint & b, const LocalPoint & c, const LocalPoint & d)
+int Orientation(const LocalPoint & a, const LocalPoint & b, const LocalPoint & c, const LocalPoint & d)
 {
   return ExactOrientation(ToPoint(a), ToPoint(b), ToPoint(c), ToPoint(d));
 }
 
-LoopTriangulationOutcome
-TriangulateLoopOnHull(const LocalPoint * points, int size, bool innerIsFat, LoopTriangle * triangles)
+LoopTriangulationOutcome TriangulateLoopOnHull(const LocalPoint * points,
+                                               int size,
+                                               bool innerIsFat,
+                                               LoopTriangle * triangles)
 {
   LoopTriangulationOutcome outcome;
   outcome.numberOfTriangles = size - 2;
@@ -95,7 +93,8 @@ TriangulateLoopOnHull(const LocalPoint * points, int size, bool innerIsFat, Loop
     outcome.ties = side == 0 ? 2 : 0;
     return outcome;
   }
-  auto verdict = [&](int i, int j, int m) {
+  auto verdict = [&](int i, int j, int m)
+  {
     bool tie = false;
     for (int x = 0; x < size; ++x)
     {
@@ -123,13 +122,12 @@ TriangulateLoopOnHull(const LocalPoint * points, int size, bool innerIsFat, Loop
   return outcome;
 }
 
-LoopTriangulationOutcome
-TriangulateTubeOnHull(const LocalPoint * loopA,
-                      const LocalPoint * loopB,
-                      const LocalPoint & fatCornerA,
-                      const LocalPoint & fatCornerB,
-                      bool               innerIsFat,
-                      LoopTriangle *     triangles)
+LoopTriangulationOutcome TriangulateTubeOnHull(const LocalPoint * loopA,
+                                               const LocalPoint * loopB,
+                                               const LocalPoint & fatCornerA,
+                                               const LocalPoint & fatCornerB,
+                                               bool innerIsFat,
+                                               LoopTriangle * triangles)
 {
   // Vertices 0-2: loop A, 3-5: loop B, 6-7: the two fat corners.
   std::array<Point, 8> p;
@@ -140,7 +138,8 @@ TriangulateTubeOnHull(const LocalPoint * loopA,
   }
   p[6] = ToPoint(fatCornerA);
   p[7] = ToPoint(fatCornerB);
-  auto verdict = [&](const LoopTriangle & t) {
+  auto verdict = [&](const LoopTriangle & t)
+  {
     bool tie = false;
     for (int x = 0; x < 8; ++x)
     {
@@ -183,15 +182,14 @@ TriangulateTubeOnHull(const LocalPoint * loopA,
   return best;
 }
 
-CubeTriangulationOutcome
-TriangulateCube(unsigned                       configuration,
-                const CubeConfigurationTable & table,
-                const LocalPoint *             edgePoints,
-                LoopTriangle *                 triangles)
+CubeTriangulationOutcome TriangulateCube(unsigned configuration,
+                                         const CubeConfigurationTable & table,
+                                         const LocalPoint * edgePoints,
+                                         LoopTriangle * triangles)
 {
   const CubeConfiguration & conf = table[configuration];
-  const bool                innerIsFat = InnerIsFat(table.Pair());
-  CubeTriangulationOutcome  outcome;
+  const bool innerIsFat = InnerIsFat(table.Pair());
+  CubeTriangulationOutcome outcome;
   std::array<std::array<LocalPoint, MaximumLoopSize>, MaximumLoopsPerCube> local;
   for (int l = 0; l < conf.numberOfLoops; ++l)
   {
@@ -203,9 +201,10 @@ TriangulateCube(unsigned                       configuration,
   if (conf.tube)
   {
     // Each edge of a tube loop joins the fat corner it surrounds to a thin corner.
-    auto fatCorner = [&](int edgeId) {
+    auto fatCorner = [&](int edgeId)
+    {
       const CubeEdge & e = CubeEdges()[edgeId];
-      const int        c = (((configuration >> e.corner0) & 1u) != 0) == innerIsFat ? e.corner0 : e.corner1;
+      const int c = (((configuration >> e.corner0) & 1u) != 0) == innerIsFat ? e.corner0 : e.corner1;
       return LocalPoint{ double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1) };
     };
     const LoopTriangulationOutcome o = TriangulateTubeOnHull(local[0].data(),
@@ -228,8 +227,8 @@ TriangulateCube(unsigned                       configuration,
   }
   for (int l = 0; l < conf.numberOfLoops; ++l)
   {
-    const int                      k = conf.loops[l].size;
-    LoopTriangle *                 out = triangles + outcome.numberOfTriangles;
+    const int k = conf.loops[l].size;
+    LoopTriangle * out = triangles + outcome.numberOfTriangles;
     const LoopTriangulationOutcome o = TriangulateLoopOnHull(local[l].data(), k, innerIsFat, out);
     for (int t = 0; t < o.numberOfTriangles; ++t)
     {

@@ -21,9 +21,8 @@ enum class TriangleVerdict : std::uint8_t
 /** Finds a triangulation of the polygon 0..k-1 whose triangles all pass `verdict(i, j, m)`
  * (i < j < m), with the fewest ties; among equals, the smallest apex wins. Returns false if none.
  * Triangles are written as (i, j, m) with i < j < m, i.e. in the polygon's orientation. */
-template <typename TVerdict>
-bool
-TriangulatePolygonByChords(int k, TVerdict && verdict, LoopTriangle * triangles, int & ties)
+template<typename TVerdict>
+bool TriangulatePolygonByChords(int k, TVerdict && verdict, LoopTriangle * triangles, int & ties)
 {
   constexpr int N = MaximumLoopSize;
   constexpr int Unreachable = std::numeric_limits<int>::max() / 4;
@@ -67,8 +66,8 @@ TriangulatePolygonByChords(int k, TVerdict && verdict, LoopTriangle * triangles,
   ties = cost[0][k - 1];
   // Unfold the chosen chords.
   std::array<std::array<int, 2>, N> stack;
-  int                               top = 0;
-  int                               written = 0;
+  int top = 0;
+  int written = 0;
   stack[top++] = { 0, k - 1 };
   while (top > 0)
   {
@@ -88,11 +87,10 @@ TriangulatePolygonByChords(int k, TVerdict && verdict, LoopTriangle * triangles,
 /** The tube of figure 1(d): a band of 6 triangles between loop A (vertices 0-2) and loop B
  * (vertices 3-5). A band is a closed path of rungs (a_i, b_j): an A-step adds the triangle
  * (a_i, a_i+1, b_j), a B-step the triangle (b_j-1, b_j, a_i), so that shared rungs are traversed
- * in opposite directions. Tries the 3 starting rungs at a_0 and the 18 interleaved step orders; keeps the band
+ * in opposite directions. Tries the 3 starting rungs at a_0 and the 14 interleaved step orders (of 20); keeps the band
  * whose triangles all pass `verdict(triangle)` with the fewest ties. Returns false if none. */
-template <typename TVerdict>
-bool
-TriangulateBand(TVerdict && verdict, LoopTriangle * triangles, int & ties)
+template<typename TVerdict>
+bool TriangulateBand(TVerdict && verdict, LoopTriangle * triangles, int & ties)
 {
   int bestTies = 7;
   for (int startB = 0; startB < 3; ++startB)
@@ -109,8 +107,8 @@ TriangulateBand(TVerdict && verdict, LoopTriangle * triangles, int & ties)
         continue;
       }
       std::array<LoopTriangle, 6> band;
-      int                         i = 0, j = startB, bandTies = 0;
-      bool                        valid = true;
+      int i = 0, j = startB, bandTies = 0;
+      bool valid = true;
       for (int s = 0; s < 6 && valid; ++s)
       {
         if ((steps >> s) & 1u)

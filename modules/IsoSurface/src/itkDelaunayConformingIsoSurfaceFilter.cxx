@@ -5,20 +5,17 @@
 
 namespace dciso
 {
-std::ostream &
-operator<<(std::ostream & os, ConnectednessPair pair)
+std::ostream & operator<<(std::ostream & os, ConnectednessPair pair)
 {
   return os << "(" << ToString(pair) << ")";
 }
 
-std::ostream &
-operator<<(std::ostream & os, TriangulationMode mode)
+std::ostream & operator<<(std::ostream & os, TriangulationMode mode)
 {
   return os << (mode == TriangulationMode::Hull ? "hull" : "conforming");
 }
 
-TriangulationMode
-ParseTriangulationMode(const std::string & text)
+TriangulationMode ParseTriangulationMode(const std::string & text)
 {
   if (text == "hull")
   {

@@ -20,16 +20,17 @@ namespace
 {
 struct CorpusEntry
 {
-  std::string         name;
-  ImageType::Pointer  image;
-  double              level;
+  std::string name;
+  ImageType::Pointer image;
+  double level;
 };
 
-template <typename TSource>
-ImageType::Pointer
-Render(typename TSource::Pointer source, std::array<unsigned, 3> size, std::array<double, 3> spacing = { 1, 1, 1 })
+template<typename TSource>
+ImageType::Pointer Render(typename TSource::Pointer source,
+                          std::array<unsigned, 3> size,
+                          std::array<double, 3> spacing = { 1, 1, 1 })
 {
-  ImageType::SizeType    s;
+  ImageType::SizeType s;
   ImageType::SpacingType sp;
   for (int i = 0; i < 3; ++i)
   {
@@ -45,25 +46,34 @@ Render(typename TSource::Pointer source, std::array<unsigned, 3> size, std::arra
 }
 
 /** The shape corpus: every test below runs over all of it (geometry-central's MeshAssetSuite idea). */
-const std::vector<CorpusEntry> &
-Corpus()
+const std::vector<CorpusEntry> & Corpus()
 {
-  static const std::vector<CorpusEntry> corpus = [] {
+  static const std::vector<CorpusEntry> corpus = []
+  {
     std::vector<CorpusEntry> c;
-    auto ellipsoid = [](dciso::PhantomRendering r) {
+    auto ellipsoid = [](dciso::PhantomRendering r)
+    {
       auto s = itk::EllipsoidImageSource<ImageType>::New();
       s->SetSemiAxes({ 10, 7, 5 });
       s->SetRendering(r);
       return s;
     };
-    c.push_back({ "grey ellipsoid", Render<itk::EllipsoidImageSource<ImageType>>(ellipsoid(dciso::PhantomRendering::Grey), { 24, 24, 24 }), 100 });
+    c.push_back(
+      { "grey ellipsoid",
+        Render<itk::EllipsoidImageSource<ImageType>>(ellipsoid(dciso::PhantomRendering::Grey), { 24, 24, 24 }),
+        100 });
     c.push_back({ "anisotropic grey ellipsoid",
-                  Render<itk::EllipsoidImageSource<ImageType>>(ellipsoid(dciso::PhantomRendering::Grey), { 48, 36, 10 }, { 0.5, 0.5, 2.0 }),
+                  Render<itk::EllipsoidImageSource<ImageType>>(
+                    ellipsoid(dciso::PhantomRendering::Grey), { 48, 36, 10 }, { 0.5, 0.5, 2.0 }),
                   100 });
-    c.push_back({ "binary ellipsoid", Render<itk::EllipsoidImageSource<ImageType>>(ellipsoid(dciso::PhantomRendering::Binary), { 24, 24, 24 }), 0.5 });
-    c.push_back({ "partial-volume ellipsoid",
-                  Render<itk::EllipsoidImageSource<ImageType>>(ellipsoid(dciso::PhantomRendering::PartialVolume), { 24, 24, 24 }),
-                  0.5 });
+    c.push_back(
+      { "binary ellipsoid",
+        Render<itk::EllipsoidImageSource<ImageType>>(ellipsoid(dciso::PhantomRendering::Binary), { 24, 24, 24 }),
+        0.5 });
+    c.push_back(
+      { "partial-volume ellipsoid",
+        Render<itk::EllipsoidImageSource<ImageType>>(ellipsoid(dciso::PhantomRendering::PartialVolume), { 24, 24, 24 }),
+        0.5 });
     for (unsigned genus : { 1u, 2u })
     {
       auto t = itk::TorusImageSource<ImageType>::New();
@@ -71,9 +81,10 @@ Corpus()
       t->SetMinorRadius(4);
       t->SetGenus(genus);
       c.push_back({ genus == 1 ? "torus" : "double torus",
-                    Render<itk::TorusImageSource<ImageType>>(t, { genus == 1 ? 32u : 56u, 32, 14 }), 100 });
+                    Render<itk::TorusImageSource<ImageType>>(t, { genus == 1 ? 32u : 56u, 32, 14 }),
+                    100 });
     }
-    auto                        bone = itk::TrabecularBoneImageSource<ImageType>::New();
+    auto bone = itk::TrabecularBoneImageSource<ImageType>::New();
     dciso::TrabecularParameters p;
     p.containerRadius = 14;
     p.period = 8;
@@ -100,22 +111,20 @@ Corpus()
 
 struct Surface
 {
-  dciso::test::MeshArrays                    arrays;
-  dciso::SurfaceMeshReport                   report;
+  dciso::test::MeshArrays arrays;
+  dciso::SurfaceMeshReport report;
   itk::DelaunayConformingIsoSurfaceFilter<ImageType>::Pointer filter;
 };
 
 /** The cases where the Steiner refinement gives up on 1 or 2 loops (measured, see docs/conformity.md):
  * the grey bone phantom under (18,6) and (26,6), grey noise under (6,26). */
-bool
-KnownResidual(const std::string & name, ConnectednessPair pair)
+bool KnownResidual(const std::string & name, ConnectednessPair pair)
 {
   return (name == "bone" && (pair == ConnectednessPair::Pair18_6 || pair == ConnectednessPair::Pair26_6)) ||
          (name == "noise" && pair == ConnectednessPair::Pair6_26);
 }
 
-Surface
-Extract(const CorpusEntry & entry, ConnectednessPair pair, TriangulationMode mode)
+Surface Extract(const CorpusEntry & entry, ConnectednessPair pair, TriangulationMode mode)
 {
   Surface s;
   s.filter = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
@@ -178,7 +187,7 @@ TEST(ConformingMode, HandsItsDelaunayTriangulationOn)
 {
   const auto & entry = Corpus().front();
   const Surface s = Extract(entry, ConnectednessPair::Pair6_18, TriangulationMode::Conforming);
-  const auto    delaunay = s.filter->GetDelaunayTriangulation();
+  const auto delaunay = s.filter->GetDelaunayTriangulation();
   ASSERT_TRUE(delaunay);
   EXPECT_EQ(delaunay->NumberOfVertices(), s.report.numberOfPoints);
   EXPECT_GT(delaunay->NumberOfFiniteCells(), delaunay->NumberOfVertices());
@@ -192,8 +201,8 @@ TEST(ConformingMode, HullModeIsNotAlwaysConformingWhichIsWhyThisModeExists)
 {
   // DESIGN.md's measurement: on a grey ellipsoid, (6,18) hull triangles are often not Delaunay.
   const auto & entry = Corpus().front();
-  const auto   hull = Extract(entry, ConnectednessPair::Pair6_18, TriangulationMode::Hull);
-  const auto   measured = dciso::MeasureDelaunayConformity(hull.arrays.points, hull.arrays.triangles);
+  const auto hull = Extract(entry, ConnectednessPair::Pair6_18, TriangulationMode::Hull);
+  const auto measured = dciso::MeasureDelaunayConformity(hull.arrays.points, hull.arrays.triangles);
   EXPECT_LT(measured.FacetShare(), 0.9);
 }
 
@@ -205,7 +214,8 @@ TEST(ConformingMode, DoesNotDependOnTheNumberOfThreads)
     {
       continue;
     }
-    auto run = [&](unsigned threads) {
+    auto run = [&](unsigned threads)
+    {
       auto filter = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
       filter->SetInput(entry.image);
       filter->SetLevel(entry.level);

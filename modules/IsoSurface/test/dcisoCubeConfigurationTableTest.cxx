@@ -21,22 +21,19 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 namespace
 {
-bool
-Inner(unsigned configuration, int corner)
+bool Inner(unsigned configuration, int corner)
 {
   return (configuration >> corner) & 1u;
 }
 
-bool
-HasCVertex(unsigned configuration, int edge)
+bool HasCVertex(unsigned configuration, int edge)
 {
   return Inner(configuration, CubeEdges()[edge].corner0) != Inner(configuration, CubeEdges()[edge].corner1);
 }
 
 using OrientedTriangle = std::array<int, 3>;
 
-OrientedTriangle
-Canonical(int a, int b, int c)
+OrientedTriangle Canonical(int a, int b, int c)
 {
   OrientedTriangle t{ a, b, c };
   while (t[0] != std::min({ a, b, c }))
@@ -46,20 +43,20 @@ Canonical(int a, int b, int c)
   return t;
 }
 
-bool
-Adjacent(int a, int b, int adjacency)
+bool Adjacent(int a, int b, int adjacency)
 {
   const int differing = static_cast<int>(std::bitset<3>(unsigned(a ^ b)).count());
   return differing >= 1 && differing <= (adjacency == 6 ? 1 : adjacency == 18 ? 2 : 3);
 }
 
 /** Hull facets made only of C-vertices, over the hulls of each fat component and its C-vertices. */
-std::set<OrientedTriangle>
-BruteForceHullFacets(unsigned configuration, ConnectednessPair pair, const std::array<LocalPoint, 12> & position)
+std::set<OrientedTriangle> BruteForceHullFacets(unsigned configuration,
+                                                ConnectednessPair pair,
+                                                const std::array<LocalPoint, 12> & position)
 {
   const bool innerIsFat = dciso::InnerIsFat(pair);
-  const int  adjacency = innerIsFat ? dciso::InnerAdjacency(pair) : dciso::OuterAdjacency(pair);
-  auto       fat = [&](int c) { return Inner(configuration, c) == innerIsFat; };
+  const int adjacency = innerIsFat ? dciso::InnerAdjacency(pair) : dciso::OuterAdjacency(pair);
+  auto fat = [&](int c) { return Inner(configuration, c) == innerIsFat; };
   // Components of fat corners.
   std::array<int, 8> component;
   component.fill(-1);
@@ -92,7 +89,7 @@ BruteForceHullFacets(unsigned configuration, ConnectednessPair pair, const std::
   {
     // Points: ids 0..11 for C-vertices, 100 + c for corners.
     std::vector<std::pair<int, Kernel::Point_3>> points;
-    std::vector<int>                             cVertices;
+    std::vector<int> cVertices;
     for (int c = 0; c < 8; ++c)
     {
       if (component[c] == f)
@@ -103,16 +100,14 @@ BruteForceHullFacets(unsigned configuration, ConnectednessPair pair, const std::
     for (int e = 0; e < 12; ++e)
     {
       const auto & edge = CubeEdges()[e];
-      if (HasCVertex(configuration, e) &&
-          (component[edge.corner0] == f || component[edge.corner1] == f))
+      if (HasCVertex(configuration, e) && (component[edge.corner0] == f || component[edge.corner1] == f))
       {
         points.push_back({ e, Kernel::Point_3(position[e][0], position[e][1], position[e][2]) });
         cVertices.push_back(e);
       }
     }
-    auto pointOf = [&](int id) {
-      return std::find_if(points.begin(), points.end(), [id](const auto & p) { return p.first == id; })->second;
-    };
+    auto pointOf = [&](int id)
+    { return std::find_if(points.begin(), points.end(), [id](const auto & p) { return p.first == id; })->second; };
     for (std::size_t i = 0; i < cVertices.size(); ++i)
     {
       for (std::size_t j = i + 1; j < cVertices.size(); ++j)
@@ -120,7 +115,7 @@ BruteForceHullFacets(unsigned configuration, ConnectednessPair pair, const std::
         for (std::size_t k = j + 1; k < cVertices.size(); ++k)
         {
           const int a = cVertices[i], b = cVertices[j], c = cVertices[k];
-          int       positive = 0, negative = 0, zero = 0;
+          int positive = 0, negative = 0, zero = 0;
           for (const auto & [id, p] : points)
           {
             if (id == a || id == b || id == c)
@@ -155,9 +150,9 @@ TEST(CubeConfigurationTable, LoopsFollowTheRules)
     const auto & table = CubeConfigurationTable::Get(pair);
     for (unsigned c = 0; c < 256; ++c)
     {
-      const auto &         conf = table[c];
+      const auto & conf = table[c];
       std::array<int, 12> seen{};
-      int                  triangles = 0;
+      int triangles = 0;
       for (int l = 0; l < conf.numberOfLoops; ++l)
       {
         const auto & loop = conf.loops[l];
@@ -167,7 +162,8 @@ TEST(CubeConfigurationTable, LoopsFollowTheRules)
         {
           ++seen[loop.edges[i]];
           // Consecutive C-vertices share a cube face: their edges have a common corner plane.
-          EXPECT_TRUE(dciso::CubeEdgesShareAFace(loop.edges[i], loop.edges[(i + 1) % loop.size])) << "C-edge leaves its face";
+          EXPECT_TRUE(dciso::CubeEdgesShareAFace(loop.edges[i], loop.edges[(i + 1) % loop.size]))
+            << "C-edge leaves its face";
         }
       }
       for (int e = 0; e < 12; ++e)
@@ -205,9 +201,9 @@ TEST(CubeConfigurationTable, FaceRuleDependsOnKappa)
 
 TEST(CubeConfigurationTable, TriangulationsAreTheLocalConvexHullFacets)
 {
-  std::mt19937_64                        random(20261214);
+  std::mt19937_64 random(20261214);
   std::uniform_real_distribution<double> t(0.02, 0.98);
-  int                                    compared = 0;
+  int compared = 0;
   for (const auto pair : dciso::AllConnectednessPairs)
   {
     const auto & table = CubeConfigurationTable::Get(pair);
@@ -224,7 +220,7 @@ TEST(CubeConfigurationTable, TriangulationsAreTheLocalConvexHullFacets)
           position[e][edge.axis] = t(random);
         }
         std::array<LoopTriangle, 12> triangles;
-        const auto                   outcome = dciso::TriangulateCube(c, table, position.data(), triangles.data());
+        const auto outcome = dciso::TriangulateCube(c, table, position.data(), triangles.data());
         ASSERT_EQ(outcome.failures, 0);
         ASSERT_EQ(outcome.ties, 0) << "random positions should be generic";
         std::set<OrientedTriangle> ours;
@@ -244,10 +240,10 @@ TEST(CubeConfigurationTable, TriangulationsAreTheLocalConvexHullFacets)
 
 TEST(LoopTriangulation, FilteredOrientationAgreesWithCgalIncludingTies)
 {
-  std::mt19937_64                        random(99);
+  std::mt19937_64 random(99);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::uniform_int_distribution<int>     coarse(0, 4);
-  int                                    zeros = 0;
+  std::uniform_int_distribution<int> coarse(0, 4);
+  int zeros = 0;
   for (int trial = 0; trial < 200000; ++trial)
   {
     std::array<LocalPoint, 4> p;

@@ -2,8 +2,7 @@
 
 namespace dciso::test
 {
-MeshArrays
-ToArrays(const SurfaceMesh * mesh)
+MeshArrays ToArrays(const SurfaceMesh * mesh)
 {
   MeshArrays arrays;
   arrays.points.reserve(3 * mesh->GetNumberOfPoints());
@@ -24,8 +23,7 @@ ToArrays(const SurfaceMesh * mesh)
   return arrays;
 }
 
-SurfaceMeshReport
-Analyze(const SurfaceMesh * mesh)
+SurfaceMeshReport Analyze(const SurfaceMesh * mesh)
 {
   const MeshArrays arrays = ToArrays(mesh);
   return AnalyzeSurfaceMesh(arrays.points, arrays.triangles);

@@ -18,23 +18,20 @@ using SurfaceMesh = dciso::SurfaceMesh;
 
 struct MeshArrays
 {
-  std::vector<double>        points;
+  std::vector<double> points;
   std::vector<std::uint32_t> triangles;
 };
 
 /** Points and triangle ids of an itk::Mesh of triangles. */
-MeshArrays
-ToArrays(const SurfaceMesh * mesh);
+MeshArrays ToArrays(const SurfaceMesh * mesh);
 
-SurfaceMeshReport
-Analyze(const SurfaceMesh * mesh);
+SurfaceMeshReport Analyze(const SurfaceMesh * mesh);
 
 /** Inner flags (value >= level) of an image, x fastest. */
-template <typename TImage>
-std::vector<std::uint8_t>
-InnerFlags(const TImage * image, double level)
+template<typename TImage>
+std::vector<std::uint8_t> InnerFlags(const TImage * image, double level)
 {
-  const std::size_t         n = image->GetBufferedRegion().GetNumberOfPixels();
+  const std::size_t n = image->GetBufferedRegion().GetNumberOfPixels();
   std::vector<std::uint8_t> flags(n);
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -43,21 +40,19 @@ InnerFlags(const TImage * image, double level)
   return flags;
 }
 
-template <typename TImage>
-std::array<std::size_t, 3>
-SizeOf(const TImage * image)
+template<typename TImage>
+std::array<std::size_t, 3> SizeOf(const TImage * image)
 {
   const auto s = image->GetLargestPossibleRegion().GetSize();
   return { s[0], s[1], s[2] };
 }
 
 /** A new image of the given size with unit spacing, filled with `values` (x fastest). */
-template <typename TPixel>
-typename itk::Image<TPixel, 3>::Pointer
-MakeImage(std::array<unsigned, 3> size, const std::vector<TPixel> & values)
+template<typename TPixel>
+typename itk::Image<TPixel, 3>::Pointer MakeImage(std::array<unsigned, 3> size, const std::vector<TPixel> & values)
 {
   using ImageType = itk::Image<TPixel, 3>;
-  auto                         image = ImageType::New();
+  auto image = ImageType::New();
   typename ImageType::SizeType s;
   for (int i = 0; i < 3; ++i)
   {

@@ -24,9 +24,8 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-template <typename TImage>
-SurfaceMesh::Pointer
-Surface(const TImage * image, double level, ConnectednessPair pair, unsigned threads = 0)
+template<typename TImage>
+SurfaceMesh::Pointer Surface(const TImage * image, double level, ConnectednessPair pair, unsigned threads = 0)
 {
   auto filter = itk::DelaunayConformingIsoSurfaceFilter<TImage>::New();
   filter->SetInput(image);
@@ -43,9 +42,8 @@ Surface(const TImage * image, double level, ConnectednessPair pair, unsigned thr
 }
 
 /** Closed, oriented, manifold, outward, clean, and chi = 2 chi(digital object). */
-template <typename TImage>
-void
-ExpectTopologicallyRight(const TImage * image, double level, ConnectednessPair pair, const std::string & what)
+template<typename TImage>
+void ExpectTopologicallyRight(const TImage * image, double level, ConnectednessPair pair, const std::string & what)
 {
   const auto mesh = Surface(image, level, pair);
   const auto report = Analyze(mesh);
@@ -63,13 +61,14 @@ ExpectTopologicallyRight(const TImage * image, double level, ConnectednessPair p
   }
 }
 
-template <typename TImage>
-typename TImage::Pointer
-EllipsoidImage(std::array<unsigned, 3> size, std::array<double, 3> spacing, dciso::Vector3 axes,
-               dciso::PhantomRendering rendering = dciso::PhantomRendering::Grey)
+template<typename TImage>
+typename TImage::Pointer EllipsoidImage(std::array<unsigned, 3> size,
+                                        std::array<double, 3> spacing,
+                                        dciso::Vector3 axes,
+                                        dciso::PhantomRendering rendering = dciso::PhantomRendering::Grey)
 {
-  auto                                                     source = itk::EllipsoidImageSource<TImage>::New();
-  typename itk::EllipsoidImageSource<TImage>::SizeType    s;
+  auto source = itk::EllipsoidImageSource<TImage>::New();
+  typename itk::EllipsoidImageSource<TImage>::SizeType s;
   typename itk::EllipsoidImageSource<TImage>::SpacingType sp;
   for (int i = 0; i < 3; ++i)
   {
@@ -86,8 +85,7 @@ EllipsoidImage(std::array<unsigned, 3> size, std::array<double, 3> spacing, dcis
   return image;
 }
 
-double
-EllipsoidArea(dciso::Vector3 axes)
+double EllipsoidArea(dciso::Vector3 axes)
 {
   auto source = itk::EllipsoidImageSource<itk::Image<float, 3>>::New();
   source->SetSemiAxes(axes);
@@ -97,7 +95,7 @@ EllipsoidArea(dciso::Vector3 axes)
 
 TEST(IsoSurfaceFilter, EverySingleBlockConfigurationForEveryPair)
 {
-  std::mt19937                          random(5);
+  std::mt19937 random(5);
   std::uniform_real_distribution<float> u(0.05f, 1.0f);
   for (const auto pair : dciso::AllConnectednessPairs)
   {
@@ -110,10 +108,10 @@ TEST(IsoSurfaceFilter, EverySingleBlockConfigurationForEveryPair)
         grey[i] = inner ? 0.5f + u(random) : 0.5f - u(random);
         binary[i] = inner ? 1.0f : 0.0f;
       }
-      ExpectTopologicallyRight(MakeImage<float>({ 2, 2, 2 }, grey).GetPointer(), 0.5, pair,
-                               "grey block " + std::to_string(c));
-      ExpectTopologicallyRight(MakeImage<float>({ 2, 2, 2 }, binary).GetPointer(), 0.5, pair,
-                               "binary block " + std::to_string(c));
+      ExpectTopologicallyRight(
+        MakeImage<float>({ 2, 2, 2 }, grey).GetPointer(), 0.5, pair, "grey block " + std::to_string(c));
+      ExpectTopologicallyRight(
+        MakeImage<float>({ 2, 2, 2 }, binary).GetPointer(), 0.5, pair, "binary block " + std::to_string(c));
     }
   }
 }
@@ -124,7 +122,7 @@ TEST(IsoSurfaceFilter, NoiseBinaryAndTiesAreClosedManifoldsWithTheDigitalTopolog
   for (const auto pair : dciso::AllConnectednessPairs)
   {
     std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
-    std::vector<float>                    noise(14 * 13 * 12);
+    std::vector<float> noise(14 * 13 * 12);
     for (float & v : noise)
     {
       v = uniform(random);
@@ -133,22 +131,22 @@ TEST(IsoSurfaceFilter, NoiseBinaryAndTiesAreClosedManifoldsWithTheDigitalTopolog
 
     // Integer values equal to the level: t is 0 or 1 and must be clamped.
     std::uniform_int_distribution<int> small(0, 4);
-    std::vector<short>                 ties(12 * 12 * 12);
+    std::vector<short> ties(12 * 12 * 12);
     for (short & v : ties)
     {
       v = static_cast<short>(small(random));
     }
     ExpectTopologicallyRight(MakeImage<short>({ 12, 12, 12 }, ties).GetPointer(), 2.0, pair, "integer ties");
 
-    std::bernoulli_distribution        coin(0.5);
-    std::vector<unsigned char>         binary(16 * 15 * 14);
+    std::bernoulli_distribution coin(0.5);
+    std::vector<unsigned char> binary(16 * 15 * 14);
     for (unsigned char & v : binary)
     {
       v = coin(random);
     }
     ExpectTopologicallyRight(MakeImage<unsigned char>({ 16, 15, 14 }, binary).GetPointer(), 0.5, pair, "binary");
-    ExpectTopologicallyRight(MakeImage<unsigned char>({ 16, 15, 14 }, binary).GetPointer(), 1.0, pair,
-                             "binary at level 1 (ties)");
+    ExpectTopologicallyRight(
+      MakeImage<unsigned char>({ 16, 15, 14 }, binary).GetPointer(), 1.0, pair, "binary at level 1 (ties)");
   }
 }
 
@@ -165,8 +163,8 @@ TEST(IsoSurfaceFilter, ObjectsTouchingTheBorderAreClosed)
   // A full box of 5x4x3 voxels closes half a voxel out: the box [-0.5, 4.5] x [-0.5, 3.5] x [-0.5, 2.5]
   // (volume 60) with its edges chamfered (right triangles of legs 1/2 along the 4 * (4 + 3 + 2)
   // units between extreme voxel centres) and its 8 corners cut down to tetrahedra of legs 1/2.
-  const auto   report = Analyze(Surface(MakeImage<unsigned short>({ 5, 4, 3 }, full).GetPointer(), 7.0,
-                                      ConnectednessPair::Pair6_18));
+  const auto report =
+    Analyze(Surface(MakeImage<unsigned short>({ 5, 4, 3 }, full).GetPointer(), 7.0, ConnectednessPair::Pair6_18));
   const double chamfered = 60.0 - 36.0 * 0.125 - 8.0 * (0.125 - 0.125 / 6.0);
   EXPECT_NEAR(report.volume, chamfered, 1e-9);
 }
@@ -209,16 +207,16 @@ TEST(IsoSurfaceFilter, GreyEllipsoidAreaAndVolumeConvergeToTheAnalyticValues)
     for (const double across : { 12.0, 24.0, 48.0 })
     {
       // Semi-axes in mm such that the major axis spans `across` voxels.
-      const double   a = 0.5 * across * spacing[0];
+      const double a = 0.5 * across * spacing[0];
       dciso::Vector3 axes{ a, 0.75 * a, 0.5 * a };
       std::array<unsigned, 3> size;
       for (int i = 0; i < 3; ++i)
       {
         size[i] = static_cast<unsigned>(std::ceil(2.0 * axes[i] / spacing[i])) + 4;
       }
-      auto         image = EllipsoidImage<itk::Image<float, 3>>(size, spacing, axes);
-      const auto   mesh = Surface(image.GetPointer(), 100.0, ConnectednessPair::Pair18_6);
-      const auto   report = Analyze(mesh);
+      auto image = EllipsoidImage<itk::Image<float, 3>>(size, spacing, axes);
+      const auto mesh = Surface(image.GetPointer(), 100.0, ConnectednessPair::Pair18_6);
+      const auto report = Analyze(mesh);
       const double volume = 4.0 / 3.0 * Pi * axes[0] * axes[1] * axes[2];
       const double area = EllipsoidArea(axes);
       const double error = std::abs(report.volume / volume - 1.0) + std::abs(report.area / area - 1.0);
@@ -239,7 +237,7 @@ TEST(IsoSurfaceFilter, GreyEllipsoidAreaAndVolumeConvergeToTheAnalyticValues)
         {
           c[i] = 0.5 * (size[i] - 1) * spacing[i];
         }
-        const auto   d = it.Value() - c;
+        const auto d = it.Value() - c;
         const double r = std::sqrt(d[0] * d[0] / (axes[0] * axes[0]) + d[1] * d[1] / (axes[1] * axes[1]) +
                                    d[2] * d[2] / (axes[2] * axes[2]));
         worst = std::max(worst, d.GetNorm() * std::abs(1.0 - 1.0 / r));
@@ -275,7 +273,7 @@ TEST(IsoSurfaceFilter, TorusAndDoubleTorusHaveGenusOneAndTwoForEveryPair)
 
 TEST(IsoSurfaceFilter, ResultDoesNotDependOnTheNumberOfThreads)
 {
-  auto       image = EllipsoidImage<itk::Image<float, 3>>({ 50, 41, 33 }, { 1, 1, 1 }, { 20, 16, 12 });
+  auto image = EllipsoidImage<itk::Image<float, 3>>({ 50, 41, 33 }, { 1, 1, 1 }, { 20, 16, 12 });
   const auto one = dciso::test::ToArrays(Surface(image.GetPointer(), 100.0, ConnectednessPair::Pair6_26, 1));
   const auto many = dciso::test::ToArrays(Surface(image.GetPointer(), 100.0, ConnectednessPair::Pair6_26, 7));
   EXPECT_GT(one.triangles.size(), 1000u);

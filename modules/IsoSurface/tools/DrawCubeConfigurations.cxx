@@ -13,9 +13,9 @@ namespace
 {
 struct Panel
 {
-  unsigned                 configuration;
+  unsigned configuration;
   dciso::ConnectednessPair pair;
-  std::string              caption;
+  std::string caption;
 };
 
 struct Point2
@@ -23,22 +23,18 @@ struct Point2
   double x, y;
 };
 
-Point2
-Project(const dciso::LocalPoint & p, double ox, double oy, double scale)
+Point2 Project(const dciso::LocalPoint & p, double ox, double oy, double scale)
 {
   // Oblique view: x to the right, y into the page (up and right), z up.
   return { ox + scale * (p[0] + 0.42 * p[1]), oy - scale * (p[2] + 0.28 * p[1]) };
 }
 
-std::string
-Draw(const Panel & panel, double ox, double oy, double scale)
+std::string Draw(const Panel & panel, double ox, double oy, double scale)
 {
-  const auto &       table = dciso::CubeConfigurationTable::Get(panel.pair);
-  const auto &       edges = dciso::CubeEdges();
+  const auto & table = dciso::CubeConfigurationTable::Get(panel.pair);
+  const auto & edges = dciso::CubeEdges();
   std::ostringstream svg;
-  auto               corner = [](int c) {
-    return dciso::LocalPoint{ double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1) };
-  };
+  auto corner = [](int c) { return dciso::LocalPoint{ double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1) }; };
   // Cube edges.
   for (const auto & e : edges)
   {
@@ -87,36 +83,32 @@ Draw(const Panel & panel, double ox, double oy, double scale)
   for (int c = 0; c < 8; ++c)
   {
     const Point2 a = Project(corner(c), ox, oy, scale);
-    const bool   inner = (panel.configuration >> c) & 1u;
+    const bool inner = (panel.configuration >> c) & 1u;
     svg << "<circle cx='" << a.x << "' cy='" << a.y << "' r='5' fill='" << (inner ? "#222" : "#fff")
         << "' stroke='#222' stroke-width='1.2'/>\n";
   }
   svg << "<text x='" << ox - 10 << "' y='" << oy + 34 << "' font-family='sans-serif' font-size='12'>" << panel.caption
       << " (" << dciso::ToString(panel.pair) << ")</text>\n";
   svg << "<text x='" << ox - 10 << "' y='" << oy + 50 << "' font-family='sans-serif' font-size='11' fill='#555'>"
-      << int(conf.numberOfLoops) << (conf.numberOfLoops == 1 ? " C-loop, " : " C-loops, ")
-      << outcome.numberOfTriangles << " triangles" << (conf.tube ? ", tube" : "") << "</text>\n";
+      << int(conf.numberOfLoops) << (conf.numberOfLoops == 1 ? " C-loop, " : " C-loops, ") << outcome.numberOfTriangles
+      << " triangles" << (conf.tube ? ", tube" : "") << "</text>\n";
   return svg.str();
 }
 } // namespace
 
-int
-main()
+int main()
 {
   using P = dciso::ConnectednessPair;
   const std::vector<Panel> panels = {
-    { 0x01, P::Pair6_18, "one inner voxel" },
-    { 0x03, P::Pair6_18, "an inner edge" },
-    { 0x17, P::Pair18_6, "four voxels: hexagon" },
-    { 0x09, P::Pair6_18, "face diagonal, kappa 6" },
-    { 0x09, P::Pair18_6, "face diagonal, kappa 18" },
-    { 0x81, P::Pair18_6, "cube diagonal, 18" },
-    { 0x81, P::Pair26_6, "cube diagonal, 26" },
-    { 0x7E, P::Pair6_26, "outer cube diagonal, 26" },
+    { 0x01, P::Pair6_18, "one inner voxel" },         { 0x03, P::Pair6_18, "an inner edge" },
+    { 0x17, P::Pair18_6, "four voxels: hexagon" },    { 0x09, P::Pair6_18, "face diagonal, kappa 6" },
+    { 0x09, P::Pair18_6, "face diagonal, kappa 18" }, { 0x81, P::Pair18_6, "cube diagonal, 18" },
+    { 0x81, P::Pair26_6, "cube diagonal, 26" },       { 0x7E, P::Pair6_26, "outer cube diagonal, 26" },
   };
   const double scale = 120, width = 230, height = 250;
   std::cout << "<svg xmlns='http://www.w3.org/2000/svg' width='" << 4 * width << "' height='" << 2 * height
-            << "' viewBox='0 0 " << 4 * width << " " << 2 * height << "'>\n<rect width='100%' height='100%' fill='white'/>\n";
+            << "' viewBox='0 0 " << 4 * width << " " << 2 * height
+            << "'>\n<rect width='100%' height='100%' fill='white'/>\n";
   for (std::size_t i = 0; i < panels.size(); ++i)
   {
     const double ox = 30 + width * double(i % 4), oy = 170 + height * double(i / 4);

@@ -4,8 +4,7 @@
 #include <iostream>
 #include <stdexcept>
 
-int
-main(int argc, char * argv[])
+int main(int argc, char * argv[])
 {
   try
   {

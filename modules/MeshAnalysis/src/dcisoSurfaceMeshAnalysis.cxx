@@ -19,8 +19,7 @@ struct DisjointSets
   {
     std::iota(parent.begin(), parent.end(), 0u);
   }
-  std::uint32_t
-  Find(std::uint32_t a)
+  std::uint32_t Find(std::uint32_t a)
   {
     while (parent[a] != a)
     {
@@ -29,20 +28,16 @@ struct DisjointSets
     }
     return a;
   }
-  void
-  Join(std::uint32_t a, std::uint32_t b)
-  {
-    parent[Find(a)] = Find(b);
-  }
+  void Join(std::uint32_t a, std::uint32_t b) { parent[Find(a)] = Find(b); }
 };
 } // namespace
 
-std::string
-SurfaceMeshReport::Summary() const
+std::string SurfaceMeshReport::Summary() const
 {
   std::ostringstream out;
-  bool               first = true;
-  auto               add = [&](std::size_t n, const char * what) {
+  bool first = true;
+  auto add = [&](std::size_t n, const char * what)
+  {
     if (n > 0)
     {
       out << (first ? "" : ", ") << n << " " << what;
@@ -62,8 +57,7 @@ SurfaceMeshReport::Summary() const
   return out.str();
 }
 
-SurfaceMeshReport
-AnalyzeSurfaceMesh(const std::vector<double> & points, const std::vector<std::uint32_t> & triangles)
+SurfaceMeshReport AnalyzeSurfaceMesh(const std::vector<double> & points, const std::vector<std::uint32_t> & triangles)
 {
   if (points.size() % 3 != 0 || triangles.size() % 3 != 0)
   {
@@ -86,17 +80,17 @@ AnalyzeSurfaceMesh(const std::vector<double> & points, const std::vector<std::ui
   for (std::size_t t = 0; t < nTriangles; ++t)
   {
     const std::uint32_t * v = &triangles[3 * t];
-    const double *        a = &points[3 * v[0]];
-    const double *        b = &points[3 * v[1]];
-    const double *        c = &points[3 * v[2]];
-    const double          u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double          w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double * a = &points[3 * v[0]];
+    const double * b = &points[3 * v[1]];
+    const double * c = &points[3 * v[2]];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
     const double n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
     const double twiceArea = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     report.area += 0.5 * twiceArea;
-    report.volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                      a[2] * (b[0] * c[1] - b[1] * c[0])) /
-                     6.0;
+    report.volume +=
+      (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) /
+      6.0;
     if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2] || twiceArea == 0.0)
     {
       ++report.degenerateTriangles;
@@ -178,7 +172,7 @@ AnalyzeSurfaceMesh(const std::vector<double> & points, const std::vector<std::ui
     if (ok)
     {
       // Walk the cycle from the first link edge; it must visit every link edge.
-      std::size_t   steps = 0;
+      std::size_t steps = 0;
       std::uint32_t current = fan[0][0];
       do
       {
@@ -201,7 +195,9 @@ AnalyzeSurfaceMesh(const std::vector<double> & points, const std::vector<std::ui
   // Duplicate points.
   std::vector<std::uint32_t> order(nPoints);
   std::iota(order.begin(), order.end(), 0u);
-  auto key = [&](std::uint32_t i) { return std::array<double, 3>{ points[3 * i], points[3 * i + 1], points[3 * i + 2] }; };
+  auto key = [&](std::uint32_t i) {
+    return std::array<double, 3>{ points[3 * i], points[3 * i + 1], points[3 * i + 2] };
+  };
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
   for (std::size_t i = 1; i < order.size(); ++i)
   {

@@ -5,8 +5,7 @@
 namespace
 {
 // Unit cube as 12 outward triangles.
-void
-MakeCube(std::vector<double> & points, std::vector<std::uint32_t> & triangles)
+void MakeCube(std::vector<double> & points, std::vector<std::uint32_t> & triangles)
 {
   points.clear();
   for (int i = 0; i < 8; ++i)
@@ -20,7 +19,7 @@ MakeCube(std::vector<double> & points, std::vector<std::uint32_t> & triangles)
 
 TEST(SurfaceMeshAnalysis, UnitCubeIsAClosedOrientedSphere)
 {
-  std::vector<double>        p;
+  std::vector<double> p;
   std::vector<std::uint32_t> t;
   MakeCube(p, t);
   const auto r = dciso::AnalyzeSurfaceMesh(p, t);
@@ -33,7 +32,7 @@ TEST(SurfaceMeshAnalysis, UnitCubeIsAClosedOrientedSphere)
 
 TEST(SurfaceMeshAnalysis, DetectsEveryDefect)
 {
-  std::vector<double>        p;
+  std::vector<double> p;
   std::vector<std::uint32_t> t;
   MakeCube(p, t);
   auto flipped = t;

@@ -18,29 +18,24 @@ using OutputMesh = SurfaceMesh;
 
 /** Converts an itk::Mesh of triangles (and polygons) to vtkPolyData; point data, if any,
  * becomes a double array named `pointDataName`. */
-vtkSmartPointer<vtkPolyData>
-ToPolyData(const OutputMesh * mesh, const std::string & pointDataName = "PointData");
+vtkSmartPointer<vtkPolyData> ToPolyData(const OutputMesh * mesh, const std::string & pointDataName = "PointData");
 
 /** Converts an itk::Mesh (triangles, polygons, tetrahedra) to vtkUnstructuredGrid. */
-vtkSmartPointer<vtkUnstructuredGrid>
-ToUnstructuredGrid(const OutputMesh * mesh, const std::string & pointDataName = "PointData");
+vtkSmartPointer<vtkUnstructuredGrid> ToUnstructuredGrid(const OutputMesh * mesh,
+                                                        const std::string & pointDataName = "PointData");
 
 /** Converts vtkPolyData polygons (and a first point-data array, if any) to an itk::Mesh. */
-OutputMesh::Pointer
-FromPolyData(vtkPolyData * polyData);
+OutputMesh::Pointer FromPolyData(vtkPolyData * polyData);
 
 /** The extensions WriteMesh and ReadMesh accept: .vtp .vtu .vtk .obj .ply .stl .off */
-const std::vector<std::string> &
-SupportedMeshExtensions();
+const std::vector<std::string> & SupportedMeshExtensions();
 
 /** Writes the mesh in the format its extension names, atomically (no partial file on failure).
  * Throws std::runtime_error for an unknown extension or a failed write. */
-void
-WriteMesh(const OutputMesh * mesh, const std::string & path, const std::string & pointDataName = "PointData");
+void WriteMesh(const OutputMesh * mesh, const std::string & path, const std::string & pointDataName = "PointData");
 
 /** Reads a mesh written by WriteMesh (or any file of those formats). */
-OutputMesh::Pointer
-ReadMesh(const std::string & path);
+OutputMesh::Pointer ReadMesh(const std::string & path);
 
 } // namespace dciso
 

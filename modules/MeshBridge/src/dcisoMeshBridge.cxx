@@ -42,8 +42,7 @@ namespace
 {
 using CellType = OutputMesh::CellType;
 
-vtkSmartPointer<vtkPoints>
-ToVtkPoints(const OutputMesh * mesh)
+vtkSmartPointer<vtkPoints> ToVtkPoints(const OutputMesh * mesh)
 {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
@@ -61,8 +60,7 @@ ToVtkPoints(const OutputMesh * mesh)
   return points;
 }
 
-void
-AddPointData(const OutputMesh * mesh, const std::string & name, vtkDataSet * data)
+void AddPointData(const OutputMesh * mesh, const std::string & name, vtkDataSet * data)
 {
   const auto * pointData = mesh->GetPointData();
   if (pointData == nullptr || pointData->Size() == 0)
@@ -81,14 +79,12 @@ AddPointData(const OutputMesh * mesh, const std::string & name, vtkDataSet * dat
   data->GetPointData()->SetActiveScalars(name.c_str());
 }
 
-std::runtime_error
-WriteError(const std::string & path, const std::string & why)
+std::runtime_error WriteError(const std::string & path, const std::string & why)
 {
   return std::runtime_error("cannot write mesh '" + path + "': " + why);
 }
 
-void
-WriteOff(vtkPolyData * poly, const std::string & path)
+void WriteOff(vtkPolyData * poly, const std::string & path)
 {
   std::ofstream out(path);
   out << std::setprecision(17) << "OFF\n" << poly->GetNumberOfPoints() << " " << poly->GetNumberOfPolys() << " 0\n";
@@ -117,11 +113,10 @@ WriteOff(vtkPolyData * poly, const std::string & path)
   }
 }
 
-vtkSmartPointer<vtkPolyData>
-ReadOff(const std::string & path)
+vtkSmartPointer<vtkPolyData> ReadOff(const std::string & path)
 {
   std::ifstream in(path);
-  std::string   header;
+  std::string header;
   in >> header;
   if (header != "OFF")
   {
@@ -167,9 +162,8 @@ ReadOff(const std::string & path)
   return poly;
 }
 
-template <typename TReader>
-vtkSmartPointer<vtkDataSet>
-ReadWith(const std::string & path)
+template<typename TReader>
+vtkSmartPointer<vtkDataSet> ReadWith(const std::string & path)
 {
   auto reader = vtkSmartPointer<TReader>::New();
   reader->SetFileName(path.c_str());
@@ -183,8 +177,7 @@ ReadWith(const std::string & path)
 }
 } // namespace
 
-vtkSmartPointer<vtkPolyData>
-ToPolyData(const OutputMesh * mesh, const std::string & pointDataName)
+vtkSmartPointer<vtkPolyData> ToPolyData(const OutputMesh * mesh, const std::string & pointDataName)
 {
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(ToVtkPoints(mesh));
@@ -206,8 +199,7 @@ ToPolyData(const OutputMesh * mesh, const std::string & pointDataName)
   return poly;
 }
 
-vtkSmartPointer<vtkUnstructuredGrid>
-ToUnstructuredGrid(const OutputMesh * mesh, const std::string & pointDataName)
+vtkSmartPointer<vtkUnstructuredGrid> ToUnstructuredGrid(const OutputMesh * mesh, const std::string & pointDataName)
 {
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   grid->SetPoints(ToVtkPoints(mesh));
@@ -241,15 +233,14 @@ ToUnstructuredGrid(const OutputMesh * mesh, const std::string & pointDataName)
   return grid;
 }
 
-OutputMesh::Pointer
-FromPolyData(vtkPolyData * poly)
+OutputMesh::Pointer FromPolyData(vtkPolyData * poly)
 {
   auto mesh = OutputMesh::New();
   auto points = OutputMesh::PointsContainer::New();
   points->Reserve(static_cast<OutputMesh::PointIdentifier>(poly->GetNumberOfPoints()));
   for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i)
   {
-    double               p[3];
+    double p[3];
     OutputMesh::PointType q;
     poly->GetPoint(i, p);
     q[0] = p[0];
@@ -258,8 +249,8 @@ FromPolyData(vtkPolyData * poly)
     points->SetElement(static_cast<OutputMesh::PointIdentifier>(i), q);
   }
   mesh->SetPoints(points);
-  auto            ids = vtkSmartPointer<vtkIdList>::New();
-  vtkCellArray *  polys = poly->GetPolys();
+  auto ids = vtkSmartPointer<vtkIdList>::New();
+  vtkCellArray * polys = poly->GetPolys();
   OutputMesh::CellIdentifier cellId = 0;
   polys->InitTraversal();
   while (polys->GetNextCell(ids))
@@ -289,25 +280,23 @@ FromPolyData(vtkPolyData * poly)
   return mesh;
 }
 
-const std::vector<std::string> &
-SupportedMeshExtensions()
+const std::vector<std::string> & SupportedMeshExtensions()
 {
   static const std::vector<std::string> extensions{ ".vtp", ".vtu", ".vtk", ".obj", ".ply", ".stl", ".off" };
   return extensions;
 }
 
-void
-WriteMesh(const OutputMesh * mesh, const std::string & path, const std::string & pointDataName)
+void WriteMesh(const OutputMesh * mesh, const std::string & path, const std::string & pointDataName)
 {
   const std::string ext = LowerCaseExtension(path);
-  const auto &      known = SupportedMeshExtensions();
+  const auto & known = SupportedMeshExtensions();
   if (std::find(known.begin(), known.end(), ext) == known.end())
   {
     throw WriteError(path, "unknown mesh format '" + ext + "' (use .vtp, .vtu, .vtk, .obj, .ply, .stl or .off)");
   }
   AtomicOutput output(path);
   const char * file = output.TemporaryPath().c_str();
-  int          ok = 1;
+  int ok = 1;
   if (ext == ".vtu")
   {
     auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
@@ -370,14 +359,13 @@ WriteMesh(const OutputMesh * mesh, const std::string & path, const std::string &
   output.Commit();
 }
 
-OutputMesh::Pointer
-ReadMesh(const std::string & path)
+OutputMesh::Pointer ReadMesh(const std::string & path)
 {
   if (!std::filesystem::exists(path))
   {
     throw std::runtime_error("cannot read mesh '" + path + "': no such file");
   }
-  const std::string            ext = LowerCaseExtension(path);
+  const std::string ext = LowerCaseExtension(path);
   vtkSmartPointer<vtkPolyData> poly;
   if (ext == ".off")
   {

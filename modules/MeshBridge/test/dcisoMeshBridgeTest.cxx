@@ -16,12 +16,11 @@ using dciso::OutputMesh;
 namespace
 {
 /** An octahedron with irrational-looking coordinates and a point datum per vertex. */
-OutputMesh::Pointer
-Octahedron()
+OutputMesh::Pointer Octahedron()
 {
-  auto         mesh = OutputMesh::New();
-  const double v[6][3] = { { 1.1234567891, 0, 0 }, { -1, 0.1, 0 }, { 0, 1.25, 0 }, { 0, -1, 0.3 },
-                           { 0, 0, 1.987654321 }, { 0.2, 0, -1 } };
+  auto mesh = OutputMesh::New();
+  const double v[6][3] = { { 1.1234567891, 0, 0 }, { -1, 0.1, 0 },        { 0, 1.25, 0 },
+                           { 0, -1, 0.3 },         { 0, 0, 1.987654321 }, { 0.2, 0, -1 } };
   for (int i = 0; i < 6; ++i)
   {
     OutputMesh::PointType p;
@@ -47,8 +46,7 @@ Octahedron()
 }
 
 /** Triangles as cyclically canonical triples of rounded coordinates: independent of point order. */
-std::multiset<std::vector<long long>>
-Geometry(const OutputMesh * mesh, double resolution)
+std::multiset<std::vector<long long>> Geometry(const OutputMesh * mesh, double resolution)
 {
   std::multiset<std::vector<long long>> triangles;
   for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it)
@@ -57,7 +55,8 @@ Geometry(const OutputMesh * mesh, double resolution)
     for (auto id = it.Value()->PointIdsBegin(); id != it.Value()->PointIdsEnd(); ++id)
     {
       const auto p = mesh->GetPoint(*id);
-      corners.push_back({ std::llround(p[0] / resolution), std::llround(p[1] / resolution), std::llround(p[2] / resolution) });
+      corners.push_back(
+        { std::llround(p[0] / resolution), std::llround(p[1] / resolution), std::llround(p[2] / resolution) });
     }
     const auto first = std::min_element(corners.begin(), corners.end()) - corners.begin();
     std::vector<long long> key;

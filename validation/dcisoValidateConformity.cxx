@@ -1,0 +1,238 @@
+// Delaunay conformity of the iso-surface on every phantom and every connectedness pair: hull mode
+// (the paper's rule), conforming mode, and marching cubes (vtkFlyingEdges3D) on the same volume.
+// Every share is measured with CGAL's exact predicates on a Delaunay triangulation of the
+// surface's own vertices. Prints a Markdown table (docs/conformity.md is its output).
+#include "dcisoDelaunayTriangulation.h"
+#include "dcisoIsoSurfaceExtractor.h"
+#include "dcisoSurfaceMeshAnalysis.h"
+#include "itkImplicitShapeImageSource.h"
+
+#include <vtkCellArray.h>
+#include <vtkFlyingEdges3D.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+using ImageType = itk::Image<float, 3>;
+
+struct Phantom
+{
+  std::string name;
+  ImageType::Pointer image;
+  double level;
+};
+
+template<typename TSource>
+ImageType::Pointer Render(typename TSource::Pointer source,
+                          std::array<unsigned, 3> size,
+                          std::array<double, 3> spacing = { 1, 1, 1 })
+{
+  ImageType::SizeType s;
+  ImageType::SpacingType sp;
+  for (int i = 0; i < 3; ++i)
+  {
+    s[i] = size[i];
+    sp[i] = spacing[i];
+  }
+  source->SetSize(s);
+  source->SetSpacing(sp);
+  source->Update();
+  ImageType::Pointer image = source->GetOutput();
+  image->DisconnectPipeline();
+  return image;
+}
+
+std::vector<Phantom> MakePhantoms(double scale)
+{
+  auto n = [scale](double v) { return static_cast<unsigned>(std::lround(v * scale)); };
+  std::vector<Phantom> phantoms;
+  for (const auto rendering :
+       { dciso::PhantomRendering::Grey, dciso::PhantomRendering::Binary, dciso::PhantomRendering::PartialVolume })
+  {
+    auto e = itk::EllipsoidImageSource<ImageType>::New();
+    e->SetSemiAxes({ 20 * scale, 14 * scale, 10 * scale });
+    e->SetRendering(rendering);
+    phantoms.push_back({ dciso::ToString(rendering) + " ellipsoid " + std::to_string(n(48)) + "^3",
+                         Render<itk::EllipsoidImageSource<ImageType>>(e, { n(48), n(48), n(48) }),
+                         e->GetLevel() });
+  }
+  {
+    auto e = itk::EllipsoidImageSource<ImageType>::New();
+    e->SetSemiAxes({ 20 * scale, 14 * scale, 10 * scale });
+    phantoms.push_back({ "grey ellipsoid, spacing 0.5 x 0.5 x 2",
+                         Render<itk::EllipsoidImageSource<ImageType>>(e, { n(96), n(72), n(14) }, { 0.5, 0.5, 2.0 }),
+                         100 });
+  }
+  for (const unsigned genus : { 1u, 2u })
+  {
+    auto t = itk::TorusImageSource<ImageType>::New();
+    t->SetMajorRadius(14 * scale);
+    t->SetMinorRadius(6 * scale);
+    t->SetGenus(genus);
+    phantoms.push_back({ genus == 1 ? "torus" : "double torus",
+                         Render<itk::TorusImageSource<ImageType>>(t, { n(genus == 1 ? 48 : 88), n(48), n(20) }),
+                         100 });
+  }
+  {
+    auto b = itk::TrabecularBoneImageSource<ImageType>::New();
+    dciso::TrabecularParameters p;
+    p.containerRadius = 22 * scale;
+    p.period = 12 * scale;
+    b->SetTrabecularParameters(p);
+    b->SetBlurSigma(0.7);
+    b->SetNoiseSigma(2.0);
+    phantoms.push_back({ "bone (grey, blur, noise)",
+                         Render<itk::TrabecularBoneImageSource<ImageType>>(b, { n(48), n(48), n(48) }),
+                         100 });
+  }
+  {
+    auto noise = itk::NoiseImageSource<ImageType>::New();
+    phantoms.push_back(
+      { "uniform noise", Render<itk::NoiseImageSource<ImageType>>(noise, { n(20), n(20), n(20) }), 500 });
+  }
+  {
+    auto ties = itk::NoiseImageSource<ImageType>::New();
+    ties->SetMinimum(0);
+    ties->SetMaximum(5);
+    auto image = Render<itk::NoiseImageSource<ImageType>>(ties, { n(20), n(20), n(20) });
+    for (std::size_t i = 0; i < image->GetBufferedRegion().GetNumberOfPixels(); ++i)
+    {
+      image->GetBufferPointer()[i] = std::floor(image->GetBufferPointer()[i]);
+    }
+    phantoms.push_back({ "integers 0..4, level 2 (ties)", image, 2 });
+  }
+  return phantoms;
+}
+
+std::string Percent(double share)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f %%", 100.0 * share);
+  return buffer;
+}
+
+/** Marching cubes on the same volume: its vertices and triangles, in index * spacing coordinates. */
+dciso::DelaunayConformity MarchingCubesConformity(const Phantom & phantom)
+{
+  const auto size = phantom.image->GetLargestPossibleRegion().GetSize();
+  auto data = vtkSmartPointer<vtkImageData>::New();
+  data->SetDimensions(int(size[0]), int(size[1]), int(size[2]));
+  data->SetSpacing(phantom.image->GetSpacing()[0], phantom.image->GetSpacing()[1], phantom.image->GetSpacing()[2]);
+  auto scalars = vtkSmartPointer<vtkFloatArray>::New();
+  scalars->SetArray(phantom.image->GetBufferPointer(), vtkIdType(size[0] * size[1] * size[2]), 1);
+  data->GetPointData()->SetScalars(scalars);
+  auto mc = vtkSmartPointer<vtkFlyingEdges3D>::New();
+  mc->SetInputData(data);
+  mc->SetValue(0, phantom.level);
+  mc->ComputeNormalsOff();
+  mc->Update();
+  vtkPolyData * poly = mc->GetOutput();
+  std::vector<double> points(3 * poly->GetNumberOfPoints());
+  std::vector<std::uint32_t> triangles;
+  for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i)
+  {
+    poly->GetPoint(i, &points[3 * i]);
+  }
+  // Marching cubes puts coincident vertices where a voxel equals the level: merge them, and drop
+  // the triangles that collapse (the Delaunay triangulation needs distinct points).
+  std::map<std::array<double, 3>, std::uint32_t> unique;
+  std::vector<std::uint32_t> remap(poly->GetNumberOfPoints());
+  std::vector<double> merged;
+  for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i)
+  {
+    const std::array<double, 3> key{ points[3 * i], points[3 * i + 1], points[3 * i + 2] };
+    const auto [it, inserted] = unique.emplace(key, static_cast<std::uint32_t>(merged.size() / 3));
+    if (inserted)
+    {
+      merged.insert(merged.end(), key.begin(), key.end());
+    }
+    remap[i] = it->second;
+  }
+  auto ids = vtkSmartPointer<vtkIdList>::New();
+  poly->GetPolys()->InitTraversal();
+  while (poly->GetPolys()->GetNextCell(ids))
+  {
+    const std::uint32_t a = remap[ids->GetId(0)], b = remap[ids->GetId(1)], c = remap[ids->GetId(2)];
+    if (a != b && b != c && a != c)
+    {
+      triangles.insert(triangles.end(), { a, b, c });
+    }
+  }
+  return dciso::MeasureDelaunayConformity(merged, triangles);
+}
+} // namespace
+
+int main(int argc, char * argv[])
+{
+  double scale = 1.0;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (std::strcmp(argv[i], "--scale") == 0 && i + 1 < argc)
+    {
+      scale = std::atof(argv[++i]);
+    }
+    else
+    {
+      std::cerr << "usage: dciso-validate-conformity [--scale S]\n";
+      return 2;
+    }
+  }
+  vtkSMPTools::Initialize(1);
+  std::cout << "| phantom | pair | triangles | hull: facets | hull: edges | conforming: facets | Steiner points | "
+               "non-conforming loops | chi (hull = conforming) | marching cubes: facets |\n";
+  std::cout << "|---|---|---|---|---|---|---|---|---|---|\n";
+  int failures = 0;
+  for (const auto & phantom : MakePhantoms(scale))
+  {
+    const auto size = phantom.image->GetLargestPossibleRegion().GetSize();
+    const std::array<double, 3> spacing{ phantom.image->GetSpacing()[0],
+                                         phantom.image->GetSpacing()[1],
+                                         phantom.image->GetSpacing()[2] };
+    const std::string mc = Percent(MarchingCubesConformity(phantom).FacetShare());
+    for (const auto pair : dciso::AllConnectednessPairs)
+    {
+      dciso::IsoSurfaceParameters p;
+      p.level = phantom.level;
+      p.pair = pair;
+      p.spacing = spacing;
+      const auto hull = dciso::ExtractIsoSurface<float>(
+        phantom.image->GetBufferPointer(), { size[0], size[1], size[2] }, p, nullptr, nullptr);
+      std::vector<double> scaled(hull.points.begin(), hull.points.end());
+      for (std::size_t i = 0; i < scaled.size(); ++i)
+      {
+        scaled[i] *= spacing[i % 3];
+      }
+      const std::vector<std::uint32_t> hullTriangles(hull.triangles.begin(), hull.triangles.end());
+      const auto hullConformity = dciso::MeasureDelaunayConformity(scaled, hullTriangles);
+      p.mode = dciso::TriangulationMode::Conforming;
+      const auto conforming = dciso::ExtractIsoSurface<float>(
+        phantom.image->GetBufferPointer(), { size[0], size[1], size[2] }, p, nullptr, nullptr);
+      const auto hullReport =
+        dciso::AnalyzeSurfaceMesh(std::vector<double>(hull.points.begin(), hull.points.end()), hullTriangles);
+      const auto conformingReport =
+        dciso::AnalyzeSurfaceMesh(std::vector<double>(conforming.points.begin(), conforming.points.end()),
+                                  std::vector<std::uint32_t>(conforming.triangles.begin(), conforming.triangles.end()));
+      const bool sameTopology = hullReport.eulerCharacteristic == conformingReport.eulerCharacteristic &&
+                                conformingReport.IsClosedOrientedManifold();
+      failures += sameTopology ? 0 : 1;
+      std::cout << "| " << phantom.name << " | " << dciso::ToString(pair) << " | " << hull.NumberOfTriangles() << " | "
+                << Percent(hullConformity.FacetShare()) << " | " << Percent(hullConformity.EdgeShare()) << " | "
+                << Percent(conforming.conformity.FacetShare()) << " | " << conforming.steinerPoints << " | "
+                << conforming.residualNonConformingLoops << " | " << hullReport.eulerCharacteristic
+                << (sameTopology ? " = " : " != ") << conformingReport.eulerCharacteristic << " | " << mc << " |\n";
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
