@@ -34,26 +34,6 @@ struct Phantom
   double level;
 };
 
-template<typename TSource>
-ImageType::Pointer Render(typename TSource::Pointer source,
-                          std::array<unsigned, 3> size,
-                          std::array<double, 3> spacing = { 1, 1, 1 })
-{
-  ImageType::SizeType s;
-  ImageType::SpacingType sp;
-  for (int i = 0; i < 3; ++i)
-  {
-    s[i] = size[i];
-    sp[i] = spacing[i];
-  }
-  source->SetSize(s);
-  source->SetSpacing(sp);
-  source->Update();
-  ImageType::Pointer image = source->GetOutput();
-  image->DisconnectPipeline();
-  return image;
-}
-
 std::vector<Phantom> MakePhantoms(double scale)
 {
   auto n = [scale](double v) { return static_cast<unsigned>(std::lround(v * scale)); };
@@ -65,14 +45,14 @@ std::vector<Phantom> MakePhantoms(double scale)
     e->SetSemiAxes({ 20 * scale, 14 * scale, 10 * scale });
     e->SetRendering(rendering);
     phantoms.push_back({ dciso::ToString(rendering) + " ellipsoid " + std::to_string(n(48)) + "^3",
-                         Render<itk::EllipsoidImageSource<ImageType>>(e, { n(48), n(48), n(48) }),
+                         dciso::RenderPhantom(e.GetPointer(), { n(48), n(48), n(48) }),
                          e->GetLevel() });
   }
   {
     auto e = itk::EllipsoidImageSource<ImageType>::New();
     e->SetSemiAxes({ 20 * scale, 14 * scale, 10 * scale });
     phantoms.push_back({ "grey ellipsoid, spacing 0.5 x 0.5 x 2",
-                         Render<itk::EllipsoidImageSource<ImageType>>(e, { n(96), n(72), n(14) }, { 0.5, 0.5, 2.0 }),
+                         dciso::RenderPhantom(e.GetPointer(), { n(96), n(72), n(14) }, { 0.5, 0.5, 2.0 }),
                          100 });
   }
   for (const unsigned genus : { 1u, 2u })
@@ -82,7 +62,7 @@ std::vector<Phantom> MakePhantoms(double scale)
     t->SetMinorRadius(6 * scale);
     t->SetGenus(genus);
     phantoms.push_back({ genus == 1 ? "torus" : "double torus",
-                         Render<itk::TorusImageSource<ImageType>>(t, { n(genus == 1 ? 48 : 88), n(48), n(20) }),
+                         dciso::RenderPhantom(t.GetPointer(), { n(genus == 1 ? 48 : 88), n(48), n(20) }),
                          100 });
   }
   {
@@ -93,20 +73,18 @@ std::vector<Phantom> MakePhantoms(double scale)
     b->SetTrabecularParameters(p);
     b->SetBlurSigma(0.7);
     b->SetNoiseSigma(2.0);
-    phantoms.push_back({ "bone (grey, blur, noise)",
-                         Render<itk::TrabecularBoneImageSource<ImageType>>(b, { n(48), n(48), n(48) }),
-                         100 });
+    phantoms.push_back(
+      { "bone (grey, blur, noise)", dciso::RenderPhantom(b.GetPointer(), { n(48), n(48), n(48) }), 100 });
   }
   {
     auto noise = itk::NoiseImageSource<ImageType>::New();
-    phantoms.push_back(
-      { "uniform noise", Render<itk::NoiseImageSource<ImageType>>(noise, { n(20), n(20), n(20) }), 500 });
+    phantoms.push_back({ "uniform noise", dciso::RenderPhantom(noise.GetPointer(), { n(20), n(20), n(20) }), 500 });
   }
   {
     auto ties = itk::NoiseImageSource<ImageType>::New();
     ties->SetMinimum(0);
     ties->SetMaximum(5);
-    auto image = Render<itk::NoiseImageSource<ImageType>>(ties, { n(20), n(20), n(20) });
+    auto image = dciso::RenderPhantom(ties.GetPointer(), { n(20), n(20), n(20) });
     for (std::size_t i = 0; i < image->GetBufferedRegion().GetNumberOfPixels(); ++i)
     {
       image->GetBufferPointer()[i] = std::floor(image->GetBufferPointer()[i]);

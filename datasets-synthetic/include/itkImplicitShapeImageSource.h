@@ -288,6 +288,31 @@ private:
 };
 } // namespace itk
 
+namespace dciso
+{
+/** Renders a configured phantom source on a grid of `size` voxels of `spacing` and returns the
+ * image, disconnected from the pipeline. */
+template<typename TSource>
+typename TSource::OutputImageType::Pointer RenderPhantom(TSource * source,
+                                                         const std::array<unsigned, 3> & size,
+                                                         const std::array<double, 3> & spacing = { 1, 1, 1 })
+{
+  typename TSource::SizeType s;
+  typename TSource::SpacingType sp;
+  for (unsigned i = 0; i < 3; ++i)
+  {
+    s[i] = size[i];
+    sp[i] = spacing[i];
+  }
+  source->SetSize(s);
+  source->SetSpacing(sp);
+  source->Update();
+  typename TSource::OutputImageType::Pointer image = source->GetOutput();
+  image->DisconnectPipeline();
+  return image;
+}
+} // namespace dciso
+
 #ifndef ITK_MANUAL_INSTANTIATION
 #include "itkImplicitShapeImageSource.hxx"
 #endif

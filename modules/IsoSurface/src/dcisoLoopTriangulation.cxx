@@ -166,17 +166,7 @@ LoopTriangulationOutcome TriangulateTubeOnHull(const LocalPoint * loopA,
     int i = 0, j = 0;
     for (int s = 0; s < 6; ++s)
     {
-      if (s % 2 == 0)
-      {
-        triangles[s] = { std::uint8_t(i), std::uint8_t((i + 1) % 3), std::uint8_t(3 + j) };
-        i = (i + 1) % 3;
-      }
-      else
-      {
-        const int previous = (j + 2) % 3;
-        triangles[s] = { std::uint8_t(3 + previous), std::uint8_t(3 + j), std::uint8_t(i) };
-        j = previous;
-      }
+      triangles[s] = BandStep(s % 2 == 0, i, j);
     }
   }
   return best;

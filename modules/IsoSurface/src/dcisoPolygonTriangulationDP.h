@@ -89,6 +89,22 @@ bool TriangulatePolygonByChords(int k, TVerdict && verdict, LoopTriangle * trian
  * (a_i, a_i+1, b_j), a B-step the triangle (b_j-1, b_j, a_i), so that shared rungs are traversed
  * in opposite directions. Tries the 3 starting rungs at a_0 and the 14 interleaved step orders (of 20); keeps the band
  * whose triangles all pass `verdict(triangle)` with the fewest ties. Returns false if none. */
+/** One step along a band: an A-step from rung (a_i, b_j) gives (a_i, a_i+1, b_j) and moves to
+ * (a_i+1, b_j); a B-step gives (b_j-1, b_j, a_i) and moves to (a_i, b_j-1). */
+inline LoopTriangle BandStep(bool aStep, int & i, int & j)
+{
+  if (aStep)
+  {
+    const LoopTriangle t{ std::uint8_t(i), std::uint8_t((i + 1) % 3), std::uint8_t(3 + j) };
+    i = (i + 1) % 3;
+    return t;
+  }
+  const int previous = (j + 2) % 3;
+  const LoopTriangle t{ std::uint8_t(3 + previous), std::uint8_t(3 + j), std::uint8_t(i) };
+  j = previous;
+  return t;
+}
+
 template<typename TVerdict>
 bool TriangulateBand(TVerdict && verdict, LoopTriangle * triangles, int & ties)
 {
@@ -111,17 +127,7 @@ bool TriangulateBand(TVerdict && verdict, LoopTriangle * triangles, int & ties)
       bool valid = true;
       for (int s = 0; s < 6 && valid; ++s)
       {
-        if ((steps >> s) & 1u)
-        {
-          band[s] = { std::uint8_t(i), std::uint8_t((i + 1) % 3), std::uint8_t(3 + j) };
-          i = (i + 1) % 3;
-        }
-        else
-        {
-          const int previous = (j + 2) % 3;
-          band[s] = { std::uint8_t(3 + previous), std::uint8_t(3 + j), std::uint8_t(i) };
-          j = previous;
-        }
+        band[s] = BandStep(((steps >> s) & 1u) != 0, i, j);
         const TriangleVerdict v = verdict(band[s]);
         valid = v != TriangleVerdict::Invalid;
         bandTies += v == TriangleVerdict::Tie ? 1 : 0;

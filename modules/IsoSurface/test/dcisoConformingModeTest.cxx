@@ -25,26 +25,6 @@ struct CorpusEntry
   double level;
 };
 
-template<typename TSource>
-ImageType::Pointer Render(typename TSource::Pointer source,
-                          std::array<unsigned, 3> size,
-                          std::array<double, 3> spacing = { 1, 1, 1 })
-{
-  ImageType::SizeType s;
-  ImageType::SpacingType sp;
-  for (int i = 0; i < 3; ++i)
-  {
-    s[i] = size[i];
-    sp[i] = spacing[i];
-  }
-  source->SetSize(s);
-  source->SetSpacing(sp);
-  source->Update();
-  ImageType::Pointer image = source->GetOutput();
-  image->DisconnectPipeline();
-  return image;
-}
-
 /** The shape corpus: every test below runs over all of it (geometry-central's MeshAssetSuite idea). */
 const std::vector<CorpusEntry> & Corpus()
 {
@@ -58,22 +38,19 @@ const std::vector<CorpusEntry> & Corpus()
       s->SetRendering(r);
       return s;
     };
-    c.push_back(
-      { "grey ellipsoid",
-        Render<itk::EllipsoidImageSource<ImageType>>(ellipsoid(dciso::PhantomRendering::Grey), { 24, 24, 24 }),
-        100 });
-    c.push_back({ "anisotropic grey ellipsoid",
-                  Render<itk::EllipsoidImageSource<ImageType>>(
-                    ellipsoid(dciso::PhantomRendering::Grey), { 48, 36, 10 }, { 0.5, 0.5, 2.0 }),
+    c.push_back({ "grey ellipsoid",
+                  dciso::RenderPhantom(ellipsoid(dciso::PhantomRendering::Grey).GetPointer(), { 24, 24, 24 }),
                   100 });
     c.push_back(
-      { "binary ellipsoid",
-        Render<itk::EllipsoidImageSource<ImageType>>(ellipsoid(dciso::PhantomRendering::Binary), { 24, 24, 24 }),
-        0.5 });
-    c.push_back(
-      { "partial-volume ellipsoid",
-        Render<itk::EllipsoidImageSource<ImageType>>(ellipsoid(dciso::PhantomRendering::PartialVolume), { 24, 24, 24 }),
-        0.5 });
+      { "anisotropic grey ellipsoid",
+        dciso::RenderPhantom(ellipsoid(dciso::PhantomRendering::Grey).GetPointer(), { 48, 36, 10 }, { 0.5, 0.5, 2.0 }),
+        100 });
+    c.push_back({ "binary ellipsoid",
+                  dciso::RenderPhantom(ellipsoid(dciso::PhantomRendering::Binary).GetPointer(), { 24, 24, 24 }),
+                  0.5 });
+    c.push_back({ "partial-volume ellipsoid",
+                  dciso::RenderPhantom(ellipsoid(dciso::PhantomRendering::PartialVolume).GetPointer(), { 24, 24, 24 }),
+                  0.5 });
     for (unsigned genus : { 1u, 2u })
     {
       auto t = itk::TorusImageSource<ImageType>::New();
@@ -81,7 +58,7 @@ const std::vector<CorpusEntry> & Corpus()
       t->SetMinorRadius(4);
       t->SetGenus(genus);
       c.push_back({ genus == 1 ? "torus" : "double torus",
-                    Render<itk::TorusImageSource<ImageType>>(t, { genus == 1 ? 32u : 56u, 32, 14 }),
+                    dciso::RenderPhantom(t.GetPointer(), { genus == 1 ? 32u : 56u, 32, 14 }),
                     100 });
     }
     auto bone = itk::TrabecularBoneImageSource<ImageType>::New();
@@ -91,14 +68,14 @@ const std::vector<CorpusEntry> & Corpus()
     bone->SetTrabecularParameters(p);
     bone->SetBlurSigma(0.7);
     bone->SetNoiseSigma(2.0);
-    c.push_back({ "bone", Render<itk::TrabecularBoneImageSource<ImageType>>(bone, { 32, 32, 32 }), 100 });
+    c.push_back({ "bone", dciso::RenderPhantom(bone.GetPointer(), { 32, 32, 32 }), 100 });
     auto noise = itk::NoiseImageSource<ImageType>::New();
-    c.push_back({ "noise", Render<itk::NoiseImageSource<ImageType>>(noise, { 14, 14, 14 }), 500 });
+    c.push_back({ "noise", dciso::RenderPhantom(noise.GetPointer(), { 14, 14, 14 }), 500 });
     // Integer-valued volume with many values equal to the level.
     auto ties = itk::NoiseImageSource<ImageType>::New();
     ties->SetMinimum(0);
     ties->SetMaximum(5);
-    auto tieImage = Render<itk::NoiseImageSource<ImageType>>(ties, { 12, 12, 12 });
+    auto tieImage = dciso::RenderPhantom(ties.GetPointer(), { 12, 12, 12 });
     for (std::size_t i = 0; i < tieImage->GetBufferedRegion().GetNumberOfPixels(); ++i)
     {
       tieImage->GetBufferPointer()[i] = std::floor(tieImage->GetBufferPointer()[i]);
