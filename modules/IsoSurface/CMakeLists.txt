@@ -23,6 +23,9 @@ dciso_add_test(NAME DcisoIsoSurfaceFilterTests
 dciso_add_test(NAME DcisoConformingModeTests
   SOURCES test/dcisoConformingModeTest.cxx test/dcisoIsoSurfaceTestSupport.cxx
   DEPENDS DcisoIsoSurface DcisoDelaunay DcisoMeshAnalysis DcisoSyntheticDatasets)
+dciso_add_test(NAME DcisoSurfaceSidednessTests LABELS validation
+  SOURCES test/dcisoSurfaceSidednessTest.cxx test/dcisoIsoSurfaceTestSupport.cxx
+  DEPENDS DcisoIsoSurface DcisoDelaunay DcisoMeshAnalysis DcisoSyntheticDatasets)
 endif()
 
 # Draws docs/figures/c-loops.svg from the table and the triangulation code.

@@ -1,2 +1,4 @@
 dciso_add_module(NAME DcisoMeshAnalysis SOURCES src/dcisoSurfaceMeshAnalysis.cxx)
+find_package(Threads REQUIRED)
+target_link_libraries(DcisoMeshAnalysis PRIVATE Threads::Threads)
 dciso_add_test(NAME DcisoMeshAnalysisTests SOURCES test/dcisoSurfaceMeshAnalysisTest.cxx DEPENDS DcisoMeshAnalysis)

@@ -39,6 +39,17 @@ struct SurfaceMeshReport
 /** `points` holds x, y, z per point; `triangles` three point ids per triangle. */
 SurfaceMeshReport AnalyzeSurfaceMesh(const std::vector<double> & points, const std::vector<std::uint32_t> & triangles);
 
+/** Generalised winding number of a closed oriented triangle surface at `query` (x, y, z): the sum
+ * of the solid angles of its triangles over 4 pi. About 1 inside, 0 outside. */
+double WindingNumber(const std::vector<double> & points,
+                     const std::vector<std::uint32_t> & triangles,
+                     const double * query);
+
+/** Winding numbers at many query points (x, y, z each); multithreaded with std::thread. */
+std::vector<double> WindingNumbers(const std::vector<double> & points,
+                                   const std::vector<std::uint32_t> & triangles,
+                                   const std::vector<double> & queries);
+
 } // namespace dciso
 
 #endif

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace dciso
 {
@@ -219,6 +220,61 @@ SurfaceMeshReport AnalyzeSurfaceMesh(const std::vector<double> & points, const s
     }
   }
   return report;
+}
+
+double WindingNumber(const std::vector<double> & points, const std::vector<std::uint32_t> & triangles, const double * q)
+{
+  constexpr double Pi = 3.14159265358979323846;
+  double total = 0.0;
+  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
+  {
+    double v[3][3];
+    double length[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const double * p = &points[3 * triangles[t + k]];
+      for (int i = 0; i < 3; ++i)
+      {
+        v[k][i] = p[i] - q[i];
+      }
+      length[k] = std::sqrt(v[k][0] * v[k][0] + v[k][1] * v[k][1] + v[k][2] * v[k][2]);
+    }
+    auto dot = [](const double * a, const double * b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+    // Van Oosterom and Strackee: tan(omega / 2) = a . (b x c) / (|a||b||c| + (a.b)|c| + (a.c)|b| + (b.c)|a|).
+    const double triple = v[0][0] * (v[1][1] * v[2][2] - v[1][2] * v[2][1]) -
+                          v[0][1] * (v[1][0] * v[2][2] - v[1][2] * v[2][0]) +
+                          v[0][2] * (v[1][0] * v[2][1] - v[1][1] * v[2][0]);
+    const double denominator = length[0] * length[1] * length[2] + dot(v[0], v[1]) * length[2] +
+                               dot(v[0], v[2]) * length[1] + dot(v[1], v[2]) * length[0];
+    total += 2.0 * std::atan2(triple, denominator);
+  }
+  return total / (4.0 * Pi);
+}
+
+std::vector<double> WindingNumbers(const std::vector<double> & points,
+                                   const std::vector<std::uint32_t> & triangles,
+                                   const std::vector<double> & queries)
+{
+  const std::size_t n = queries.size() / 3;
+  std::vector<double> result(n);
+  const unsigned workers = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> threads;
+  for (unsigned w = 0; w < workers; ++w)
+  {
+    threads.emplace_back(
+      [&, w]
+      {
+        for (std::size_t i = w; i < n; i += workers)
+        {
+          result[i] = WindingNumber(points, triangles, &queries[3 * i]);
+        }
+      });
+  }
+  for (auto & thread : threads)
+  {
+    thread.join();
+  }
+  return result;
 }
 
 } // namespace dciso

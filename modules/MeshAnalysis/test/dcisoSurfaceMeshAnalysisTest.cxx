@@ -66,3 +66,17 @@ TEST(SurfaceMeshAnalysis, DetectsEveryDefect)
   degenerate.insert(degenerate.end(), { 0, 1, 1 });
   EXPECT_EQ(dciso::AnalyzeSurfaceMesh(p, degenerate).degenerateTriangles, 1u);
 }
+
+TEST(SurfaceMeshAnalysis, WindingNumberIsOneInsideAndZeroOutside)
+{
+  std::vector<double> p;
+  std::vector<std::uint32_t> t;
+  MakeCube(p, t);
+  const double inside[3] = { 0.5, 0.4, 0.3 }, outside[3] = { 1.5, 0.5, 0.5 }, near[3] = { 0.999, 0.5, 0.5 };
+  EXPECT_NEAR(dciso::WindingNumber(p, t, inside), 1.0, 1e-12);
+  EXPECT_NEAR(dciso::WindingNumber(p, t, outside), 0.0, 1e-12);
+  EXPECT_NEAR(dciso::WindingNumber(p, t, near), 1.0, 1e-9);
+  const auto many = dciso::WindingNumbers(p, t, { 0.5, 0.4, 0.3, 1.5, 0.5, 0.5 });
+  EXPECT_NEAR(many[0], 1.0, 1e-12);
+  EXPECT_NEAR(many[1], 0.0, 1e-12);
+}
