@@ -22,6 +22,7 @@ find_package(ITK 5.2 REQUIRED COMPONENTS
 include(${ITK_USE_FILE})
 find_package(CGAL 5.5 REQUIRED)
 find_package(TBB REQUIRED)
+include(CGAL_TBB_support)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel IOXML IOLegacy IOGeometry IOPLY FiltersCore)
 find_package(nlohmann_json 3 REQUIRED)

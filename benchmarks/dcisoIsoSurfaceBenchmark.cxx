@@ -146,7 +146,8 @@ void BM_DelaunayOfSurfaceVertices(benchmark::State & state, Phantom phantom)
   std::size_t cells = 0;
   for (auto _ : state)
   {
-    cells = dciso::DelaunayTriangulation::Build(points.data(), points.size() / 3)->NumberOfFiniteCells();
+    cells = dciso::DelaunayTriangulation::Build(points.data(), points.size() / 3, false, unsigned(state.range(1)))
+              ->NumberOfFiniteCells();
   }
   SetCounters(state, image, double(mesh.NumberOfTriangles()));
   state.counters["vertices"] = double(points.size() / 3);
@@ -212,13 +213,25 @@ int main(int argc, char ** argv)
         ->Complexity(benchmark::oN)
         ->UseRealTime();
     }
+    // CGAL's parallel insertion (Parallel_tag, TBB, lock grid) on 2 threads, against 1: wall time.
+    benchmark::RegisterBenchmark(("DelaunayOfSurfaceVertices" + suffix).c_str(), BM_DelaunayOfSurfaceVertices, phantom)
+      ->ArgNames({ "n", "threads" })
+      ->Args({ 256, 2 })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->Iterations(1);
     // Conforming mode against the triangulation it needs, same vertices, same run.
     for (auto * b :
          { benchmark::RegisterBenchmark(("ConformingSurfaceCore" + suffix).c_str(), BM_ConformingSurfaceCore, phantom),
            benchmark::RegisterBenchmark(
              ("DelaunayOfSurfaceVertices" + suffix).c_str(), BM_DelaunayOfSurfaceVertices, phantom) })
     {
-      b->ArgName("n")->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+      b->ArgNames({ "n", "threads" })
+        ->Args({ 64, 1 })
+        ->Args({ 256, 1 })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(1);
     }
   }
   benchmark::Initialize(&argc, argv);

@@ -19,11 +19,14 @@ class DelaunayTriangulation
 public:
   /** `points` holds x, y, z per point, all distinct. With `facetIndex`, a sorted index of all
    * facets is built too, so that IsFacet is a binary search until the first Insert (CGAL's own
-   * is_facet walks the cells around a vertex). Throws std::length_error if it would not fit in
-   * memory. */
+   * is_facet walks the cells around a vertex). With `threads` > 1 CGAL's parallel insertion runs
+   * on that many TBB threads, with a lock grid over the points' bounding box; the triangulation is
+   * the same (unique under CGAL's symbolic perturbation). Throws std::length_error if it would not
+   * fit in memory. */
   static std::shared_ptr<DelaunayTriangulation> Build(const double * points,
                                                       std::size_t numberOfPoints,
-                                                      bool facetIndex = false);
+                                                      bool facetIndex = false,
+                                                      unsigned threads = 1);
 
   ~DelaunayTriangulation();
   DelaunayTriangulation(const DelaunayTriangulation &) = delete;

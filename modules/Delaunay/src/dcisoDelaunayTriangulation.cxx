@@ -2,6 +2,8 @@
 
 #include "dcisoResourceChecks.h"
 
+#include <tbb/global_control.h>
+
 #include <algorithm>
 #include <iterator>
 #include <array>
@@ -19,7 +21,8 @@ DelaunayTriangulation::~DelaunayTriangulation() = default;
 
 std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double * points,
                                                                     std::size_t numberOfPoints,
-                                                                    bool facetIndex)
+                                                                    bool facetIndex,
+                                                                    unsigned threads)
 {
   // About 6.7 cells per vertex and 0.5 kB per point (CGAL's figures); count 1 kB to be safe.
   CheckAllocationFits(std::uint64_t(numberOfPoints) * 1024, "the Delaunay triangulation of the surface vertices");
@@ -32,7 +35,25 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
                        static_cast<std::uint32_t>(i));
   }
   Impl & impl = *result->m_Impl;
-  impl.triangulation.insert(input.begin(), input.end());
+  // Measured (benchmarks/README.md): on 2 cores the lock grid costs more than it gains below a few
+  // hundred thousand points (147 k: 1.29 s parallel, 0.93 s sequential; 3.4 M: 18.5 s and 28.6 s).
+  if (threads > 1 && numberOfPoints >= 500000)
+  {
+    CGAL::Bbox_3 box;
+    for (const auto & p : input)
+    {
+      box += p.first.bbox();
+    }
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    CgalDelaunay::Lock_data_structure locks(box, 50);
+    impl.triangulation.set_lock_data_structure(&locks);
+    impl.triangulation.insert(input.begin(), input.end());
+    impl.triangulation.set_lock_data_structure(nullptr);
+  }
+  else
+  {
+    impl.triangulation.insert(input.begin(), input.end());
+  }
   impl.vertex.assign(numberOfPoints, CgalDelaunay::Vertex_handle());
   for (auto v : impl.triangulation.finite_vertex_handles())
   {

@@ -14,7 +14,10 @@ namespace dciso
 using DelaunayKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using DelaunayVertexBase = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, DelaunayKernel>;
 using DelaunayCellBase = CGAL::Delaunay_triangulation_cell_base_3<DelaunayKernel>;
-using DelaunayDataStructure = CGAL::Triangulation_data_structure_3<DelaunayVertexBase, DelaunayCellBase>;
+// Parallel_tag: the triangulation is built by TBB threads when a lock grid is given, and used
+// sequentially otherwise (the Steiner refinement inserts one point at a time).
+using DelaunayDataStructure =
+  CGAL::Triangulation_data_structure_3<DelaunayVertexBase, DelaunayCellBase, CGAL::Parallel_tag>;
 using CgalDelaunay = CGAL::Delaunay_triangulation_3<DelaunayKernel, DelaunayDataStructure>;
 
 struct DelaunayTriangulation::Impl

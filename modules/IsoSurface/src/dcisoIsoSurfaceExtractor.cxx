@@ -280,7 +280,8 @@ private:
     {
       scaled[i] = mesh.points[i] * m_Parameters.spacing[i % 3];
     }
-    mesh.delaunay = DelaunayTriangulation::Build(scaled.data(), n, true);
+    const unsigned threads = threader ? std::max(1u, unsigned(threader->GetNumberOfWorkUnits())) : 1u;
+    mesh.delaunay = DelaunayTriangulation::Build(scaled.data(), n, true, threads);
     const DelaunayTriangulation & delaunay = *mesh.delaunay;
     ForEach(threader,
             statistics.size(),
