@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 TEST(DelaunayTriangulation, ConvexHullFacetsAreFacetsAndADiagonalIsNot)
@@ -32,4 +33,28 @@ TEST(DelaunayTriangulation, RefusesDuplicatePoints)
 {
   const std::vector<double> points{ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 0 };
   EXPECT_THROW(dciso::DelaunayTriangulation::Build(points.data(), 5), std::invalid_argument);
+}
+
+TEST(DelaunayTriangulation, ParallelInsertionBuildsTheSameTriangulation)
+{
+  // Above the 500 k threshold the parallel (TBB, lock grid) insertion runs; the Delaunay
+  // triangulation of points in general position is unique, so both builds must agree.
+  const std::size_t n = 520000;
+  std::vector<double> points(3 * n);
+  std::uint64_t state = 12345;
+  for (double & x : points)
+  {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    x = double(state >> 11) * (1.0 / 9007199254740992.0);
+  }
+  const auto sequential = dciso::DelaunayTriangulation::Build(points.data(), n, false, 1);
+  const auto parallel = dciso::DelaunayTriangulation::Build(points.data(), n, false, 2);
+  EXPECT_EQ(sequential->NumberOfFiniteCells(), parallel->NumberOfFiniteCells());
+  for (std::uint32_t v = 0; v < n; v += 997)
+  {
+    auto a = sequential->Neighbours(v), b = parallel->Neighbours(v);
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    ASSERT_EQ(a, b) << "vertex " << v;
+  }
 }
