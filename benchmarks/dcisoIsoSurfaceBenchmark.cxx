@@ -164,6 +164,7 @@ void BM_HullSurfaceFilter(benchmark::State & state, Phantom phantom)
     auto filter = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
     filter->SetInput(image);
     filter->SetLevel(100.0);
+    filter->SetTriangulationMode(dciso::TriangulationMode::Hull);
     filter->SetNumberOfWorkUnits(1);
     filter->Update();
     triangles = filter->GetOutput()->GetNumberOfCells();

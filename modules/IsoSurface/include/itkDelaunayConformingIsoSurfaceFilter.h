@@ -29,7 +29,8 @@ namespace itk
  * [dciso::EdgeParameterEpsilon, 1 - eps]), C-edges follow the ConnectednessPair (6,18), (6,26),
  * (18,6) or (26,6), and each C-loop is triangulated on its local C-convex hull with exact
  * predicates (TriangulationMode Hull), or with facets of the 3D Delaunay triangulation of all
- * C-vertices (TriangulationMode Conforming). The topology of the surface follows the pair.
+ * C-vertices with Steiner points where needed (TriangulationMode Conforming, the default). The
+ * topology of the surface follows the pair; both modes give the same topology.
  *
  * The output (by default dciso::SurfaceMesh, with double coordinates) is in physical coordinates
  * (spacing, origin, direction); with a flipped direction
@@ -115,7 +116,7 @@ protected:
 private:
   double m_Level{ 0.0 };
   ConnectednessPairType m_ConnectednessPair{ ConnectednessPairType::Pair6_18 };
-  TriangulationModeType m_TriangulationMode{ TriangulationModeType::Hull };
+  TriangulationModeType m_TriangulationMode{ TriangulationModeType::Conforming };
   bool m_SelectLabel{ false };
   double m_Label{ 1.0 };
   SizeValueType m_NumberOfSurfaceCubes{ 0 };

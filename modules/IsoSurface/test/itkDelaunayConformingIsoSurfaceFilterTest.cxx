@@ -31,6 +31,7 @@ SurfaceMesh::Pointer Surface(const TImage * image, double level, ConnectednessPa
   filter->SetInput(image);
   filter->SetLevel(level);
   filter->SetConnectednessPair(pair);
+  filter->SetTriangulationMode(dciso::TriangulationMode::Hull); // the paper's construction
   if (threads > 0)
   {
     filter->SetNumberOfWorkUnits(threads);
@@ -294,6 +295,7 @@ TEST(IsoSurfaceFilter, SelectsOneLabelOfALabelMap)
   filter->SetInput(image);
   filter->SelectLabelOn();
   filter->SetLabel(2);
+  filter->SetTriangulationMode(dciso::TriangulationMode::Hull);
   filter->Update();
   const auto report = Analyze(filter->GetOutput());
   EXPECT_TRUE(report.IsClosedOrientedManifold());
@@ -387,4 +389,15 @@ TEST(IsoSurfaceFilter, ClassifiesExactlyAsValueGreaterOrEqualToTheLevel)
     }
     EXPECT_EQ(zVertices, 2 * inner) << "float, level " << level;
   }
+}
+
+TEST(IsoSurfaceFilter, ConformsByDefault)
+{
+  auto filter = itk::DelaunayConformingIsoSurfaceFilter<itk::Image<float, 3>>::New();
+  EXPECT_EQ(filter->GetTriangulationMode(), dciso::TriangulationMode::Conforming);
+  filter->SetInput(EllipsoidImage<itk::Image<float, 3>>({ 20, 20, 20 }, { 1, 1, 1 }, { 8, 6, 4 }));
+  filter->SetLevel(100);
+  filter->Update();
+  EXPECT_EQ(filter->GetNumberOfDelaunayFacets(), filter->GetOutput()->GetNumberOfCells());
+  EXPECT_TRUE(filter->GetDelaunayTriangulation());
 }
