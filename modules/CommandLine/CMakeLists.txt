@@ -1,6 +1,6 @@
 add_executable(dciso
   src/dciso.cxx src/dcisoArguments.cxx src/dcisoProgress.cxx
-  src/dcisoPhantomCommand.cxx src/dcisoInfoCommand.cxx src/dcisoSurfaceCommand.cxx)
+  src/dcisoPhantomCommand.cxx src/dcisoInfoCommand.cxx src/dcisoSurfaceCommand.cxx src/dcisoAnnouncedCommands.cxx)
 target_include_directories(dciso PRIVATE src)
 target_link_libraries(dciso PRIVATE
   DcisoImageIO DcisoIsoSurface DcisoDelaunay DcisoMeshBridge DcisoMeshAnalysis DcisoDigitalTopology DcisoSyntheticDatasets

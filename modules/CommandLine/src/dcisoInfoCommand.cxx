@@ -61,22 +61,4 @@ int RunInfo(const std::vector<std::string> & argv)
   return dciso::DispatchScalarPixelType(info.pixelType, PrintValueRange{ path });
 }
 
-int RunNotAvailableYet(const std::string & command, const std::vector<std::string> & argv)
-{
-  for (const auto & a : argv)
-  {
-    if (a == "--help" || a == "-h")
-    {
-      std::cout << "usage: dciso " << command << " IMAGE -o MESH [options]\n\n"
-                << (command == "volume" ? "The inner Delaunay tetrahedra as a volume mesh."
-                                        : "The Voronoi skeleton of the inner Delaunay elements, with ball radii.")
-                << "\nNot available yet in this release: it needs the conforming triangulation.\n";
-      return 0;
-    }
-  }
-  std::cerr << "dciso " << command << ": not available yet in this release (it needs the Delaunay-conforming "
-            << "surface, which comes next); 'dciso surface' works today\n";
-  return 1;
-}
-
 } // namespace dciso::cli
