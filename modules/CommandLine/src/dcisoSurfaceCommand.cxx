@@ -99,21 +99,7 @@ struct SurfaceJob
     }
 
     start = std::chrono::steady_clock::now();
-    std::vector<double> points;
-    std::vector<std::uint32_t> triangles;
-    points.reserve(3 * mesh->GetNumberOfPoints());
-    for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
-    {
-      points.insert(points.end(), { it.Value()[0], it.Value()[1], it.Value()[2] });
-    }
-    triangles.reserve(3 * mesh->GetNumberOfCells());
-    for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it)
-    {
-      for (auto id = it.Value()->PointIdsBegin(); id != it.Value()->PointIdsEnd(); ++id)
-      {
-        triangles.push_back(static_cast<std::uint32_t>(*id));
-      }
-    }
+    const auto [points, triangles] = dciso::ToArrays(mesh);
     const auto report = dciso::AnalyzeSurfaceMesh(points, triangles);
     std::vector<std::uint8_t> inner(image->GetBufferedRegion().GetNumberOfPixels());
     for (std::size_t i = 0; i < inner.size(); ++i)

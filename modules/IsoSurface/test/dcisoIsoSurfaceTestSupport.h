@@ -16,14 +16,9 @@ namespace dciso::test
 {
 using SurfaceMesh = dciso::SurfaceMesh;
 
-struct MeshArrays
-{
-  std::vector<double> points;
-  std::vector<std::uint32_t> triangles;
-};
-
-/** Points and triangle ids of an itk::Mesh of triangles. */
-MeshArrays ToArrays(const SurfaceMesh * mesh);
+// The flat arrays of dciso::ToArrays (dcisoMeshTypes.h), as the tests call them.
+using dciso::MeshArrays;
+using dciso::ToArrays;
 
 SurfaceMeshReport Analyze(const SurfaceMesh * mesh);
 
