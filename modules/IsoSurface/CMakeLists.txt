@@ -5,6 +5,7 @@ dciso_add_module(NAME DcisoIsoSurface
     src/dcisoIsoSurfaceExtractor.cxx
     src/dcisoConformingTriangulation.cxx
     src/dcisoSteinerRefinement.cxx
+    src/dcisoFacetSurfaceSearch.cxx
     src/itkDelaunayConformingIsoSurfaceFilter.cxx
   DEPENDS DcisoCommon DcisoDelaunay ${ITK_LIBRARIES}
   PRIVATE_DEPENDS CGAL::CGAL)

@@ -39,6 +39,14 @@ public:
   /** Removes the vertex inserted last (a rejected Steiner candidate). Not thread-safe. */
   void RemoveLast();
 
+  /** Removes vertex `id` (a Steiner point given up); its id stays unused until Renumber. Only the
+   * facets around it change: no other facet is destroyed. Not thread-safe. */
+  void Remove(std::uint32_t id);
+
+  /** Gives the vertices the ids `newId[old]`, which must number the vertices still present
+   * 0, 1, ... in order (removed ones map to any value). Not thread-safe. */
+  void Renumber(const std::vector<std::uint32_t> & newId);
+
   /** The vertices joined to vertex `id` by an edge. An insertion only destroys facets whose three
    * vertices all become neighbours of the new vertex. */
   std::vector<std::uint32_t> Neighbours(std::uint32_t id) const;

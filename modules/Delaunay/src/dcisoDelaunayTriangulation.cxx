@@ -112,6 +112,38 @@ void DelaunayTriangulation::RemoveLast()
   impl.facetIndexValid = false;
 }
 
+void DelaunayTriangulation::Remove(std::uint32_t id)
+{
+  Impl & impl = *m_Impl;
+  if (id >= impl.vertex.size() || impl.vertex[id] == CgalDelaunay::Vertex_handle())
+  {
+    throw std::invalid_argument("no such vertex in the Delaunay triangulation");
+  }
+  impl.triangulation.remove(impl.vertex[id]);
+  impl.vertex[id] = CgalDelaunay::Vertex_handle();
+  impl.facetIndexValid = false;
+}
+
+void DelaunayTriangulation::Renumber(const std::vector<std::uint32_t> & newId)
+{
+  Impl & impl = *m_Impl;
+  std::vector<CgalDelaunay::Vertex_handle> vertex(impl.triangulation.number_of_vertices());
+  for (std::size_t old = 0; old < impl.vertex.size(); ++old)
+  {
+    if (impl.vertex[old] != CgalDelaunay::Vertex_handle())
+    {
+      if (newId[old] >= vertex.size())
+      {
+        throw std::logic_error("Renumber: ids out of range");
+      }
+      impl.vertex[old]->info() = newId[old];
+      vertex[newId[old]] = impl.vertex[old];
+    }
+  }
+  impl.vertex.swap(vertex);
+  impl.facetIndexValid = false;
+}
+
 std::vector<std::uint32_t> DelaunayTriangulation::Neighbours(std::uint32_t id) const
 {
   std::vector<CgalDelaunay::Vertex_handle> adjacent;

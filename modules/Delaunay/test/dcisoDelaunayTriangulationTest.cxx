@@ -58,3 +58,47 @@ TEST(DelaunayTriangulation, ParallelInsertionBuildsTheSameTriangulation)
     ASSERT_EQ(a, b) << "vertex " << v;
   }
 }
+
+TEST(DelaunayTriangulation, RemovalAndRenumberingGiveTheTriangulationOfTheRemainingPoints)
+{
+  const std::size_t n = 300;
+  std::vector<double> points(3 * n);
+  std::uint64_t state = 777;
+  for (double & x : points)
+  {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    x = double(state >> 11) * (1.0 / 9007199254740992.0);
+  }
+  const auto dt = dciso::DelaunayTriangulation::Build(points.data(), n);
+  const std::vector<std::uint32_t> removed{ 3, 100, 101, 299 };
+  for (const std::uint32_t id : removed)
+  {
+    dt->Remove(id);
+  }
+  EXPECT_THROW(dt->Remove(100), std::invalid_argument);
+  std::vector<double> kept;
+  std::vector<std::uint32_t> newId(n, 0);
+  std::uint32_t next = 0;
+  for (std::uint32_t i = 0; i < n; ++i)
+  {
+    newId[i] = next;
+    if (std::find(removed.begin(), removed.end(), i) == removed.end())
+    {
+      kept.insert(kept.end(), { points[3 * i], points[3 * i + 1], points[3 * i + 2] });
+      ++next;
+    }
+  }
+  dt->Renumber(newId);
+  const auto fresh = dciso::DelaunayTriangulation::Build(kept.data(), next);
+  ASSERT_EQ(dt->NumberOfVertices(), fresh->NumberOfVertices());
+  EXPECT_EQ(dt->NumberOfFiniteCells(), fresh->NumberOfFiniteCells());
+  for (std::uint32_t v = 0; v < next; ++v)
+  {
+    auto a = dt->Neighbours(v), b = fresh->Neighbours(v);
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    ASSERT_EQ(a, b) << "vertex " << v;
+  }
+  // A new point gets the next id.
+  EXPECT_EQ(dt->Insert(2, 2, 2), next);
+}

@@ -45,6 +45,7 @@ struct SurfaceCubeRecord
 
 struct SteinerRefinementOutcome
 {
+  /** Steiner points in the final surface. */
   std::uint64_t steinerPoints{ 0 };
   /** Loops (or tubes) still not made of Delaunay facets after the last round. */
   std::uint64_t residualLoops{ 0 };
@@ -53,15 +54,22 @@ struct SteinerRefinementOutcome
 
 /** \brief Local refinement until every triangle is a Delaunay facet (docs/design-conforming.md).
  *
- * Each round finds the loops whose triangles are not all facets of `delaunay`. A C-edge of such a
- * loop that is not a Delaunay edge is split at its midpoint, a point on the cube face that both
- * cubes sharing the face take into their loops; the loops so changed are triangulated again by the
- * facet programme; a loop that still has no facet disk gets a point at the centroid of its
- * C-vertices, inside the cube, and is triangulated as a fan around it. Steiner points are added to
- * `delaunay` and appended to `points` (index coordinates; the triangulation holds them times
- * `spacing`). Rounds stop when nothing is left to fix, or after `maximumRounds`. `triangles` is
- * rebuilt, loop after loop in cube order, so the result is deterministic. Tubes are not refined
- * (counted as residual if defective). */
+ * Each round finds the loops (disks, and tubes) whose triangles are not all facets of `delaunay`.
+ * 1. A C-edge of such a loop that is not a Delaunay edge is split at its midpoint, a point on the
+ *    cube face that both cubes sharing the face take into their loops.
+ * 2. A loop so changed is triangulated again by the facet programme over its cycle.
+ * 3. A loop that still has no disk of facets is repaired (FindFacetSurface): its own Steiner points
+ *    inside the cube are taken out, then one new point inside the cube is tried at a list of
+ *    places, then rings of points around a tube, then pairs of points. A repair is kept only if
+ *    every loop it breaks can be triangulated again with facets on the points it has (twice per
+ *    loop, one that breaks others is kept all the same; they are repaired in turn). A repair that
+ *    finds nothing puts the loop back as it was and, if no point made a surface at all, asks for
+ *    its least reachable C-edges to be split in the next round.
+ * Steiner points are added to `delaunay` and appended to `points` (index coordinates; the
+ * triangulation holds them times `spacing`); points taken out again are dropped and the ids
+ * compacted, in the triangulation too. Rounds stop when nothing is left to fix, or after
+ * `maximumRounds`. `triangles` is rebuilt, loop after loop in cube order, so the result is
+ * deterministic. */
 template<typename TPointVector, typename TTriangleVector>
 SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & table,
                                                  const std::vector<SurfaceCubeRecord> & cubes,
@@ -69,7 +77,7 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
                                                  DelaunayTriangulation & delaunay,
                                                  TPointVector & points,
                                                  TTriangleVector & triangles,
-                                                 int maximumRounds = 8);
+                                                 int maximumRounds = 16);
 
 } // namespace dciso
 

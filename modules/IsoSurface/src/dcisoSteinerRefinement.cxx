@@ -1,16 +1,21 @@
 #include "dcisoConformingTriangulation.h"
+#include "dcisoFacetSurfaceSearch.h"
 #include "dcisoIsoSurfaceExtractor.h"
 #include "dcisoPolygonTriangulationDP.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 namespace dciso
 {
 namespace
 {
+using Point = std::array<double, 3>;
+using Triangle = std::array<std::uint32_t, 3>;
+
 /** Faces of the cube (2 * axis + side) that a cube edge lies on. */
 std::uint8_t FaceMask(int edgeId)
 {
@@ -31,28 +36,18 @@ struct LoopState
   /** Boundary cycles in loop order with the cube faces of each vertex: one for a disk, two for a tube. */
   std::vector<std::vector<std::uint32_t>> cycles;
   std::vector<std::vector<std::uint8_t>> faces;
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-  /** Once a loop holds Steiner points inside its cube (a fan centre, a triangle centroid) or is a
-   * tube, it is only changed locally, so that no Steiner point is ever dropped. */
-  bool local{ false };
+  std::vector<Triangle> triangles;
+  /** Steiner points inside the cube, used by this loop only. */
+  std::vector<std::uint32_t> interior;
+  /** The cube's lowest corner, in index coordinates. */
+  Point origin{};
+  bool tube{ false };
+  /** How often a repair of this loop broke other loops (twice at most). */
+  int forced{ 0 };
+  /** A local loop (a tube, or one with interior points) is changed by edge splits of its own
+   * triangles or by a repair, never by the facet programme over its cycle alone. */
+  bool Local() const { return tube || !interior.empty(); }
 };
-
-bool IsFacet(const std::array<std::uint32_t, 3> & t, const DelaunayTriangulation & delaunay)
-{
-  return delaunay.IsFacet(t[0], t[1], t[2]);
-}
-
-bool AllFacets(const LoopState & loop, const DelaunayTriangulation & delaunay)
-{
-  for (const auto & t : loop.triangles)
-  {
-    if (!IsFacet(t, delaunay))
-    {
-      return false;
-    }
-  }
-  return true;
-}
 
 /** The facet programme over a disk's cycle, with chords between vertices of one face forbidden. */
 bool TriangulateCycleWithFacets(LoopState & loop, const DelaunayTriangulation & delaunay)
@@ -118,101 +113,66 @@ void SplitTriangleAtEdge(LoopState & loop, std::uint32_t u, std::uint32_t v, std
   }
   throw std::logic_error("a boundary edge of a loop is in none of its triangles");
 }
-} // namespace
 
-template<typename TPointVector, typename TTriangleVector>
-SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & table,
-                                                 const std::vector<SurfaceCubeRecord> & cubes,
-                                                 const std::array<double, 3> & spacing,
-                                                 DelaunayTriangulation & delaunay,
-                                                 TPointVector & points,
-                                                 TTriangleVector & triangles,
-                                                 int maximumRounds)
+/** The refinement's state: the loops, the points, and which loops use which vertex. */
+template<typename TPointVector>
+class Refinement
 {
-  // The loops of every surface cube, in output order.
-  std::vector<LoopState> loops;
-  std::size_t total = 0;
-  for (const SurfaceCubeRecord & cube : cubes)
+public:
+  Refinement(const std::array<double, 3> & spacing, DelaunayTriangulation & delaunay, TPointVector & points)
+    : m_Spacing(spacing)
+    , m_Delaunay(delaunay)
+    , m_Points(points)
   {
-    const CubeConfiguration & conf = table[cube.configuration];
-    std::uint64_t t = cube.firstTriangle;
-    auto take = [&](LoopState & loop, int count)
-    {
-      for (int i = 0; i < count; ++i, ++t)
-      {
-        loop.triangles.push_back({ triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] });
-      }
-      total += count;
-    };
-    auto cycleOf = [&](LoopState & loop, const CLoop & cl)
-    {
-      loop.cycles.emplace_back();
-      loop.faces.emplace_back();
-      for (int i = 0; i < cl.size; ++i)
-      {
-        loop.cycles.back().push_back(cube.ids[cl.edges[i]]);
-        loop.faces.back().push_back(FaceMask(cl.edges[i]));
-      }
-    };
-    if (conf.tube)
-    {
-      LoopState loop;
-      loop.local = true;
-      cycleOf(loop, conf.loops[0]);
-      cycleOf(loop, conf.loops[1]);
-      take(loop, 6);
-      loops.push_back(std::move(loop));
-      continue;
-    }
-    for (int l = 0; l < conf.numberOfLoops; ++l)
-    {
-      LoopState loop;
-      cycleOf(loop, conf.loops[l]);
-      take(loop, conf.loops[l].size - 2);
-      loops.push_back(std::move(loop));
-    }
-  }
-  if (total != triangles.size() / 3)
-  {
-    throw std::logic_error("surface cube records do not cover the surface");
   }
 
-  std::vector<std::uint32_t> * insertedPoints = nullptr; // set below, once it exists
-  auto addPoint = [&](const std::array<double, 3> & p)
+  std::vector<LoopState> loops;
+  /** Points inserted in the current round: the loops around them are checked again. */
+  std::vector<std::uint32_t> inserted;
+  /** Loops known to be made of facets. */
+  std::vector<char> settled;
+  std::vector<std::vector<std::uint32_t>> loopsOfVertex;
+  /** C-edges to split in the next round although they are Delaunay edges: no point inside the
+   * cube of a loop that failed its repair made a facet with them. */
+  std::set<std::pair<std::uint32_t, std::uint32_t>> toSplit;
+  /** Set by a repair that asked for splits: its loop is checked again in the next round. */
+  bool retry{ false };
+
+  std::uint32_t AddPoint(const Point & p)
   {
-    const std::uint32_t id = delaunay.Insert(p[0] * spacing[0], p[1] * spacing[1], p[2] * spacing[2]);
-    if (id != points.size() / 3)
+    const std::uint32_t id = m_Delaunay.Insert(p[0] * m_Spacing[0], p[1] * m_Spacing[1], p[2] * m_Spacing[2]);
+    if (id != m_Points.size() / 3)
     {
       throw std::logic_error("Steiner point ids out of step");
     }
-    points.insert(points.end(), p.begin(), p.end());
-    if (insertedPoints != nullptr)
-    {
-      insertedPoints->push_back(id);
-    }
+    m_Points.insert(m_Points.end(), p.begin(), p.end());
+    inserted.push_back(id);
     return id;
-  };
-  auto position = [&](std::uint32_t id) {
-    return std::array<double, 3>{ points[3 * id], points[3 * id + 1], points[3 * id + 2] };
-  };
-  auto centroid = [&](const auto & ids)
+  }
+
+  /** Takes back the point added last (a rejected candidate). */
+  void DropLast()
   {
-    std::array<double, 3> c{ 0, 0, 0 };
-    for (const std::uint32_t v : ids)
+    m_Delaunay.RemoveLast();
+    m_Points.resize(m_Points.size() - 3);
+    inserted.pop_back();
+  }
+
+  Point Position(std::uint32_t id) const { return { m_Points[3 * id], m_Points[3 * id + 1], m_Points[3 * id + 2] }; }
+
+  bool AllFacets(const LoopState & loop) const
+  {
+    for (const auto & t : loop.triangles)
     {
-      const auto p = position(v);
-      for (int a = 0; a < 3; ++a)
+      if (!m_Delaunay.IsFacet(t[0], t[1], t[2]))
       {
-        c[a] += p[a] / double(ids.size());
+        return false;
       }
     }
-    return c;
-  };
+    return true;
+  }
 
-  // Which loops use each vertex: after an insertion only the loops around the new point's
-  // Delaunay neighbours can have lost a facet, so only they are checked again.
-  std::vector<std::vector<std::uint32_t>> loopsOfVertex(points.size() / 3);
-  auto registerLoop = [&](std::size_t i)
+  void Register(std::size_t i)
   {
     for (const auto & t : loops[i].triangles)
     {
@@ -229,40 +189,600 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
         }
       }
     }
-  };
-  for (std::size_t i = 0; i < loops.size(); ++i)
-  {
-    registerLoop(i);
   }
-  std::vector<bool> candidate(loops.size(), true); // the first round checks every loop
-  std::vector<std::uint32_t> inserted;
-  insertedPoints = &inserted;
 
-  SteinerRefinementOutcome outcome;
-  for (int round = 0; round < maximumRounds; ++round)
+  /** The loops around vertex `id`'s Delaunay neighbours. */
+  template<typename TFunction>
+  void ForLoopsAround(std::uint32_t id, TFunction && f) const
   {
-    for (const std::uint32_t s : inserted)
+    for (const std::uint32_t v : m_Delaunay.Neighbours(id))
     {
-      for (const std::uint32_t v : delaunay.Neighbours(s))
+      if (v < loopsOfVertex.size())
       {
-        if (v < loopsOfVertex.size())
+        for (const std::uint32_t j : loopsOfVertex[v])
         {
-          for (const std::uint32_t i : loopsOfVertex[v])
+          f(j);
+        }
+      }
+    }
+  }
+
+  /** Did inserting `id` for loop `self` keep every settled loop made of facets, or can those it
+   * broke be triangulated again with facets on the points they have? An insertion only destroys
+   * facets between the new point's neighbours. The new triangulations go to `mended`. */
+  bool Mendable(std::uint32_t id,
+                std::size_t self,
+                std::vector<std::pair<std::size_t, std::vector<Triangle>>> & mended,
+                std::vector<std::uint32_t> & unmended)
+  {
+    mended.clear();
+    unmended.clear();
+    std::vector<std::uint32_t> broken;
+    ForLoopsAround(id,
+                   [&](std::uint32_t j)
+                   {
+                     if (j != self && settled[j] && std::find(broken.begin(), broken.end(), j) == broken.end() &&
+                         !AllFacets(loops[j]))
+                     {
+                       broken.push_back(j);
+                     }
+                   });
+    for (const std::uint32_t j : broken)
+    {
+      LoopState copy = loops[j];
+      std::vector<Triangle> found;
+      if (!copy.Local() && TriangulateCycleWithFacets(copy, m_Delaunay))
+      {
+        found = copy.triangles;
+      }
+      else
+      {
+        FacetSurfaceProblem problem = BoundaryProblem(copy);
+        problem.vertices.insert(problem.vertices.end(), copy.interior.begin(), copy.interior.end());
+        problem.faces.resize(problem.vertices.size(), 0);
+        if (!copy.Local() || !FindFacetSurface(problem, m_Delaunay, found))
+        {
+          unmended.push_back(j);
+          continue;
+        }
+      }
+      mended.emplace_back(j, std::move(found));
+    }
+    return unmended.empty();
+  }
+
+  /** Gives loop `i` a surface of facets over its boundary: its interior points are taken out, then
+   * the facet programme (disks) or the facet surface search (tubes), then the search around one new
+   * point inside the cube, taken from a list of candidates; a candidate is kept only if it breaks
+   * no settled loop. If nothing works, the loop is put back as it was. */
+  bool Repair(std::size_t i)
+  {
+    LoopState & loop = loops[i];
+    FacetSurfaceProblem problem = BoundaryProblem(loop);
+    const std::vector<Point> candidates = Candidates(loop);
+    const std::vector<Triangle> savedTriangles = loop.triangles;
+    const std::vector<std::uint32_t> savedInterior = loop.interior;
+    for (const std::uint32_t id : loop.interior)
+    {
+      m_Delaunay.Remove(id);
+      m_Removed.push_back(id);
+    }
+    loop.interior.clear();
+    if (!loop.tube && TriangulateCycleWithFacets(loop, m_Delaunay))
+    {
+      return true;
+    }
+    std::vector<Triangle> found;
+    if (loop.tube && FindFacetSurface(problem, m_Delaunay, found))
+    {
+      loop.triangles = found;
+      return true;
+    }
+    // How many candidates make a facet with each boundary edge.
+    std::vector<std::size_t> reach(problem.boundary.size(), 0);
+    std::vector<std::pair<std::size_t, std::vector<Triangle>>> mended;
+    std::size_t surfaces = 0;
+    std::vector<std::uint32_t> unmended;
+    // Inserts the points, looks for a surface over the boundary and them, and keeps it if it breaks
+    // no settled loop beyond mending, or (twice per loop at most) if it does: the loops it broke are
+    // repaired in the next round, under the rule that they break nothing. Else takes them back.
+    auto attempt = [&](const std::vector<Point> & points)
+    {
+      std::vector<std::uint32_t> ids;
+      for (const Point & p : points)
+      {
+        try
+        {
+          ids.push_back(AddPoint(p));
+        }
+        catch (const std::invalid_argument &)
+        {
+          break; // on a vertex already
+        }
+      }
+      bool kept = false;
+      if (ids.size() == points.size())
+      {
+        for (std::size_t e = 0; ids.size() == 1 && e < problem.boundary.size(); ++e)
+        {
+          reach[e] += m_Delaunay.IsFacet(problem.boundary[e].first, problem.boundary[e].second, ids[0]) ? 1 : 0;
+        }
+        FacetSurfaceProblem withPoints = problem;
+        withPoints.vertices.insert(withPoints.vertices.end(), ids.begin(), ids.end());
+        withPoints.faces.resize(withPoints.vertices.size(), 0);
+        const bool surface = FindFacetSurface(withPoints, m_Delaunay, found);
+        surfaces += surface ? 1 : 0;
+        bool mendable = true;
+        for (const std::uint32_t id : ids)
+        {
+          mendable = surface && mendable && Mendable(id, i, mended, unmended);
+        }
+        kept = surface && (mendable || loop.forced < 2);
+        if (kept)
+        {
+          loop.forced += mendable ? 0 : 1;
+          loop.interior = ids;
+          loop.triangles = found;
+          for (auto & [j, triangles] : mended)
           {
-            candidate[i] = true;
+            loops[j].triangles = std::move(triangles);
+            Register(j);
+          }
+          for (const std::uint32_t j : unmended)
+          {
+            settled[j] = 0;
+          }
+        }
+      }
+      while (!kept && !ids.empty())
+      {
+        DropLast();
+        ids.pop_back();
+      }
+      return kept;
+    };
+    for (const Point & p : candidates)
+    {
+      if (attempt({ p }))
+      {
+        return true;
+      }
+    }
+    // A tube is a thin band between the corners it joins: a ring of points around its middle
+    // splits it into two shorter bands.
+    for (const auto & ring : loop.tube ? TubeRings(loop) : std::vector<std::vector<Point>>{})
+    {
+      if (attempt(ring))
+      {
+        return true;
+      }
+    }
+    // If no candidate gave a surface at all, the boundary edges that the fewest candidates reach
+    // (for a tube: that none reaches) are split in the next round: shorter edges on the cube faces
+    // leave room for facets with a point inside the cube. (If surfaces were found but broke other
+    // loops, splits do not help. The boundary is not split beyond twice the largest loop.)
+    const std::size_t fewest = *std::min_element(reach.begin(), reach.end());
+    if (surfaces == 0 && problem.boundary.size() < 2 * MaximumLoopSize && (!loop.tube || fewest == 0))
+    {
+      for (std::size_t e = 0; e < reach.size(); ++e)
+      {
+        if (reach[e] == fewest)
+        {
+          const auto [u, v] = problem.boundary[e];
+          toSplit.emplace(std::min(u, v), std::max(u, v));
+          retry = true;
+        }
+      }
+    }
+    else
+    {
+      // Two points, among the first candidates.
+      const std::size_t first = std::min<std::size_t>(candidates.size(), 16);
+      for (std::size_t a = 0; a < first; ++a)
+      {
+        for (std::size_t b = a + 1; b < first; ++b)
+        {
+          if (attempt({ candidates[a], candidates[b] }))
+          {
+            return true;
           }
         }
       }
     }
-    inserted.clear();
+    // Put the loop back: the same points give the same triangulation (it is unique), under new ids.
+    std::map<std::uint32_t, std::uint32_t> renamed;
+    for (const std::uint32_t old : savedInterior)
+    {
+      renamed[old] = AddPoint(Position(old));
+      inserted.pop_back(); // nothing new around it
+      loop.interior.push_back(renamed[old]);
+    }
+    loop.triangles = savedTriangles;
+    for (auto & t : loop.triangles)
+    {
+      for (auto & v : t)
+      {
+        const auto it = renamed.find(v);
+        v = it == renamed.end() ? v : it->second;
+      }
+    }
+    return false;
+  }
+
+  /** Drops the removed points from `points`, renumbers the rest (and the triangulation). */
+  template<typename TTriangleVector>
+  void Compact(TTriangleVector & triangles)
+  {
+    if (m_Removed.empty())
+    {
+      return;
+    }
+    const std::size_t n = m_Points.size() / 3;
+    std::vector<char> removed(n, 0);
+    for (const std::uint32_t id : m_Removed)
+    {
+      removed[id] = 1;
+    }
+    std::vector<std::uint32_t> newId(n, 0);
+    std::size_t next = 0;
+    for (std::size_t old = 0; old < n; ++old)
+    {
+      newId[old] = std::uint32_t(next);
+      if (!removed[old])
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          m_Points[3 * next + a] = m_Points[3 * old + a];
+        }
+        ++next;
+      }
+    }
+    m_Points.resize(3 * next);
+    for (auto & v : triangles)
+    {
+      if (removed[v])
+      {
+        throw std::logic_error("a removed Steiner point is still in a triangle");
+      }
+      v = newId[v];
+    }
+    m_Delaunay.Renumber(newId);
+  }
+
+private:
+  /** The loop's boundary, oriented as its triangles traverse it, and its vertices. */
+  FacetSurfaceProblem BoundaryProblem(const LoopState & loop) const
+  {
+    FacetSurfaceProblem problem;
+    problem.eulerCharacteristic = loop.tube ? 0 : 1;
+    for (std::size_t c = 0; c < loop.cycles.size(); ++c)
+    {
+      problem.vertices.insert(problem.vertices.end(), loop.cycles[c].begin(), loop.cycles[c].end());
+      problem.faces.insert(problem.faces.end(), loop.faces[c].begin(), loop.faces[c].end());
+    }
+    if (!loop.Local())
+    {
+      // A disk's triangles run along its cycle (they may not be up to date after a split).
+      const auto & cycle = loop.cycles[0];
+      for (std::size_t j = 0; j < cycle.size(); ++j)
+      {
+        problem.boundary.emplace_back(cycle[j], cycle[(j + 1) % cycle.size()]);
+      }
+      return problem;
+    }
+    // The half-edges of the triangles whose twin is in no triangle.
+    std::set<std::pair<std::uint32_t, std::uint32_t>> halfEdges;
+    for (const auto & t : loop.triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        halfEdges.emplace(t[k], t[(k + 1) % 3]);
+      }
+    }
+    for (const auto & [u, v] : halfEdges)
+    {
+      if (halfEdges.count({ v, u }) == 0)
+      {
+        problem.boundary.emplace_back(u, v);
+      }
+    }
+    return problem;
+  }
+
+  /** Rings of points around a tube, one point per vertex q of either cycle C (the other one is
+   * D): at a fraction t of the way from C's centroid to D's, pushed out by `factor` times the
+   * blend (1 - t) (q - centroid C) + t (q' - centroid D), q' the vertex of D nearest to q. One
+   * ring at t = 1/2, 1/3 or 2/3, then two rings at 1/3 and 2/3 together; only rings strictly
+   * inside the cube. */
+  std::vector<std::vector<Point>> TubeRings(const LoopState & loop) const
+  {
+    std::array<Point, 2> centre{};
+    for (int c = 0; c < 2; ++c)
+    {
+      for (const std::uint32_t v : loop.cycles[c])
+      {
+        const Point q = Position(v);
+        for (int a = 0; a < 3; ++a)
+        {
+          centre[c][a] += q[a] / double(loop.cycles[c].size());
+        }
+      }
+    }
+    auto ring = [&](int c, double t, double factor)
+    {
+      std::vector<Point> points;
+      for (const std::uint32_t v : loop.cycles[c])
+      {
+        const Point q = Position(v);
+        Point nearest{};
+        double best = 1e300;
+        for (const std::uint32_t w : loop.cycles[1 - c])
+        {
+          const Point r = Position(w);
+          const double d = std::hypot(q[0] - r[0], q[1] - r[1], q[2] - r[2]);
+          if (d < best)
+          {
+            best = d;
+            nearest = r;
+          }
+        }
+        Point p;
+        for (int a = 0; a < 3; ++a)
+        {
+          const double middle = centre[c][a] + t * (centre[1 - c][a] - centre[c][a]);
+          p[a] = middle + factor * ((1 - t) * (q[a] - centre[c][a]) + t * (nearest[a] - centre[1 - c][a]));
+        }
+        if (!InsideCube(loop, p))
+        {
+          return std::vector<Point>{};
+        }
+        points.push_back(p);
+      }
+      return points;
+    };
+    std::vector<std::vector<Point>> rings;
+    for (const double t : { 0.5, 1.0 / 3, 2.0 / 3 })
+    {
+      for (const double factor : { 1.0, 0.7, 0.4 })
+      {
+        for (int c = 0; c < 2; ++c)
+        {
+          if (auto r = ring(c, t, factor); !r.empty())
+          {
+            rings.push_back(std::move(r));
+          }
+        }
+      }
+    }
+    for (const double factor : { 1.0, 0.7 })
+    {
+      for (int c = 0; c < 2; ++c)
+      {
+        auto near = ring(c, 1.0 / 3, factor), far = ring(c, 2.0 / 3, factor);
+        if (!near.empty() && !far.empty())
+        {
+          near.insert(near.end(), far.begin(), far.end());
+          rings.push_back(std::move(near));
+        }
+      }
+    }
+    return rings;
+  }
+
+  static bool InsideCube(const LoopState & loop, const Point & p)
+  {
+    bool in = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      in = in && p[a] > loop.origin[a] + 1e-3 && p[a] < loop.origin[a] + 1 - 1e-3;
+    }
+    return in;
+  }
+
+  /** Where a point inside the cube may make the loop's disk (or annulus) of facets: the centroid
+   * of the boundary, points shifted from it along the loop's normal and towards each boundary
+   * vertex, the centroids of the present triangles, the midpoints of the tube's rungs, then a
+   * 5 x 5 x 5 grid over the cube by distance to the centroid. All strictly inside the cube. */
+  std::vector<Point> Candidates(const LoopState & loop) const
+  {
+    std::vector<std::uint32_t> boundary;
+    for (const auto & cycle : loop.cycles)
+    {
+      boundary.insert(boundary.end(), cycle.begin(), cycle.end());
+    }
+    Point c{ 0, 0, 0 };
+    for (const std::uint32_t v : boundary)
+    {
+      const Point q = Position(v);
+      for (int a = 0; a < 3; ++a)
+      {
+        c[a] += q[a] / double(boundary.size());
+      }
+    }
+    std::vector<Point> list{ c };
+    auto along = [&](const Point & from, const Point & to, double t) {
+      return Point{ from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1]), from[2] + t * (to[2] - from[2]) };
+    };
+    if (!loop.tube)
+    {
+      // Newell's normal of the cycle.
+      const auto & cycle = loop.cycles[0];
+      Point normal{ 0, 0, 0 };
+      double perimeter = 0;
+      for (std::size_t j = 0; j < cycle.size(); ++j)
+      {
+        const Point a = Position(cycle[j]), b = Position(cycle[(j + 1) % cycle.size()]);
+        normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+        perimeter += std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+      }
+      const double length = std::hypot(normal[0], normal[1], normal[2]);
+      if (length > 0)
+      {
+        for (const double shift : { 1.0, -1.0, 2.0, -2.0, 3.0, -3.0 })
+        {
+          const double s = shift * 0.05 * perimeter / length;
+          list.push_back({ c[0] + s * normal[0], c[1] + s * normal[1], c[2] + s * normal[2] });
+        }
+      }
+    }
+    else
+    {
+      for (const std::uint32_t a : loop.cycles[0])
+      {
+        for (const std::uint32_t b : loop.cycles[1])
+        {
+          list.push_back(along(Position(a), Position(b), 0.5));
+        }
+      }
+    }
+    for (const std::uint32_t v : boundary)
+    {
+      list.push_back(along(c, Position(v), 0.3));
+    }
+    for (const auto & t : loop.triangles)
+    {
+      const Point a = Position(t[0]), b = Position(t[1]), d = Position(t[2]);
+      list.push_back({ (a[0] + b[0] + d[0]) / 3, (a[1] + b[1] + d[1]) / 3, (a[2] + b[2] + d[2]) / 3 });
+    }
+    std::vector<Point> grid;
+    for (int i = 0; i < 5; ++i)
+    {
+      for (int j = 0; j < 5; ++j)
+      {
+        for (int k = 0; k < 5; ++k)
+        {
+          grid.push_back(
+            { loop.origin[0] + (i + 0.5) / 5, loop.origin[1] + (j + 0.5) / 5, loop.origin[2] + (k + 0.5) / 5 });
+        }
+      }
+    }
+    auto distance = [&](const Point & p) { return std::hypot(p[0] - c[0], p[1] - c[1], p[2] - c[2]); };
+    std::stable_sort(
+      grid.begin(), grid.end(), [&](const Point & p, const Point & q) { return distance(p) < distance(q); });
+    list.insert(list.end(), grid.begin(), grid.end());
+    std::vector<Point> inside;
+    std::set<Point> seen;
+    for (const Point & p : list)
+    {
+      if (InsideCube(loop, p) && seen.insert(p).second)
+      {
+        inside.push_back(p);
+      }
+    }
+    return inside;
+  }
+
+  const std::array<double, 3> m_Spacing;
+  DelaunayTriangulation & m_Delaunay;
+  TPointVector & m_Points;
+  std::vector<std::uint32_t> m_Removed;
+};
+} // namespace
+
+template<typename TPointVector, typename TTriangleVector>
+SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & table,
+                                                 const std::vector<SurfaceCubeRecord> & cubes,
+                                                 const std::array<double, 3> & spacing,
+                                                 DelaunayTriangulation & delaunay,
+                                                 TPointVector & points,
+                                                 TTriangleVector & triangles,
+                                                 int maximumRounds)
+{
+  const std::size_t surfaceVertices = points.size() / 3;
+  Refinement<TPointVector> r(spacing, delaunay, points);
+  auto & loops = r.loops;
+  // The loops of every surface cube, in output order.
+  std::size_t total = 0;
+  for (const SurfaceCubeRecord & cube : cubes)
+  {
+    const CubeConfiguration & conf = table[cube.configuration];
+    std::uint64_t t = cube.firstTriangle;
+    Point low{ 1e300, 1e300, 1e300 };
+    auto take = [&](LoopState & loop, int count)
+    {
+      for (int i = 0; i < count; ++i, ++t)
+      {
+        loop.triangles.push_back({ triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] });
+      }
+      total += count;
+    };
+    auto cycleOf = [&](LoopState & loop, const CLoop & cl)
+    {
+      loop.cycles.emplace_back();
+      loop.faces.emplace_back();
+      for (int i = 0; i < cl.size; ++i)
+      {
+        const std::uint32_t id = cube.ids[cl.edges[i]];
+        loop.cycles.back().push_back(id);
+        loop.faces.back().push_back(FaceMask(cl.edges[i]));
+        for (int a = 0; a < 3; ++a)
+        {
+          low[a] = std::min(low[a], points[3 * id + a]);
+        }
+      }
+    };
+    // Every C-vertex lies on an edge of the cube and some lies below its far corner on each axis.
+    auto origin = [&]() { return Point{ std::floor(low[0]), std::floor(low[1]), std::floor(low[2]) }; };
+    if (conf.tube)
+    {
+      LoopState loop;
+      loop.tube = true;
+      cycleOf(loop, conf.loops[0]);
+      cycleOf(loop, conf.loops[1]);
+      take(loop, 6);
+      loop.origin = origin();
+      loops.push_back(std::move(loop));
+      continue;
+    }
+    const std::size_t first = loops.size();
+    for (int l = 0; l < conf.numberOfLoops; ++l)
+    {
+      LoopState loop;
+      cycleOf(loop, conf.loops[l]);
+      take(loop, conf.loops[l].size - 2);
+      loops.push_back(std::move(loop));
+    }
+    for (std::size_t l = first; l < loops.size(); ++l)
+    {
+      loops[l].origin = origin();
+    }
+  }
+  if (total != triangles.size() / 3)
+  {
+    throw std::logic_error("surface cube records do not cover the surface");
+  }
+
+  // After an insertion only the loops around the new point's Delaunay neighbours can have lost a
+  // facet, so only they are checked again.
+  for (std::size_t i = 0; i < loops.size(); ++i)
+  {
+    r.Register(i);
+  }
+  r.settled.assign(loops.size(), 0);
+  std::vector<char> candidate(loops.size(), 1); // the first round checks every loop
+
+  SteinerRefinementOutcome outcome;
+  for (int round = 0; round < maximumRounds; ++round)
+  {
+    for (const std::uint32_t s : r.inserted)
+    {
+      r.ForLoopsAround(s, [&](std::uint32_t j) { candidate[j] = 1; });
+    }
+    r.inserted.clear();
     std::vector<std::size_t> defective;
     for (std::size_t i = 0; i < loops.size(); ++i)
     {
-      if (candidate[i] && !AllFacets(loops[i], delaunay))
+      if (candidate[i])
       {
-        defective.push_back(i);
+        r.settled[i] = r.AllFacets(loops[i]);
+        if (!r.settled[i])
+        {
+          defective.push_back(i);
+        }
       }
-      candidate[i] = false;
+      candidate[i] = 0;
     }
     if (defective.empty())
     {
@@ -279,16 +799,20 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
         {
           const std::uint32_t u = cycle[j], v = cycle[(j + 1) % cycle.size()];
           const auto key = std::make_pair(std::min(u, v), std::max(u, v));
-          if (split.count(key) == 0 && !delaunay.IsEdge(u, v))
+          if (split.count(key) == 0 && (r.toSplit.count(key) != 0 || !delaunay.IsEdge(u, v)))
           {
-            const auto a = position(u), b = position(v);
-            split[key] = addPoint({ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) });
-            ++outcome.steinerPoints;
+            const Point a = r.Position(u), b = r.Position(v);
+            split[key] = r.AddPoint({ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) });
           }
         }
       }
     }
-    std::vector<bool> changed(loops.size(), false);
+    r.toSplit.clear();
+    std::vector<char> changed(loops.size(), 0);
+    for (const std::size_t i : defective)
+    {
+      changed[i] = 1;
+    }
     if (!split.empty())
     {
       for (std::size_t i = 0; i < loops.size(); ++i)
@@ -307,116 +831,56 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
             {
               continue;
             }
-            if (loop.local)
+            if (loop.Local())
             {
               SplitTriangleAtEdge(loop, u, v, it->second);
             }
             const std::uint8_t face = faces[j] & faces[next];
             cycle.insert(cycle.begin() + static_cast<std::ptrdiff_t>(j + 1), it->second);
             faces.insert(faces.begin() + static_cast<std::ptrdiff_t>(j + 1), face);
-            changed[i] = true;
+            changed[i] = 1;
             ++j;
           }
         }
       }
+      // The splits may have broken loops nearby.
+      for (const auto & entry : split)
+      {
+        r.ForLoopsAround(entry.second,
+                         [&](std::uint32_t j)
+                         {
+                           if (!changed[j])
+                           {
+                             r.settled[j] = r.AllFacets(loops[j]);
+                           }
+                         });
+      }
     }
-    // 2. A loop without interior points that is defective or was split: the facet programme on its
-    //    new cycle, else a centre point and a fan around it.
-    for (const std::size_t i : defective)
-    {
-      changed[i] = true;
-    }
+    // 2. Every loop that is defective or was split: the facet programme on its new cycle, else a
+    //    repair around a point inside its cube.
     for (std::size_t i = 0; i < loops.size(); ++i)
     {
-      LoopState & loop = loops[i];
       if (!changed[i])
       {
         continue;
       }
-      if (!loop.local)
+      r.settled[i] = 0;
+      LoopState & loop = loops[i];
+      bool done = loop.Local() ? r.AllFacets(loop) : TriangulateCycleWithFacets(loop, delaunay);
+      if (!done)
       {
-        if (TriangulateCycleWithFacets(loop, delaunay))
-        {
-          continue;
-        }
-        // A centre inside the cube: the centroid of the cycle, else points shifted from it along
-        // the loop's normal (Newell), the first whose fan is made of facets; rejected candidates
-        // leave the triangulation again.
-        const auto & cycle = loop.cycles[0];
-        const auto c = centroid(cycle);
-        std::array<double, 3> normal{ 0, 0, 0 };
-        double perimeter = 0;
-        for (std::size_t j = 0; j < cycle.size(); ++j)
-        {
-          const auto a = position(cycle[j]), b = position(cycle[(j + 1) % cycle.size()]);
-          normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
-          normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
-          normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
-          perimeter +=
-            std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-        }
-        const double length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
-        const double step = length > 0 ? 0.05 * perimeter / length : 0.0;
-        auto fan = [&](std::uint32_t centre)
-        {
-          loop.triangles.clear();
-          for (std::size_t j = 0; j < cycle.size(); ++j)
-          {
-            loop.triangles.push_back({ cycle[j], cycle[(j + 1) % cycle.size()], centre });
-          }
-        };
-        std::vector<std::array<double, 3>> candidates;
-        for (const double shift : { 0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0 })
-        {
-          candidates.push_back(
-            { c[0] + shift * step * normal[0], c[1] + shift * step * normal[1], c[2] + shift * step * normal[2] });
-        }
-        for (const std::uint32_t v : cycle) // towards each vertex of the cycle
-        {
-          const auto q = position(v);
-          candidates.push_back({ c[0] + 0.3 * (q[0] - c[0]), c[1] + 0.3 * (q[1] - c[1]), c[2] + 0.3 * (q[2] - c[2]) });
-        }
-        bool placed = false;
-        for (const auto & candidate : candidates)
-        {
-          const std::uint32_t centre = addPoint(candidate);
-          fan(centre);
-          if (AllFacets(loop, delaunay))
-          {
-            placed = true;
-            break;
-          }
-          delaunay.RemoveLast();
-          points.resize(points.size() - 3);
-          inserted.pop_back();
-        }
-        if (!placed)
-        {
-          fan(addPoint(c)); // the centroid; later rounds may still fix it through C-edge splits
-        }
-        ++outcome.steinerPoints;
-        loop.local = true;
-        continue;
+        r.retry = false;
+        done = r.Repair(i);
+        candidate[i] = r.retry ? 1 : 0;
       }
-      // A local loop (fanned, or a tube) that is still defective is left for the next round, where
-      // a split of its C-edges may fix it; splitting its triangles further at their centroids was
-      // tried and measured: each centroid destroys facets of its neighbours, and on noise the
-      // refinement ran away (thousands of points, conformity falling to 27 %).
-    }
-    for (std::size_t i = 0; i < loops.size(); ++i)
-    {
-      if (changed[i])
-      {
-        registerLoop(i);
-        candidate[i] = true;
-      }
+      r.settled[i] = done;
+      r.Register(i);
     }
   }
   for (const LoopState & loop : loops)
   {
-    outcome.residualLoops += AllFacets(loop, delaunay) ? 0 : 1;
+    outcome.residualLoops += r.AllFacets(loop) ? 0 : 1;
   }
-  insertedPoints = nullptr;
   // Rebuild the triangles, loop after loop.
   TTriangleVector rebuilt;
   for (const LoopState & loop : loops)
@@ -427,6 +891,8 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
     }
   }
   triangles.swap(rebuilt);
+  r.Compact(triangles);
+  outcome.steinerPoints = points.size() / 3 - surfaceVertices;
   return outcome;
 }
 

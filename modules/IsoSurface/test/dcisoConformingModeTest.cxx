@@ -1,7 +1,11 @@
 // The conforming mode over a corpus of phantoms and all four pairs: every triangle a Delaunay
 // facet (checked on an independent CGAL triangulation of the output points), and the same
 // closed oriented manifold and Euler characteristic as hull mode.
+#include "dcisoFacetSurfaceSearch.h"
 #include "dcisoPhantomCorpus.h"
+
+#include <algorithm>
+#include <cmath>
 
 TEST(ConformingMode, EveryTriangleIsADelaunayFacetOnTheWholeCorpus)
 {
@@ -17,18 +21,9 @@ TEST(ConformingMode, EveryTriangleIsADelaunayFacetOnTheWholeCorpus)
       // The filter's own count is the truth, and it says "non-conforming" exactly when it is.
       EXPECT_EQ(conforming.filter->GetNumberOfDelaunayFacets(), measured.facets);
       EXPECT_EQ(conforming.filter->GetNumberOfNonConformingLoops() == 0, measured.facets == measured.triangles);
-      if (KnownResidual(entry.name, pair))
-      {
-        // Measured gap (docs/conformity.md): 1 or 2 loops keep triangles that are not facets.
-        EXPECT_GE(measured.FacetShare(), 0.999);
-        EXPECT_LE(conforming.filter->GetNumberOfNonConformingLoops(), 2u);
-      }
-      else
-      {
-        EXPECT_EQ(measured.facets, measured.triangles);
-        EXPECT_EQ(measured.delaunayEdges, measured.edges);
-        EXPECT_EQ(conforming.filter->GetNumberOfNonConformingLoops(), 0u);
-      }
+      EXPECT_EQ(measured.facets, measured.triangles);
+      EXPECT_EQ(measured.delaunayEdges, measured.edges);
+      EXPECT_EQ(conforming.filter->GetNumberOfNonConformingLoops(), 0u);
       // Same topology as hull mode: the loops are the same, only their disks change.
       EXPECT_TRUE(conforming.report.IsClosedOrientedManifold()) << conforming.report.Summary();
       EXPECT_EQ(conforming.report.eulerCharacteristic, hull.report.eulerCharacteristic);
@@ -93,4 +88,109 @@ TEST(ConformingMode, DoesNotDependOnTheNumberOfThreads)
     EXPECT_EQ(one.points, many.points) << entry.name;
     EXPECT_EQ(one.triangles, many.triangles) << entry.name;
   }
+}
+
+TEST(ConformingMode, EveryTriangleIsADelaunayFacetOnSeededNoiseAndTies)
+{
+  // Beyond the corpus: 24 more noise volumes (grey, blurred, and integer-valued with values on
+  // the level), all four pairs. These are the inputs that need Steiner points.
+  int withSteinerPoints = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed)
+  {
+    for (int kind = 0; kind < 3; ++kind)
+    {
+      auto noise = itk::NoiseImageSource<ImageType>::New();
+      noise->SetSeed(seed);
+      noise->SetMinimum(0);
+      noise->SetMaximum(kind == 2 ? 5 : 1000);
+      if (kind == 1)
+      {
+        noise->SetBlurSigma(0.8);
+      }
+      auto image = dciso::RenderPhantom(noise.GetPointer(), { 13, 12, 11 });
+      if (kind == 2)
+      {
+        for (std::size_t i = 0; i < image->GetBufferedRegion().GetNumberOfPixels(); ++i)
+        {
+          image->GetBufferPointer()[i] = std::floor(image->GetBufferPointer()[i]);
+        }
+      }
+      const CorpusEntry entry{ "noise", image, kind == 2 ? 2.0 : 500.0 };
+      for (const auto pair : dciso::AllConnectednessPairs)
+      {
+        SCOPED_TRACE("seed " + std::to_string(seed) + " kind " + std::to_string(kind) + " pair " +
+                     dciso::ToString(pair));
+        const Surface hull = Extract(entry, pair, TriangulationMode::Hull);
+        const Surface conforming = Extract(entry, pair, TriangulationMode::Conforming);
+        const auto measured = dciso::MeasureDelaunayConformity(conforming.arrays.points, conforming.arrays.triangles);
+        EXPECT_EQ(measured.facets, measured.triangles);
+        EXPECT_EQ(conforming.filter->GetNumberOfNonConformingLoops(), 0u);
+        EXPECT_TRUE(conforming.report.IsClosedOrientedManifold()) << conforming.report.Summary();
+        EXPECT_EQ(conforming.report.eulerCharacteristic, hull.report.eulerCharacteristic);
+        EXPECT_EQ(conforming.report.numberOfReferencedPoints, conforming.report.numberOfPoints);
+        withSteinerPoints += conforming.filter->GetNumberOfSteinerPoints() > 0 ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(withSteinerPoints, 0); // the refinement was exercised
+}
+
+TEST(FacetSurfaceSearch, SpansASquareOverTheRightPoleOnly)
+{
+  // The flattened octahedron: the equator 0, 2, 1, 3 has no Delaunay diagonal, so no disk of facets
+  // spans it on its own; with a pole as interior point, the fan around that pole is the disk.
+  const std::vector<double> points{ 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0.9, 0, 0, -0.9 };
+  const auto dt = dciso::DelaunayTriangulation::Build(points.data(), 6);
+  dciso::FacetSurfaceProblem problem;
+  problem.boundary = { { 0, 2 }, { 2, 1 }, { 1, 3 }, { 3, 0 } };
+  problem.vertices = { 0, 2, 1, 3 };
+  problem.faces = { 0, 0, 0, 0 };
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  EXPECT_FALSE(dciso::FindFacetSurface(problem, *dt, triangles));
+  for (const std::uint32_t pole : { 4u, 5u })
+  {
+    auto withPole = problem;
+    withPole.vertices.push_back(pole);
+    withPole.faces.push_back(0);
+    ASSERT_TRUE(dciso::FindFacetSurface(withPole, *dt, triangles)) << pole;
+    ASSERT_EQ(triangles.size(), 4u);
+    for (const auto & [u, v] : problem.boundary)
+    {
+      // Each boundary edge is in one triangle, traversed u -> v.
+      int found = 0;
+      for (const auto & t : triangles)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          found += (t[k] == u && t[(k + 1) % 3] == v) ? 1 : 0;
+        }
+        EXPECT_TRUE(dt->IsFacet(t[0], t[1], t[2]));
+        EXPECT_NE(std::find(t.begin(), t.end(), pole), t.end());
+      }
+      EXPECT_EQ(found, 1);
+    }
+  }
+  // Both poles: every vertex must be used, so the disk climbs to one pole and comes down through
+  // the polar axis (4, 5), the only Delaunay edge between them: 6 facets, V - E + F = 6 - 11 + 6.
+  auto both = problem;
+  both.vertices.insert(both.vertices.end(), { 4u, 5u });
+  both.faces.resize(6, 0);
+  ASSERT_TRUE(dciso::FindFacetSurface(both, *dt, triangles));
+  EXPECT_EQ(triangles.size(), 6u);
+  int onAxis = 0;
+  for (const auto & t : triangles)
+  {
+    EXPECT_TRUE(dt->IsFacet(t[0], t[1], t[2]));
+    onAxis += (std::count(t.begin(), t.end(), 4u) + std::count(t.begin(), t.end(), 5u)) == 2 ? 1 : 0;
+  }
+  EXPECT_EQ(onAxis, 2);
+  // Both poles, but (4, 5) forbidden as if both lay on one cube face: no disk is left.
+  both.faces = { 0, 0, 0, 0, 1, 1 };
+  EXPECT_FALSE(dciso::FindFacetSurface(both, *dt, triangles));
+  // An annulus is asked for: none exists on these points.
+  auto annulus = problem;
+  annulus.vertices.push_back(4);
+  annulus.faces.push_back(0);
+  annulus.eulerCharacteristic = 0;
+  EXPECT_FALSE(dciso::FindFacetSurface(annulus, *dt, triangles));
 }

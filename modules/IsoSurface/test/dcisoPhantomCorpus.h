@@ -93,14 +93,6 @@ struct Surface
   itk::DelaunayConformingIsoSurfaceFilter<ImageType>::Pointer filter;
 };
 
-/** The cases where the Steiner refinement gives up on 1 or 2 loops (measured, see docs/conformity.md):
- * the grey bone phantom under (18,6) and (26,6), grey noise under (6,26). */
-[[maybe_unused]] bool KnownResidual(const std::string & name, ConnectednessPair pair)
-{
-  return (name == "bone" && (pair == ConnectednessPair::Pair18_6 || pair == ConnectednessPair::Pair26_6)) ||
-         (name == "noise" && pair == ConnectednessPair::Pair6_26);
-}
-
 Surface Extract(const CorpusEntry & entry, ConnectednessPair pair, TriangulationMode mode)
 {
   Surface s;

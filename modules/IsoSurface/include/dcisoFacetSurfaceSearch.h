@@ -1,0 +1,44 @@
+#ifndef dcisoFacetSurfaceSearch_h
+#define dcisoFacetSurfaceSearch_h
+
+#include "dcisoDelaunayTriangulation.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace dciso
+{
+/** A small surface to be made of Delaunay facets: the disk of one C-loop or the annulus of a tube,
+ * spanned over its boundary and the Steiner points inside its cube. */
+struct FacetSurfaceProblem
+{
+  /** Directed boundary edges (u, v): each must be in exactly one triangle, traversed from u to v
+   * (the neighbouring cube's triangle traverses it from v to u). */
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary;
+  /** The vertices the surface may use, with the cube faces each lies on (a bit per face; 0 inside
+   * the cube). An edge between two vertices of one face must be a boundary edge: any other would
+   * lie on the face, where the neighbouring cube's surface could take it too. */
+  std::vector<std::uint32_t> vertices;
+  std::vector<std::uint8_t> faces;
+  /** 1 for a disk, 0 for an annulus. */
+  int eulerCharacteristic{ 1 };
+};
+
+/** \brief Backtracking search for an oriented surface made of facets of `delaunay` with the given
+ * boundary and Euler characteristic, on which every vertex of the problem is used and every
+ * vertex's link is one cycle (inside) or one path (on the boundary).
+ *
+ * The search closes the front of unmatched half-edges, most constrained first. It gives up after
+ * `nodeLimit` partial surfaces (returns false). Deterministic: the first surface in the order of
+ * `vertices`. */
+bool FindFacetSurface(const FacetSurfaceProblem & problem,
+                      const DelaunayTriangulation & delaunay,
+                      std::vector<std::array<std::uint32_t, 3>> & triangles,
+                      std::size_t nodeLimit = 2000);
+
+} // namespace dciso
+
+#endif

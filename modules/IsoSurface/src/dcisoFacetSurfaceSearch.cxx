@@ -1,0 +1,261 @@
+#include "dcisoFacetSurfaceSearch.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace dciso
+{
+namespace
+{
+class Search
+{
+public:
+  Search(const FacetSurfaceProblem & problem, const DelaunayTriangulation & delaunay, std::size_t nodeLimit)
+    : m_Problem(problem)
+    , m_Delaunay(delaunay)
+    , m_N(problem.vertices.size())
+    , m_NodesLeft(nodeLimit)
+    , m_Boundary(m_N * m_N, 0)
+    , m_Used(m_N * m_N, 0)
+    , m_Facet(m_N * m_N * m_N, -1)
+    , m_TriangleUsed(m_N * m_N * m_N, 0)
+  {
+    for (const auto & [u, v] : problem.boundary)
+    {
+      const int a = Local(u), b = Local(v);
+      if (a < 0 || b < 0)
+      {
+        m_Valid = false;
+        return;
+      }
+      m_Boundary[a * m_N + b] = 1;
+      m_Open.emplace_back(a, b);
+    }
+  }
+
+  bool Run(std::vector<std::array<std::uint32_t, 3>> & triangles)
+  {
+    if (!m_Valid || !Extend())
+    {
+      return false;
+    }
+    triangles.clear();
+    for (const auto & t : m_Triangles)
+    {
+      triangles.push_back({ m_Problem.vertices[t[0]], m_Problem.vertices[t[1]], m_Problem.vertices[t[2]] });
+    }
+    return true;
+  }
+
+private:
+  int Local(std::uint32_t id) const
+  {
+    const auto it = std::find(m_Problem.vertices.begin(), m_Problem.vertices.end(), id);
+    return it == m_Problem.vertices.end() ? -1 : int(it - m_Problem.vertices.begin());
+  }
+
+  bool IsBoundary(int a, int b) const { return m_Boundary[a * m_N + b] || m_Boundary[b * m_N + a]; }
+
+  /** May a triangle traverse a -> b? Not against a boundary edge, not twice, not on a cube face. */
+  bool MayTraverse(int a, int b) const
+  {
+    if (m_Used[a * m_N + b])
+    {
+      return false;
+    }
+    if (IsBoundary(a, b))
+    {
+      return m_Boundary[a * m_N + b] != 0;
+    }
+    return (m_Problem.faces[a] & m_Problem.faces[b]) == 0;
+  }
+
+  bool IsFacet(int a, int b, int c)
+  {
+    signed char & cached = m_Facet[TripleIndex(a, b, c)];
+    if (cached < 0)
+    {
+      cached = m_Delaunay.IsFacet(m_Problem.vertices[a], m_Problem.vertices[b], m_Problem.vertices[c]) ? 1 : 0;
+    }
+    return cached == 1;
+  }
+
+  int TripleIndex(int a, int b, int c) const
+  {
+    std::array<int, 3> s{ a, b, c };
+    std::sort(s.begin(), s.end());
+    return (s[0] * int(m_N) + s[1]) * int(m_N) + s[2];
+  }
+
+  void Candidates(int a, int b, std::vector<int> & out)
+  {
+    out.clear();
+    for (int w = 0; w < int(m_N); ++w)
+    {
+      if (w != a && w != b && MayTraverse(b, w) && MayTraverse(w, a) && !m_TriangleUsed[TripleIndex(a, b, w)] &&
+          IsFacet(a, b, w))
+      {
+        out.push_back(w);
+      }
+    }
+  }
+
+  void Use(int a, int b, int c, char value)
+  {
+    m_Used[a * m_N + b] = value;
+    m_Used[b * m_N + c] = value;
+    m_Used[c * m_N + a] = value;
+    m_TriangleUsed[TripleIndex(a, b, c)] = value;
+  }
+
+  /** The open half-edges after triangle (a, b, c) is added: those it traverses are closed, and
+   * the twins of its new interior half-edges are opened. */
+  void UpdateOpen(int a, int b, int c)
+  {
+    for (const auto & [x, y] : { std::pair<int, int>{ a, b }, { b, c }, { c, a } })
+    {
+      const auto it = std::find(m_Open.begin(), m_Open.end(), std::pair<int, int>{ x, y });
+      if (it != m_Open.end())
+      {
+        m_Open.erase(it);
+      }
+      else if (!IsBoundary(x, y))
+      {
+        m_Open.emplace_back(y, x);
+      }
+    }
+  }
+
+  bool Extend()
+  {
+    if (m_NodesLeft == 0)
+    {
+      return false;
+    }
+    --m_NodesLeft;
+    if (m_Open.empty())
+    {
+      return Complete();
+    }
+    // The most constrained open half-edge first.
+    std::pair<int, int> bestEdge{ -1, -1 };
+    std::vector<int> best, candidates;
+    for (const auto & [a, b] : m_Open)
+    {
+      Candidates(a, b, candidates);
+      if (bestEdge.first < 0 || candidates.size() < best.size())
+      {
+        bestEdge = { a, b };
+        best.swap(candidates);
+        if (best.empty())
+        {
+          return false;
+        }
+      }
+    }
+    const auto [a, b] = bestEdge;
+    const std::vector<std::pair<int, int>> open = m_Open;
+    for (const int w : best)
+    {
+      m_Triangles.push_back({ a, b, w });
+      Use(a, b, w, 1);
+      UpdateOpen(a, b, w);
+      if (Extend())
+      {
+        return true;
+      }
+      m_Open = open;
+      Use(a, b, w, 0);
+      m_Triangles.pop_back();
+    }
+    return false;
+  }
+
+  /** Every vertex used, each link one cycle or one path, and the Euler characteristic asked for. */
+  bool Complete() const
+  {
+    std::size_t edges = 0;
+    for (std::size_t a = 0; a < m_N; ++a)
+    {
+      for (std::size_t b = a + 1; b < m_N; ++b)
+      {
+        edges += (m_Used[a * m_N + b] || m_Used[b * m_N + a]) ? 1 : 0;
+      }
+    }
+    if (long(m_N) - long(edges) + long(m_Triangles.size()) != m_Problem.eulerCharacteristic)
+    {
+      return false;
+    }
+    for (int v = 0; v < int(m_N); ++v)
+    {
+      // The link of v: the edges opposite v; connected iff a walk from one end covers them all.
+      std::vector<std::array<int, 2>> link;
+      for (const auto & t : m_Triangles)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          if (t[k] == v)
+          {
+            link.push_back({ t[(k + 1) % 3], t[(k + 2) % 3] });
+          }
+        }
+      }
+      if (link.empty())
+      {
+        return false;
+      }
+      std::vector<int> parent(m_N);
+      std::iota(parent.begin(), parent.end(), 0);
+      auto find = [&](int x)
+      {
+        while (parent[x] != x)
+        {
+          x = parent[x] = parent[parent[x]];
+        }
+        return x;
+      };
+      std::vector<char> inLink(m_N, 0);
+      for (const auto & e : link)
+      {
+        parent[find(e[0])] = find(e[1]);
+        inLink[e[0]] = inLink[e[1]] = 1;
+      }
+      int components = 0;
+      for (int x = 0; x < int(m_N); ++x)
+      {
+        components += (inLink[x] && find(x) == x) ? 1 : 0;
+      }
+      if (components != 1)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  const FacetSurfaceProblem & m_Problem;
+  const DelaunayTriangulation & m_Delaunay;
+  const std::size_t m_N;
+  std::size_t m_NodesLeft;
+  bool m_Valid{ true };
+  std::vector<char> m_Boundary;     // directed, a * n + b
+  std::vector<char> m_Used;         // directed half-edges in a triangle
+  std::vector<signed char> m_Facet; // by sorted triple
+  std::vector<char> m_TriangleUsed; // by sorted triple
+  /** Half-edges that still need a triangle: unused boundary edges, and the twins of interior
+   * half-edges used once. */
+  std::vector<std::pair<int, int>> m_Open;
+  std::vector<std::array<int, 3>> m_Triangles;
+};
+} // namespace
+
+bool FindFacetSurface(const FacetSurfaceProblem & problem,
+                      const DelaunayTriangulation & delaunay,
+                      std::vector<std::array<std::uint32_t, 3>> & triangles,
+                      std::size_t nodeLimit)
+{
+  Search search(problem, delaunay, nodeLimit);
+  return search.Run(triangles);
+}
+
+} // namespace dciso
