@@ -118,8 +118,8 @@ void BM_ConformingSurfaceCore(benchmark::State & state, Phantom phantom)
   p.level = 100.0;
   p.pair = dciso::ConnectednessPair::Pair6_18;
   p.mode = dciso::TriangulationMode::Conforming;
-  std::size_t triangles = 0, steiner = 0;
-  double share = 0;
+  std::size_t triangles = 0, steiner = 0, residual = 0;
+  double share = 0, triangulation = 0, refinement = 0;
   for (auto _ : state)
   {
     const auto mesh =
@@ -127,10 +127,16 @@ void BM_ConformingSurfaceCore(benchmark::State & state, Phantom phantom)
     triangles = mesh.NumberOfTriangles();
     steiner = mesh.steinerPoints;
     share = mesh.conformity.FacetShare();
+    residual = mesh.residualNonConformingLoops;
+    triangulation = mesh.triangulationSeconds;
+    refinement = mesh.refinementSeconds;
   }
   SetCounters(state, image, double(triangles));
   state.counters["steiner_points"] = double(steiner);
   state.counters["facet_share"] = share;
+  state.counters["residual_loops"] = double(residual);
+  state.counters["triangulation_s"] = triangulation;
+  state.counters["refinement_s"] = refinement;
 }
 
 /** The peer of the conforming mode: CGAL's Delaunay triangulation of the same C-vertices alone. */

@@ -67,22 +67,43 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
   {
     return result;
   }
-  impl.facetIndex.reserve(2 * impl.triangulation.number_of_finite_cells() + 64);
-  for (auto f = impl.triangulation.finite_facets_begin(); f != impl.triangulation.finite_facets_end(); ++f)
+  // Every finite facet under its smallest vertex id (a counting sort: two passes over the facets),
+  // each bucket sorted.
+  auto sortedIds = [](const CgalDelaunay::Facet & f)
   {
     std::array<std::uint32_t, 3> ids;
     int k = 0;
     for (int i = 0; i < 4; ++i)
     {
-      if (i != f->second)
+      if (i != f.second)
       {
-        ids[k++] = f->first->vertex(i)->info();
+        ids[k++] = f.first->vertex(i)->info();
       }
     }
     std::sort(ids.begin(), ids.end());
-    impl.facetIndex.emplace_back((std::uint64_t(ids[0]) << 32) | ids[1], ids[2]);
+    return ids;
+  };
+  impl.facetOffsets.assign(numberOfPoints + 1, 0);
+  for (auto f = impl.triangulation.finite_facets_begin(); f != impl.triangulation.finite_facets_end(); ++f)
+  {
+    ++impl.facetOffsets[sortedIds(*f)[0] + 1];
   }
-  std::sort(impl.facetIndex.begin(), impl.facetIndex.end());
+  for (std::size_t v = 0; v < numberOfPoints; ++v)
+  {
+    impl.facetOffsets[v + 1] += impl.facetOffsets[v];
+  }
+  impl.facetEntries.resize(impl.facetOffsets.back());
+  std::vector<std::uint64_t> next(impl.facetOffsets.begin(), impl.facetOffsets.end() - 1);
+  for (auto f = impl.triangulation.finite_facets_begin(); f != impl.triangulation.finite_facets_end(); ++f)
+  {
+    const auto ids = sortedIds(*f);
+    impl.facetEntries[next[ids[0]]++] = { ids[1], ids[2] };
+  }
+  for (std::size_t v = 0; v < numberOfPoints; ++v)
+  {
+    std::sort(impl.facetEntries.begin() + std::ptrdiff_t(impl.facetOffsets[v]),
+              impl.facetEntries.begin() + std::ptrdiff_t(impl.facetOffsets[v + 1]));
+  }
   impl.facetIndexValid = true;
   return result;
 }
@@ -100,7 +121,8 @@ std::uint32_t DelaunayTriangulation::Insert(double x, double y, double z)
   v->info() = id;
   impl.vertex.push_back(v);
   impl.facetIndexValid = false;
-  impl.facetIndex = {};
+  impl.facetOffsets = {};
+  impl.facetEntries = {};
   return id;
 }
 
@@ -180,8 +202,10 @@ bool DelaunayTriangulation::IsFacet(std::uint32_t a, std::uint32_t b, std::uint3
   {
     std::array<std::uint32_t, 3> ids{ a, b, c };
     std::sort(ids.begin(), ids.end());
-    const std::pair<std::uint64_t, std::uint32_t> key((std::uint64_t(ids[0]) << 32) | ids[1], ids[2]);
-    return std::binary_search(m_Impl->facetIndex.begin(), m_Impl->facetIndex.end(), key);
+    const auto & entries = m_Impl->facetEntries;
+    const auto first = entries.begin() + std::ptrdiff_t(m_Impl->facetOffsets[ids[0]]);
+    const auto last = entries.begin() + std::ptrdiff_t(m_Impl->facetOffsets[ids[0] + 1]);
+    return std::binary_search(first, last, std::array<std::uint32_t, 2>{ ids[1], ids[2] });
   }
   CgalDelaunay::Cell_handle cell;
   int i, j, k;

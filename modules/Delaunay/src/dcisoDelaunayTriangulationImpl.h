@@ -9,6 +9,10 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <array>
+#include <cstdint>
+#include <vector>
+
 namespace dciso
 {
 using DelaunayKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -24,10 +28,12 @@ struct DelaunayTriangulation::Impl
 {
   CgalDelaunay triangulation;
   std::vector<CgalDelaunay::Vertex_handle> vertex; // by input point id
-  /** Every finite facet as its sorted vertex ids (a, b, c) packed into (a << 32 | b, c), sorted:
-   * a binary search answers IsFacet faster than CGAL's walk over incident cells. Valid until the
-   * first Insert. */
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> facetIndex;
+  /** Every finite facet as its sorted vertex ids (a, b, c): the pairs (b, c) of the facets whose
+   * smallest vertex is a are facetEntries[facetOffsets[a] .. facetOffsets[a + 1]), sorted. A binary
+   * search there answers IsFacet faster than CGAL's walk over incident cells. Valid until the first
+   * Insert. */
+  std::vector<std::uint64_t> facetOffsets;
+  std::vector<std::array<std::uint32_t, 2>> facetEntries;
   bool facetIndexValid{ false };
 };
 } // namespace dciso

@@ -41,6 +41,8 @@ struct SurfaceCubeRecord
   std::uint64_t firstTriangle;
   std::array<std::uint32_t, 12> ids;
   std::uint8_t configuration;
+  /** Are all its triangles Delaunay facets (set once the cube is re-triangulated)? */
+  bool allFacets;
 };
 
 struct SteinerRefinementOutcome
@@ -49,6 +51,8 @@ struct SteinerRefinementOutcome
   std::uint64_t steinerPoints{ 0 };
   /** Loops (or tubes) still not made of Delaunay facets after the last round. */
   std::uint64_t residualLoops{ 0 };
+  /** Triangles of those loops that are not facets. */
+  std::uint64_t nonFacetTriangles{ 0 };
   int rounds{ 0 };
 };
 

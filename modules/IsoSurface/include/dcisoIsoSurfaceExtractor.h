@@ -102,7 +102,11 @@ struct IsoSurfaceMesh
   /** The share of the final triangles that are Delaunay facets (triangles and facets; the edge
    * counts are left at 0 here, MeasureDelaunayConformity gives them). */
   DelaunayConformity conformity;
+  /** The whole conforming step, and in it the triangulation with its facet index and the Steiner
+   * refinement. */
   double delaunaySeconds{ 0.0 };
+  double triangulationSeconds{ 0.0 };
+  double refinementSeconds{ 0.0 };
 
   std::size_t NumberOfPoints() const { return points.size() / 3; }
   std::size_t NumberOfTriangles() const { return triangles.size() / 3; }

@@ -264,7 +264,7 @@ private:
   struct SlabStatistics
   {
     std::uint64_t surfaceCubes{ 0 }, loopsOfFourOrMore{ 0 }, tubes{ 0 }, tieTriangles{ 0 }, failures{ 0 };
-    std::uint64_t conformingLoops{ 0 }, nonConformingLoops{ 0 };
+    std::uint64_t conformingLoops{ 0 }, nonConformingLoops{ 0 }, facets{ 0 };
     /** Conforming mode: every surface cube of the chunk, in output order. */
     std::vector<SurfaceCubeRecord> jobs;
   };
@@ -282,13 +282,14 @@ private:
     }
     const unsigned threads = threader ? std::max(1u, unsigned(threader->GetNumberOfWorkUnits())) : 1u;
     mesh.delaunay = DelaunayTriangulation::Build(scaled.data(), n, true, threads);
+    mesh.triangulationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const DelaunayTriangulation & delaunay = *mesh.delaunay;
     ForEach(threader,
             statistics.size(),
             [&](std::size_t chunk)
             {
               SlabStatistics & st = statistics[chunk];
-              for (const SurfaceCubeRecord & job : st.jobs)
+              for (SurfaceCubeRecord & job : st.jobs)
               {
                 const CubeConfiguration & conf = m_Table[job.configuration];
                 if (conf.tube || conf.largestLoop >= 4)
@@ -298,21 +299,20 @@ private:
                   st.conformingLoops += o.conformingLoops;
                   st.nonConformingLoops += o.nonConformingLoops;
                 }
+                // Facets only here (the edge share is the validation suite's business).
+                const std::size_t count = conf.numberOfTriangles;
+                const std::size_t found = CountDelaunayFacets(delaunay, m_Triangles + 3 * job.firstTriangle, count);
+                job.allFacets = found == count;
+                st.facets += found;
               }
             });
-    // Facets only here (the edge share is the validation suite's business).
     mesh.conformity = {};
     mesh.conformity.triangles = mesh.NumberOfTriangles();
-    std::vector<std::size_t> facets(statistics.size(), 0);
-    const std::size_t perChunk = (mesh.NumberOfTriangles() + statistics.size() - 1) / statistics.size();
-    ForEach(threader,
-            statistics.size(),
-            [&](std::size_t chunk)
-            {
-              const std::size_t first = std::min(mesh.NumberOfTriangles(), chunk * perChunk);
-              const std::size_t last = std::min(mesh.NumberOfTriangles(), first + perChunk);
-              facets[chunk] = CountDelaunayFacets(delaunay, m_Triangles + 3 * first, last - first);
-            });
+    std::vector<std::size_t> facets;
+    for (const SlabStatistics & st : statistics)
+    {
+      facets.push_back(st.facets);
+    }
     mesh.conformity.facets = std::accumulate(facets.begin(), facets.end(), std::size_t{ 0 });
     if (mesh.conformity.facets != mesh.conformity.triangles)
     {
@@ -322,13 +322,16 @@ private:
       {
         cubes.insert(cubes.end(), st.jobs.begin(), st.jobs.end());
       }
+      const auto refinementStart = std::chrono::steady_clock::now();
       const SteinerRefinementOutcome refined =
         RefineWithSteinerPoints(m_Table, cubes, m_Parameters.spacing, *mesh.delaunay, mesh.points, mesh.triangles);
       mesh.steinerPoints = refined.steinerPoints;
       mesh.residualNonConformingLoops = refined.residualLoops;
       mesh.refinementRounds = refined.rounds;
+      mesh.refinementSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - refinementStart).count();
       mesh.conformity.triangles = mesh.NumberOfTriangles();
-      mesh.conformity.facets = CountDelaunayFacets(delaunay, mesh.triangles.data(), mesh.NumberOfTriangles());
+      mesh.conformity.facets = mesh.NumberOfTriangles() - refined.nonFacetTriangles;
     }
     for (SlabStatistics & st : statistics)
     {
@@ -670,7 +673,7 @@ private:
         }
         if (m_Parameters.mode == TriangulationMode::Conforming)
         {
-          statistics.jobs.push_back({ static_cast<std::uint64_t>(out - m_Triangles) / 3, ids, std::uint8_t(c) });
+          statistics.jobs.push_back({ static_cast<std::uint64_t>(out - m_Triangles) / 3, ids, std::uint8_t(c), false });
         }
         std::array<LoopTriangle, 12> triangles;
         const CubeTriangulationOutcome o = TriangulateCube(c, m_Table, local.data(), triangles.data());

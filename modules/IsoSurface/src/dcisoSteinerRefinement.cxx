@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <unordered_map>
 #include <stdexcept>
 
 namespace dciso
@@ -115,28 +116,166 @@ void SplitTriangleAtEdge(LoopState & loop, std::uint32_t u, std::uint32_t v, std
 }
 
 /** The refinement's state: the loops, the points, and which loops use which vertex. */
-template<typename TPointVector>
+/** The refinement's state: the loops, the points, and which loops use which vertex.
+ *
+ * Loops are numbered cube after cube (a tube is one loop). Only the loops the refinement touches
+ * are held as LoopState; the others are read from the cube records and the triangle array. */
+template<typename TPointVector, typename TTriangleVector>
 class Refinement
 {
 public:
-  Refinement(const std::array<double, 3> & spacing, DelaunayTriangulation & delaunay, TPointVector & points)
-    : m_Spacing(spacing)
+  Refinement(const CubeConfigurationTable & table,
+             const std::vector<SurfaceCubeRecord> & cubes,
+             const TTriangleVector & triangles,
+             const std::array<double, 3> & spacing,
+             DelaunayTriangulation & delaunay,
+             TPointVector & points)
+    : m_Table(table)
+    , m_Cubes(cubes)
+    , m_Triangles(triangles)
+    , m_Spacing(spacing)
     , m_Delaunay(delaunay)
     , m_Points(points)
+    , m_SurfaceVertices(points.size() / 3)
   {
+    // Loop numbers, and the cubes of every C-vertex (a counting sort over the cube records).
+    m_LoopStart.reserve(cubes.size() + 1);
+    m_LoopStart.push_back(0);
+    m_CubesOfVertexStart.assign(m_SurfaceVertices + 1, 0);
+    std::uint64_t total = 0;
+    auto forVertices = [&](const SurfaceCubeRecord & cube, auto && f)
+    {
+      const CubeConfiguration & conf = table[cube.configuration];
+      for (int l = 0; l < conf.numberOfLoops; ++l)
+      {
+        for (int k = 0; k < conf.loops[l].size; ++k)
+        {
+          f(cube.ids[conf.loops[l].edges[k]]);
+        }
+      }
+    };
+    for (const SurfaceCubeRecord & cube : cubes)
+    {
+      const CubeConfiguration & conf = table[cube.configuration];
+      m_LoopStart.push_back(m_LoopStart.back() + (conf.tube ? 1 : conf.numberOfLoops));
+      total += conf.numberOfTriangles;
+      forVertices(cube, [&](std::uint32_t v) { ++m_CubesOfVertexStart[v + 1]; });
+    }
+    if (total != triangles.size() / 3)
+    {
+      throw std::logic_error("surface cube records do not cover the surface");
+    }
+    for (std::size_t v = 0; v < m_SurfaceVertices; ++v)
+    {
+      m_CubesOfVertexStart[v + 1] += m_CubesOfVertexStart[v];
+    }
+    m_CubesOfVertex.resize(m_CubesOfVertexStart.back());
+    std::vector<std::uint64_t> next(m_CubesOfVertexStart.begin(), m_CubesOfVertexStart.end() - 1);
+    for (std::size_t c = 0; c < cubes.size(); ++c)
+    {
+      forVertices(cubes[c], [&](std::uint32_t v) { m_CubesOfVertex[next[v]++] = std::uint32_t(c); });
+    }
+    m_CubeOfLoop.resize(m_LoopStart.back());
+    for (std::size_t c = 0; c < cubes.size(); ++c)
+    {
+      std::fill(m_CubeOfLoop.begin() + std::ptrdiff_t(m_LoopStart[c]),
+                m_CubeOfLoop.begin() + std::ptrdiff_t(m_LoopStart[c + 1]),
+                std::uint32_t(c));
+    }
   }
 
-  std::vector<LoopState> loops;
+  std::size_t NumberOfLoops() const { return m_CubeOfLoop.size(); }
+  const SurfaceCubeRecord & CubeOfLoop(std::size_t i) const { return m_Cubes[m_CubeOfLoop[i]]; }
+
   /** Points inserted in the current round: the loops around them are checked again. */
   std::vector<std::uint32_t> inserted;
   /** Loops known to be made of facets. */
   std::vector<char> settled;
-  std::vector<std::vector<std::uint32_t>> loopsOfVertex;
   /** C-edges to split in the next round although they are Delaunay edges: no point inside the
    * cube of a loop that failed its repair made a facet with them. */
   std::set<std::pair<std::uint32_t, std::uint32_t>> toSplit;
   /** Set by a repair that asked for splits: its loop is checked again in the next round. */
   bool retry{ false };
+
+  /** Loop i, held from now on. */
+  LoopState & Loop(std::size_t i)
+  {
+    const auto found = m_Held.find(std::uint32_t(i));
+    if (found != m_Held.end())
+    {
+      return found->second;
+    }
+    const std::uint32_t c = m_CubeOfLoop[i];
+    const SurfaceCubeRecord & cube = m_Cubes[c];
+    const CubeConfiguration & conf = m_Table[cube.configuration];
+    LoopState loop;
+    loop.tube = conf.tube;
+    std::uint64_t t = cube.firstTriangle;
+    const int which = int(i - m_LoopStart[c]);
+    for (int l = 0; l < which; ++l)
+    {
+      t += conf.loops[l].size - 2;
+    }
+    Point low{ 1e300, 1e300, 1e300 };
+    for (int l = 0; l < conf.numberOfLoops; ++l)
+    {
+      const bool mine = conf.tube || l == which;
+      if (mine)
+      {
+        loop.cycles.emplace_back();
+        loop.faces.emplace_back();
+      }
+      for (int k = 0; k < conf.loops[l].size; ++k)
+      {
+        const std::uint32_t id = cube.ids[conf.loops[l].edges[k]];
+        if (mine)
+        {
+          loop.cycles.back().push_back(id);
+          loop.faces.back().push_back(FaceMask(conf.loops[l].edges[k]));
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+          low[a] = std::min(low[a], m_Points[3 * id + a]);
+        }
+      }
+    }
+    // Every C-vertex lies on an edge of the cube and some lies below its far corner on each axis.
+    loop.origin = { std::floor(low[0]), std::floor(low[1]), std::floor(low[2]) };
+    const int count = conf.tube ? 6 : conf.loops[which].size - 2;
+    for (int k = 0; k < count; ++k, ++t)
+    {
+      loop.triangles.push_back({ m_Triangles[3 * t], m_Triangles[3 * t + 1], m_Triangles[3 * t + 2] });
+    }
+    return m_Held.emplace(std::uint32_t(i), std::move(loop)).first->second;
+  }
+
+  /** Calls f(t) for each triangle of loop i. */
+  template<typename TFunction>
+  void ForTriangles(std::size_t i, TFunction && f) const
+  {
+    const auto found = m_Held.find(std::uint32_t(i));
+    if (found != m_Held.end())
+    {
+      for (const auto & t : found->second.triangles)
+      {
+        f(t);
+      }
+      return;
+    }
+    const std::uint32_t c = m_CubeOfLoop[i];
+    const CubeConfiguration & conf = m_Table[m_Cubes[c].configuration];
+    std::uint64_t t = m_Cubes[c].firstTriangle;
+    const int which = int(i - m_LoopStart[c]);
+    for (int l = 0; l < which; ++l)
+    {
+      t += conf.loops[l].size - 2;
+    }
+    const int count = conf.tube ? 6 : conf.loops[which].size - 2;
+    for (int k = 0; k < count; ++k, ++t)
+    {
+      f(Triangle{ m_Triangles[3 * t], m_Triangles[3 * t + 1], m_Triangles[3 * t + 2] });
+    }
+  }
 
   std::uint32_t AddPoint(const Point & p)
   {
@@ -172,21 +311,67 @@ public:
     return true;
   }
 
+  bool AllFacets(std::size_t i) const
+  {
+    bool all = true;
+    ForTriangles(i, [&](const Triangle & t) { all = all && m_Delaunay.IsFacet(t[0], t[1], t[2]); });
+    return all;
+  }
+
+  /** Records which loops use the Steiner points of loop i (C-vertices are found through their
+   * cubes). */
   void Register(std::size_t i)
   {
-    for (const auto & t : loops[i].triangles)
+    const LoopState & loop = Loop(i);
+    auto add = [&](std::uint32_t v)
     {
-      for (const std::uint32_t v : t)
+      if (v >= m_SurfaceVertices)
       {
-        if (v >= loopsOfVertex.size())
-        {
-          loopsOfVertex.resize(v + 1);
-        }
-        auto & list = loopsOfVertex[v];
+        auto & list = m_LoopsOfSteinerPoint[v];
         if (std::find(list.begin(), list.end(), std::uint32_t(i)) == list.end())
         {
           list.push_back(std::uint32_t(i));
         }
+      }
+    };
+    for (const auto & t : loop.triangles)
+    {
+      for (const std::uint32_t v : t)
+      {
+        add(v);
+      }
+    }
+    for (const auto & cycle : loop.cycles)
+    {
+      for (const std::uint32_t v : cycle)
+      {
+        add(v);
+      }
+    }
+  }
+
+  /** Calls f(j) for every loop j that may use vertex v (some more than once). */
+  template<typename TFunction>
+  void ForLoopsOfVertex(std::uint32_t v, TFunction && f) const
+  {
+    if (v < m_SurfaceVertices)
+    {
+      for (std::uint64_t k = m_CubesOfVertexStart[v]; k < m_CubesOfVertexStart[v + 1]; ++k)
+      {
+        const std::uint32_t c = m_CubesOfVertex[k];
+        for (std::uint64_t j = m_LoopStart[c]; j < m_LoopStart[c + 1]; ++j)
+        {
+          f(std::uint32_t(j));
+        }
+      }
+      return;
+    }
+    const auto found = m_LoopsOfSteinerPoint.find(v);
+    if (found != m_LoopsOfSteinerPoint.end())
+    {
+      for (const std::uint32_t j : found->second)
+      {
+        f(j);
       }
     }
   }
@@ -197,14 +382,20 @@ public:
   {
     for (const std::uint32_t v : m_Delaunay.Neighbours(id))
     {
-      if (v < loopsOfVertex.size())
-      {
-        for (const std::uint32_t j : loopsOfVertex[v])
-        {
-          f(j);
-        }
-      }
+      ForLoopsOfVertex(v, f);
     }
+  }
+
+  /** The triangles, loop after loop. */
+  TTriangleVector Rebuild() const
+  {
+    TTriangleVector rebuilt;
+    rebuilt.reserve(m_Triangles.size() + 16 * m_Held.size());
+    for (std::size_t i = 0; i < NumberOfLoops(); ++i)
+    {
+      ForTriangles(i, [&](const Triangle & t) { rebuilt.insert(rebuilt.end(), t.begin(), t.end()); });
+    }
+    return rebuilt;
   }
 
   /** Did inserting `id` for loop `self` keep every settled loop made of facets, or can those it
@@ -222,14 +413,14 @@ public:
                    [&](std::uint32_t j)
                    {
                      if (j != self && settled[j] && std::find(broken.begin(), broken.end(), j) == broken.end() &&
-                         !AllFacets(loops[j]))
+                         !AllFacets(std::size_t(j)))
                      {
                        broken.push_back(j);
                      }
                    });
     for (const std::uint32_t j : broken)
     {
-      LoopState copy = loops[j];
+      LoopState copy = Loop(j);
       std::vector<Triangle> found;
       if (!copy.Local() && TriangulateCycleWithFacets(copy, m_Delaunay))
       {
@@ -257,7 +448,7 @@ public:
    * no settled loop. If nothing works, the loop is put back as it was. */
   bool Repair(std::size_t i)
   {
-    LoopState & loop = loops[i];
+    LoopState & loop = Loop(i);
     FacetSurfaceProblem problem = BoundaryProblem(loop);
     const std::vector<Point> candidates = Candidates(loop);
     const std::vector<Triangle> savedTriangles = loop.triangles;
@@ -325,7 +516,7 @@ public:
           loop.triangles = found;
           for (auto & [j, triangles] : mended)
           {
-            loops[j].triangles = std::move(triangles);
+            Loop(j).triangles = std::move(triangles);
             Register(j);
           }
           for (const std::uint32_t j : unmended)
@@ -410,7 +601,6 @@ public:
   }
 
   /** Drops the removed points from `points`, renumbers the rest (and the triangulation). */
-  template<typename TTriangleVector>
   void Compact(TTriangleVector & triangles)
   {
     if (m_Removed.empty())
@@ -674,9 +864,19 @@ private:
     return inside;
   }
 
+  const CubeConfigurationTable & m_Table;
+  const std::vector<SurfaceCubeRecord> & m_Cubes;
+  const TTriangleVector & m_Triangles;
   const std::array<double, 3> m_Spacing;
   DelaunayTriangulation & m_Delaunay;
   TPointVector & m_Points;
+  const std::size_t m_SurfaceVertices;
+  std::vector<std::uint64_t> m_LoopStart;          // by cube; one more at the end
+  std::vector<std::uint32_t> m_CubeOfLoop;         // by loop
+  std::vector<std::uint64_t> m_CubesOfVertexStart; // by C-vertex; one more at the end
+  std::vector<std::uint32_t> m_CubesOfVertex;
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_LoopsOfSteinerPoint;
+  std::unordered_map<std::uint32_t, LoopState> m_Held;
   std::vector<std::uint32_t> m_Removed;
 };
 } // namespace
@@ -691,92 +891,37 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
                                                  int maximumRounds)
 {
   const std::size_t surfaceVertices = points.size() / 3;
-  Refinement<TPointVector> r(spacing, delaunay, points);
-  auto & loops = r.loops;
-  // The loops of every surface cube, in output order.
-  std::size_t total = 0;
-  for (const SurfaceCubeRecord & cube : cubes)
+  Refinement<TPointVector, TTriangleVector> r(table, cubes, triangles, spacing, delaunay, points);
+  const std::size_t numberOfLoops = r.NumberOfLoops();
+  // The first round checks the loops of the cubes that are not made of facets; the others are
+  // settled. From then on, the loops around new points are checked again: an insertion only
+  // destroys facets between the new point's Delaunay neighbours.
+  r.settled.assign(numberOfLoops, 1);
+  std::vector<char> candidate(numberOfLoops, 0);
+  for (std::size_t i = 0; i < numberOfLoops; ++i)
   {
-    const CubeConfiguration & conf = table[cube.configuration];
-    std::uint64_t t = cube.firstTriangle;
-    Point low{ 1e300, 1e300, 1e300 };
-    auto take = [&](LoopState & loop, int count)
-    {
-      for (int i = 0; i < count; ++i, ++t)
-      {
-        loop.triangles.push_back({ triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] });
-      }
-      total += count;
-    };
-    auto cycleOf = [&](LoopState & loop, const CLoop & cl)
-    {
-      loop.cycles.emplace_back();
-      loop.faces.emplace_back();
-      for (int i = 0; i < cl.size; ++i)
-      {
-        const std::uint32_t id = cube.ids[cl.edges[i]];
-        loop.cycles.back().push_back(id);
-        loop.faces.back().push_back(FaceMask(cl.edges[i]));
-        for (int a = 0; a < 3; ++a)
-        {
-          low[a] = std::min(low[a], points[3 * id + a]);
-        }
-      }
-    };
-    // Every C-vertex lies on an edge of the cube and some lies below its far corner on each axis.
-    auto origin = [&]() { return Point{ std::floor(low[0]), std::floor(low[1]), std::floor(low[2]) }; };
-    if (conf.tube)
-    {
-      LoopState loop;
-      loop.tube = true;
-      cycleOf(loop, conf.loops[0]);
-      cycleOf(loop, conf.loops[1]);
-      take(loop, 6);
-      loop.origin = origin();
-      loops.push_back(std::move(loop));
-      continue;
-    }
-    const std::size_t first = loops.size();
-    for (int l = 0; l < conf.numberOfLoops; ++l)
-    {
-      LoopState loop;
-      cycleOf(loop, conf.loops[l]);
-      take(loop, conf.loops[l].size - 2);
-      loops.push_back(std::move(loop));
-    }
-    for (std::size_t l = first; l < loops.size(); ++l)
-    {
-      loops[l].origin = origin();
-    }
+    candidate[i] = r.CubeOfLoop(i).allFacets ? 0 : 1;
   }
-  if (total != triangles.size() / 3)
-  {
-    throw std::logic_error("surface cube records do not cover the surface");
-  }
-
-  // After an insertion only the loops around the new point's Delaunay neighbours can have lost a
-  // facet, so only they are checked again.
-  for (std::size_t i = 0; i < loops.size(); ++i)
-  {
-    r.Register(i);
-  }
-  r.settled.assign(loops.size(), 0);
-  std::vector<char> candidate(loops.size(), 1); // the first round checks every loop
-
-  SteinerRefinementOutcome outcome;
-  for (int round = 0; round < maximumRounds; ++round)
+  auto markAroundInserted = [&]()
   {
     for (const std::uint32_t s : r.inserted)
     {
       r.ForLoopsAround(s, [&](std::uint32_t j) { candidate[j] = 1; });
     }
     r.inserted.clear();
+  };
+
+  SteinerRefinementOutcome outcome;
+  std::vector<char> changed(numberOfLoops, 0);
+  for (int round = 0; round < maximumRounds; ++round)
+  {
+    markAroundInserted();
     std::vector<std::size_t> defective;
-    for (std::size_t i = 0; i < loops.size(); ++i)
+    for (std::size_t i = 0; i < numberOfLoops; ++i)
     {
       if (candidate[i])
       {
-        r.settled[i] = r.AllFacets(loops[i]);
+        r.settled[i] = r.AllFacets(i);
         if (!r.settled[i])
         {
           defective.push_back(i);
@@ -793,7 +938,7 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> split;
     for (const std::size_t i : defective)
     {
-      for (const auto & cycle : loops[i].cycles)
+      for (const auto & cycle : r.Loop(i).cycles)
       {
         for (std::size_t j = 0; j < cycle.size(); ++j)
         {
@@ -808,16 +953,21 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
       }
     }
     r.toSplit.clear();
-    std::vector<char> changed(loops.size(), 0);
+    std::vector<std::size_t> changedList(defective);
     for (const std::size_t i : defective)
     {
       changed[i] = 1;
     }
-    if (!split.empty())
+    // The split point goes into the cycle of every loop that has the edge (both cubes).
+    for (const auto & [key, s] : split)
     {
-      for (std::size_t i = 0; i < loops.size(); ++i)
+      std::vector<std::uint32_t> around;
+      r.ForLoopsOfVertex(key.first, [&](std::uint32_t j) { around.push_back(j); });
+      std::sort(around.begin(), around.end());
+      around.erase(std::unique(around.begin(), around.end()), around.end());
+      for (const std::uint32_t i : around)
       {
-        LoopState & loop = loops[i];
+        LoopState & loop = r.Loop(i);
         for (std::size_t c = 0; c < loop.cycles.size(); ++c)
         {
           auto & cycle = loop.cycles[c];
@@ -826,46 +976,48 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
           {
             const std::size_t next = (j + 1) % cycle.size();
             const std::uint32_t u = cycle[j], v = cycle[next];
-            const auto it = split.find(std::make_pair(std::min(u, v), std::max(u, v)));
-            if (it == split.end())
+            if (std::make_pair(std::min(u, v), std::max(u, v)) != key)
             {
               continue;
             }
             if (loop.Local())
             {
-              SplitTriangleAtEdge(loop, u, v, it->second);
+              SplitTriangleAtEdge(loop, u, v, s);
             }
             const std::uint8_t face = faces[j] & faces[next];
-            cycle.insert(cycle.begin() + static_cast<std::ptrdiff_t>(j + 1), it->second);
+            cycle.insert(cycle.begin() + static_cast<std::ptrdiff_t>(j + 1), s);
             faces.insert(faces.begin() + static_cast<std::ptrdiff_t>(j + 1), face);
-            changed[i] = 1;
-            ++j;
+            if (!changed[i])
+            {
+              changed[i] = 1;
+              changedList.push_back(i);
+            }
+            r.Register(i);
+            break;
           }
         }
       }
-      // The splits may have broken loops nearby.
-      for (const auto & entry : split)
-      {
-        r.ForLoopsAround(entry.second,
-                         [&](std::uint32_t j)
-                         {
-                           if (!changed[j])
-                           {
-                             r.settled[j] = r.AllFacets(loops[j]);
-                           }
-                         });
-      }
     }
-    // 2. Every loop that is defective or was split: the facet programme on its new cycle, else a
-    //    repair around a point inside its cube.
-    for (std::size_t i = 0; i < loops.size(); ++i)
+    // The splits may have broken loops nearby.
+    for (const auto & entry : split)
     {
-      if (!changed[i])
-      {
-        continue;
-      }
+      r.ForLoopsAround(entry.second,
+                       [&](std::uint32_t j)
+                       {
+                         if (!changed[j])
+                         {
+                           r.settled[j] = r.AllFacets(std::size_t(j));
+                         }
+                       });
+    }
+    // 2. Every loop that is defective or was split, in loop order: the facet programme on its new
+    //    cycle, else a repair around points inside its cube.
+    std::sort(changedList.begin(), changedList.end());
+    for (const std::size_t i : changedList)
+    {
+      changed[i] = 0;
       r.settled[i] = 0;
-      LoopState & loop = loops[i];
+      LoopState & loop = r.Loop(i);
       bool done = loop.Local() ? r.AllFacets(loop) : TriangulateCycleWithFacets(loop, delaunay);
       if (!done)
       {
@@ -877,19 +1029,23 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
       r.Register(i);
     }
   }
-  for (const LoopState & loop : loops)
+  // The loops around the last round's points, checked once more; every other loop's state is
+  // known.
+  markAroundInserted();
+  for (std::size_t i = 0; i < numberOfLoops; ++i)
   {
-    outcome.residualLoops += r.AllFacets(loop) ? 0 : 1;
-  }
-  // Rebuild the triangles, loop after loop.
-  TTriangleVector rebuilt;
-  for (const LoopState & loop : loops)
-  {
-    for (const auto & t : loop.triangles)
+    if (candidate[i])
     {
-      rebuilt.insert(rebuilt.end(), t.begin(), t.end());
+      r.settled[i] = r.AllFacets(i);
+    }
+    if (!r.settled[i])
+    {
+      ++outcome.residualLoops;
+      r.ForTriangles(
+        i, [&](const Triangle & t) { outcome.nonFacetTriangles += delaunay.IsFacet(t[0], t[1], t[2]) ? 0 : 1; });
     }
   }
+  TTriangleVector rebuilt = r.Rebuild();
   triangles.swap(rebuilt);
   r.Compact(triangles);
   outcome.steinerPoints = points.size() / 3 - surfaceVertices;
