@@ -98,6 +98,13 @@ struct SurfaceJob
                                "' is inner at this level; nothing written");
     }
 
+    if (mode == dciso::TriangulationMode::Conforming && filter->GetNumberOfNonConformingLoops() > 0)
+    {
+      std::cerr << "dciso surface: warning: " << filter->GetNumberOfNonConformingLoops()
+                << " loop(s) kept triangles that are not Delaunay facets ("
+                << mesh->GetNumberOfCells() - filter->GetNumberOfDelaunayFacets() << " of "
+                << mesh->GetNumberOfCells() << " triangles); the surface is still a closed manifold\n";
+    }
     start = std::chrono::steady_clock::now();
     const auto [points, triangles] = dciso::ToArrays(mesh);
     const auto report = dciso::AnalyzeSurfaceMesh(points, triangles);

@@ -89,6 +89,11 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
   m_NumberOfDelaunayFacets = surface.conformity.facets;
   m_DelaunaySeconds = surface.delaunaySeconds;
   m_DelaunayTriangulation = surface.delaunay;
+  if (m_NumberOfNonConformingLoops > 0)
+  {
+    itkWarningMacro(<< m_NumberOfNonConformingLoops << " loop(s) kept triangles that are not Delaunay facets after "
+                    << surface.refinementRounds << " refinement rounds");
+  }
 
   const auto & spacing = input->GetSpacing();
   const auto & origin = input->GetOrigin();

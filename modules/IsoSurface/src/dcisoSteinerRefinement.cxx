@@ -682,7 +682,7 @@ private:
   /** Rings of points around a tube, one point per vertex q of either cycle C (the other one is
    * D): at a fraction t of the way from C's centroid to D's, pushed out by `factor` times the
    * blend (1 - t) (q - centroid C) + t (q' - centroid D), q' the vertex of D nearest to q. One
-   * ring at t = 1/2, 1/3 or 2/3, then two rings at 1/3 and 2/3 together; only rings strictly
+   * ring at t = 1/2, 1/3 or 2/3, then stacks of 2 to 4 evenly spaced rings; only rings strictly
    * inside the cube. */
   std::vector<std::vector<Point>> TubeRings(const LoopState & loop) const
   {
@@ -733,7 +733,7 @@ private:
     std::vector<std::vector<Point>> rings;
     for (const double t : { 0.5, 1.0 / 3, 2.0 / 3 })
     {
-      for (const double factor : { 1.0, 0.7, 0.4 })
+      for (const double factor : { 1.0, 0.7, 0.4, 1.5 })
       {
         for (int c = 0; c < 2; ++c)
         {
@@ -744,15 +744,28 @@ private:
         }
       }
     }
-    for (const double factor : { 1.0, 0.7 })
+    // Stacks of 2, 3 and 4 rings, evenly spaced.
+    for (int stack = 2; stack <= 4; ++stack)
     {
-      for (int c = 0; c < 2; ++c)
+      for (const double factor : { 1.0, 0.7, 1.5 })
       {
-        auto near = ring(c, 1.0 / 3, factor), far = ring(c, 2.0 / 3, factor);
-        if (!near.empty() && !far.empty())
+        for (int c = 0; c < 2; ++c)
         {
-          near.insert(near.end(), far.begin(), far.end());
-          rings.push_back(std::move(near));
+          std::vector<Point> all;
+          for (int k = 1; k <= stack; ++k)
+          {
+            const auto r = ring(c, double(k) / (stack + 1), factor);
+            if (r.empty())
+            {
+              all.clear();
+              break;
+            }
+            all.insert(all.end(), r.begin(), r.end());
+          }
+          if (!all.empty())
+          {
+            rings.push_back(std::move(all));
+          }
         }
       }
     }
