@@ -1,7 +1,9 @@
 // Delaunay conformity of the iso-surface on every phantom and every connectedness pair: hull mode
 // (the paper's rule), conforming mode, and marching cubes (vtkFlyingEdges3D) on the same volume.
 // Every share is measured with CGAL's exact predicates on a Delaunay triangulation of the
-// surface's own vertices. Prints a Markdown table (docs/conformity.md is its output).
+// surface's own vertices. Prints a Markdown table (docs/conformity.md is its output). Exits 1 if a
+// conforming surface is not a closed oriented manifold with the hull-mode Euler characteristic,
+// or if one of its triangles is not a facet of an independent triangulation of its points.
 #include "dcisoDelaunayTriangulation.h"
 #include "dcisoIsoSurfaceExtractor.h"
 #include "dcisoSurfaceMeshAnalysis.h"
@@ -204,10 +206,26 @@ int main(int argc, char * argv[])
                                   std::vector<std::uint32_t>(conforming.triangles.begin(), conforming.triangles.end()));
       const bool sameTopology = hullReport.eulerCharacteristic == conformingReport.eulerCharacteristic &&
                                 conformingReport.IsClosedOrientedManifold();
-      failures += sameTopology ? 0 : 1;
+      // The share printed is measured again on an independent triangulation of the output points;
+      // it must agree with the extractor's own count, and be 100 %.
+      std::vector<double> conformingScaled(conforming.points.begin(), conforming.points.end());
+      for (std::size_t i = 0; i < conformingScaled.size(); ++i)
+      {
+        conformingScaled[i] *= spacing[i % 3];
+      }
+      const auto measured = dciso::MeasureDelaunayConformity(
+        conformingScaled, std::vector<std::uint32_t>(conforming.triangles.begin(), conforming.triangles.end()));
+      const bool allFacets = measured.facets == measured.triangles && measured.facets == conforming.conformity.facets;
+      if (!allFacets)
+      {
+        std::cerr << phantom.name << " " << dciso::ToString(pair) << ": " << measured.triangles - measured.facets
+                  << " triangles are not Delaunay facets (the extractor counted "
+                  << conforming.conformity.triangles - conforming.conformity.facets << ")\n";
+      }
+      failures += (sameTopology ? 0 : 1) + (allFacets ? 0 : 1);
       std::cout << "| " << phantom.name << " | " << dciso::ToString(pair) << " | " << hull.NumberOfTriangles() << " | "
                 << Percent(hullConformity.FacetShare()) << " | " << Percent(hullConformity.EdgeShare()) << " | "
-                << Percent(conforming.conformity.FacetShare()) << " | " << conforming.steinerPoints << " | "
+                << Percent(measured.FacetShare()) << " | " << conforming.steinerPoints << " | "
                 << conforming.residualNonConformingLoops << " | " << hullReport.eulerCharacteristic
                 << (sameTopology ? " = " : " != ") << conformingReport.eulerCharacteristic << " | " << mc << " |\n";
     }
