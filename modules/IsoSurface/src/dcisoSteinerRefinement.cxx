@@ -548,26 +548,12 @@ public:
         return true;
       }
     }
-    // If no candidate gave a surface at all, the boundary edges that the fewest candidates reach
-    // (for a tube: that none reaches) are split in the next round: shorter edges on the cube faces
-    // leave room for facets with a point inside the cube. (If surfaces were found but broke other
-    // loops, splits do not help. The boundary is not split beyond twice the largest loop.)
+    // Two points, among the first candidates: for a disk only if some candidate gave a surface
+    // (else its edges are split first), for a tube always.
     const std::size_t fewest = *std::min_element(reach.begin(), reach.end());
-    if (surfaces == 0 && problem.boundary.size() < 2 * MaximumLoopSize && (!loop.tube || fewest == 0))
+    const bool mayBeSplit = problem.boundary.size() < 2 * MaximumLoopSize;
+    if (loop.tube || surfaces > 0 || !mayBeSplit)
     {
-      for (std::size_t e = 0; e < reach.size(); ++e)
-      {
-        if (reach[e] == fewest)
-        {
-          const auto [u, v] = problem.boundary[e];
-          toSplit.emplace(std::min(u, v), std::max(u, v));
-          retry = true;
-        }
-      }
-    }
-    else
-    {
-      // Two points, among the first candidates.
       const std::size_t first = std::min<std::size_t>(candidates.size(), 16);
       for (std::size_t a = 0; a < first; ++a)
       {
@@ -577,6 +563,22 @@ public:
           {
             return true;
           }
+        }
+      }
+    }
+    // If no candidate gave a surface at all, the boundary edges that the fewest candidates reach
+    // are split in the next round: shorter edges on the cube faces leave room for facets with
+    // points inside the cube. (If surfaces were found but broke other loops, splits do not help.
+    // The boundary is not split beyond twice the largest loop.)
+    if (surfaces == 0 && mayBeSplit)
+    {
+      for (std::size_t e = 0; e < reach.size(); ++e)
+      {
+        if (reach[e] == fewest)
+        {
+          const auto [u, v] = problem.boundary[e];
+          toSplit.emplace(std::min(u, v), std::max(u, v));
+          retry = true;
         }
       }
     }
