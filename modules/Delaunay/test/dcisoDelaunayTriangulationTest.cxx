@@ -5,6 +5,21 @@
 #include <algorithm>
 #include <cmath>
 
+namespace
+{
+/** n points uniform in the unit cube (x, y, z each), from a 64-bit LCG: the same on every machine. */
+std::vector<double> RandomPoints(std::size_t n, std::uint64_t state)
+{
+  std::vector<double> points(3 * n);
+  for (double & x : points)
+  {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    x = double(state >> 11) * (1.0 / 9007199254740992.0);
+  }
+  return points;
+}
+} // namespace
+
 TEST(DelaunayTriangulation, ConvexHullFacetsAreFacetsAndADiagonalIsNot)
 {
   // An octahedron slightly flattened on z: its 8 faces are Delaunay facets (hull facets always
@@ -40,13 +55,7 @@ TEST(DelaunayTriangulation, ParallelInsertionBuildsTheSameTriangulation)
   // Above the 500 k threshold the parallel (TBB, lock grid) insertion runs; the Delaunay
   // triangulation of points in general position is unique, so both builds must agree.
   const std::size_t n = 520000;
-  std::vector<double> points(3 * n);
-  std::uint64_t state = 12345;
-  for (double & x : points)
-  {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    x = double(state >> 11) * (1.0 / 9007199254740992.0);
-  }
+  const std::vector<double> points = RandomPoints(n, 12345);
   const auto sequential = dciso::DelaunayTriangulation::Build(points.data(), n, false, 1);
   const auto parallel = dciso::DelaunayTriangulation::Build(points.data(), n, false, 2);
   EXPECT_EQ(sequential->NumberOfFiniteCells(), parallel->NumberOfFiniteCells());
@@ -62,13 +71,7 @@ TEST(DelaunayTriangulation, ParallelInsertionBuildsTheSameTriangulation)
 TEST(DelaunayTriangulation, RemovalAndRenumberingGiveTheTriangulationOfTheRemainingPoints)
 {
   const std::size_t n = 300;
-  std::vector<double> points(3 * n);
-  std::uint64_t state = 777;
-  for (double & x : points)
-  {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    x = double(state >> 11) * (1.0 / 9007199254740992.0);
-  }
+  const std::vector<double> points = RandomPoints(n, 777);
   const auto dt = dciso::DelaunayTriangulation::Build(points.data(), n);
   const std::vector<std::uint32_t> removed{ 3, 100, 101, 299 };
   for (const std::uint32_t id : removed)
