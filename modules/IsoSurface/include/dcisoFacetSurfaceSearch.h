@@ -32,12 +32,13 @@ struct FacetSurfaceProblem
  * vertex's link is one cycle (inside) or one path (on the boundary).
  *
  * The search closes the front of unmatched half-edges, most constrained first. It gives up after
- * `nodeLimit` partial surfaces (returns false). Deterministic: the first surface in the order of
- * `vertices`. */
+ * `nodeLimit` partial surfaces (returns false); `nodesUsed` tells how many it made. Deterministic: the first surface in
+ * the order of `vertices`. */
 bool FindFacetSurface(const FacetSurfaceProblem & problem,
                       const DelaunayTriangulation & delaunay,
                       std::vector<std::array<std::uint32_t, 3>> & triangles,
-                      std::size_t nodeLimit = 2000);
+                      std::size_t nodeLimit = 2000,
+                      std::size_t * nodesUsed = nullptr);
 
 } // namespace dciso
 

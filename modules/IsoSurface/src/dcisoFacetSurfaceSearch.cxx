@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 namespace dciso
 {
@@ -32,6 +33,8 @@ public:
       m_Open.emplace_back(a, b);
     }
   }
+
+  std::size_t NodesLeft() const { return m_NodesLeft; }
 
   bool Run(std::vector<std::array<std::uint32_t, 3>> & triangles)
   {
@@ -82,9 +85,19 @@ private:
 
   int TripleIndex(int a, int b, int c) const
   {
-    std::array<int, 3> s{ a, b, c };
-    std::sort(s.begin(), s.end());
-    return (s[0] * int(m_N) + s[1]) * int(m_N) + s[2];
+    if (a > b)
+    {
+      std::swap(a, b);
+    }
+    if (b > c)
+    {
+      std::swap(b, c);
+    }
+    if (a > b)
+    {
+      std::swap(a, b);
+    }
+    return (a * int(m_N) + b) * int(m_N) + c;
   }
 
   void Candidates(int a, int b, std::vector<int> & out)
@@ -252,10 +265,16 @@ private:
 bool FindFacetSurface(const FacetSurfaceProblem & problem,
                       const DelaunayTriangulation & delaunay,
                       std::vector<std::array<std::uint32_t, 3>> & triangles,
-                      std::size_t nodeLimit)
+                      std::size_t nodeLimit,
+                      std::size_t * nodesUsed)
 {
   Search search(problem, delaunay, nodeLimit);
-  return search.Run(triangles);
+  const bool found = search.Run(triangles);
+  if (nodesUsed != nullptr)
+  {
+    *nodesUsed = nodeLimit - search.NodesLeft();
+  }
+  return found;
 }
 
 } // namespace dciso

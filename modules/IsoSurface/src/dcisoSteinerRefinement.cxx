@@ -474,6 +474,8 @@ public:
     std::vector<std::pair<std::size_t, std::vector<Triangle>>> mended;
     std::size_t surfaces = 0;
     std::vector<std::uint32_t> unmended;
+    // The search's work on one repair is bounded: a loop that needs more is left for the splits.
+    std::size_t budget = 40000;
     // Inserts the points, looks for a surface over the boundary and them, and keeps it if it breaks
     // no settled loop beyond mending, or (twice per loop at most) if it does: the loops it broke are
     // repaired in the next round, under the rule that they break nothing. Else takes them back.
@@ -501,7 +503,10 @@ public:
         FacetSurfaceProblem withPoints = problem;
         withPoints.vertices.insert(withPoints.vertices.end(), ids.begin(), ids.end());
         withPoints.faces.resize(withPoints.vertices.size(), 0);
-        const bool surface = FindFacetSurface(withPoints, m_Delaunay, found);
+        std::size_t nodes = 0;
+        const bool surface =
+          budget > 0 && FindFacetSurface(withPoints, m_Delaunay, found, std::min<std::size_t>(budget, 2000), &nodes);
+        budget -= std::min(budget, nodes);
         surfaces += surface ? 1 : 0;
         bool mendable = true;
         for (const std::uint32_t id : ids)
