@@ -967,7 +967,14 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
           if (split.count(key) == 0 && (r.toSplit.count(key) != 0 || !delaunay.IsEdge(u, v)))
           {
             const Point a = r.Position(u), b = r.Position(v);
-            split[key] = r.AddPoint({ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) });
+            try
+            {
+              split[key] = r.AddPoint({ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) });
+            }
+            catch (const std::invalid_argument &)
+            {
+              // The midpoint is a vertex already: the edge is left as it is.
+            }
           }
         }
       }
