@@ -102,8 +102,8 @@ struct SurfaceJob
     {
       std::cerr << "dciso surface: warning: " << filter->GetNumberOfNonConformingLoops()
                 << " loop(s) kept triangles that are not Delaunay facets ("
-                << mesh->GetNumberOfCells() - filter->GetNumberOfDelaunayFacets() << " of "
-                << mesh->GetNumberOfCells() << " triangles); the surface is still a closed manifold\n";
+                << mesh->GetNumberOfCells() - filter->GetNumberOfDelaunayFacets() << " of " << mesh->GetNumberOfCells()
+                << " triangles); the surface is still a closed manifold\n";
     }
     start = std::chrono::steady_clock::now();
     const auto [points, triangles] = dciso::ToArrays(mesh);
