@@ -398,10 +398,10 @@ public:
     return rebuilt;
   }
 
-  /** Did inserting `id` for loop `self` keep every settled loop made of facets, or can those it
+  /** Did inserting `ids` for loop `self` keep every settled loop made of facets, or can those they
    * broke be triangulated again with facets on the points they have? An insertion only destroys
    * facets between the new point's neighbours. The new triangulations go to `mended`. */
-  bool Mendable(std::uint32_t id,
+  bool Mendable(const std::vector<std::uint32_t> & ids,
                 std::size_t self,
                 std::vector<std::pair<std::size_t, std::vector<Triangle>>> & mended,
                 std::vector<std::uint32_t> & unmended)
@@ -409,15 +409,18 @@ public:
     mended.clear();
     unmended.clear();
     std::vector<std::uint32_t> broken;
-    ForLoopsAround(id,
-                   [&](std::uint32_t j)
-                   {
-                     if (j != self && settled[j] && std::find(broken.begin(), broken.end(), j) == broken.end() &&
-                         !AllFacets(std::size_t(j)))
+    for (const std::uint32_t id : ids)
+    {
+      ForLoopsAround(id,
+                     [&](std::uint32_t j)
                      {
-                       broken.push_back(j);
-                     }
-                   });
+                       if (j != self && settled[j] && std::find(broken.begin(), broken.end(), j) == broken.end() &&
+                           !AllFacets(std::size_t(j)))
+                       {
+                         broken.push_back(j);
+                       }
+                     });
+    }
     for (const std::uint32_t j : broken)
     {
       LoopState copy = Loop(j);
@@ -508,11 +511,7 @@ public:
           budget > 0 && FindFacetSurface(withPoints, m_Delaunay, found, std::min<std::size_t>(budget, 2000), &nodes);
         budget -= std::min(budget, nodes);
         surfaces += surface ? 1 : 0;
-        bool mendable = true;
-        for (const std::uint32_t id : ids)
-        {
-          mendable = surface && mendable && Mendable(id, i, mended, unmended);
-        }
+        const bool mendable = surface && Mendable(ids, i, mended, unmended);
         kept = surface && (mendable || loop.forced < 2);
         if (kept)
         {
