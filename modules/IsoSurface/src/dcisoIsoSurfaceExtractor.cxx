@@ -308,12 +308,10 @@ private:
             });
     mesh.conformity = {};
     mesh.conformity.triangles = mesh.NumberOfTriangles();
-    std::vector<std::size_t> facets;
     for (const SlabStatistics & st : statistics)
     {
-      facets.push_back(st.facets);
+      mesh.conformity.facets += st.facets;
     }
-    mesh.conformity.facets = std::accumulate(facets.begin(), facets.end(), std::size_t{ 0 });
     if (mesh.conformity.facets != mesh.conformity.triangles)
     {
       // Steiner refinement, sequential and in output order: deterministic.
