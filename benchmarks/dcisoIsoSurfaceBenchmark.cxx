@@ -120,10 +120,20 @@ void BM_ConformingSurfaceCore(benchmark::State & state, Phantom phantom)
   p.mode = dciso::TriangulationMode::Conforming;
   std::size_t triangles = 0, steiner = 0, residual = 0;
   double share = 0, triangulation = 0, refinement = 0;
+  // More than one thread: the work units the filter would use (parallel passes, and CGAL's parallel
+  // insertion from 500 k vertices up).
+  const auto threads = static_cast<unsigned>(state.range(1));
+  itk::MultiThreaderBase::Pointer threader;
+  if (threads > 1)
+  {
+    threader = itk::MultiThreaderBase::New();
+    threader->SetMaximumNumberOfThreads(threads);
+    threader->SetNumberOfWorkUnits(threads);
+  }
   for (auto _ : state)
   {
-    const auto mesh =
-      dciso::ExtractIsoSurface<float>(image->GetBufferPointer(), { n[0], n[1], n[2] }, p, nullptr, nullptr);
+    const auto mesh = dciso::ExtractIsoSurface<float>(
+      image->GetBufferPointer(), { n[0], n[1], n[2] }, p, threader.GetPointer(), nullptr);
     triangles = mesh.NumberOfTriangles();
     steiner = mesh.steinerPoints;
     share = mesh.conformity.FacetShare();
@@ -220,13 +230,15 @@ int main(int argc, char ** argv)
         ->Complexity(benchmark::oN)
         ->UseRealTime();
     }
-    // CGAL's parallel insertion (Parallel_tag, TBB, lock grid) on 2 threads, against 1: wall time.
-    benchmark::RegisterBenchmark(("DelaunayOfSurfaceVertices" + suffix).c_str(), BM_DelaunayOfSurfaceVertices, phantom)
-      ->ArgNames({ "n", "threads" })
-      ->Args({ 256, 2 })
-      ->Unit(benchmark::kMillisecond)
-      ->UseRealTime()
-      ->Iterations(1);
+    // CGAL's parallel insertion (Parallel_tag, TBB, lock grid) on 2 threads, against 1, and the
+    // conforming mode on 2 work units against it: wall time.
+    for (auto * b : { benchmark::RegisterBenchmark(
+                        ("DelaunayOfSurfaceVertices" + suffix).c_str(), BM_DelaunayOfSurfaceVertices, phantom),
+                      benchmark::RegisterBenchmark(
+                        ("ConformingSurfaceCore" + suffix).c_str(), BM_ConformingSurfaceCore, phantom) })
+    {
+      b->ArgNames({ "n", "threads" })->Args({ 256, 2 })->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    }
     // Conforming mode against the triangulation it needs, same vertices, same run.
     for (auto * b :
          { benchmark::RegisterBenchmark(("ConformingSurfaceCore" + suffix).c_str(), BM_ConformingSurfaceCore, phantom),
