@@ -210,12 +210,7 @@ public:
     const CubeConfiguration & conf = m_Table[cube.configuration];
     LoopState loop;
     loop.tube = conf.tube;
-    std::uint64_t t = cube.firstTriangle;
     const int which = int(i - m_LoopStart[c]);
-    for (int l = 0; l < which; ++l)
-    {
-      t += conf.loops[l].size - 2;
-    }
     Point low{ 1e300, 1e300, 1e300 };
     for (int l = 0; l < conf.numberOfLoops; ++l)
     {
@@ -241,11 +236,7 @@ public:
     }
     // Every C-vertex lies on an edge of the cube and some lies below its far corner on each axis.
     loop.origin = { std::floor(low[0]), std::floor(low[1]), std::floor(low[2]) };
-    const int count = conf.tube ? 6 : conf.loops[which].size - 2;
-    for (int k = 0; k < count; ++k, ++t)
-    {
-      loop.triangles.push_back({ m_Triangles[3 * t], m_Triangles[3 * t + 1], m_Triangles[3 * t + 2] });
-    }
+    ForWrittenTriangles(i, [&](const Triangle & t) { loop.triangles.push_back(t); });
     return m_Held.emplace(std::uint32_t(i), std::move(loop)).first->second;
   }
 
@@ -262,6 +253,14 @@ public:
       }
       return;
     }
+    ForWrittenTriangles(i, f);
+  }
+
+  /** Calls f(t) for each triangle the extractor wrote for loop i (its cube's triangles, loop after
+   * loop). */
+  template<typename TFunction>
+  void ForWrittenTriangles(std::size_t i, TFunction && f) const
+  {
     const std::uint32_t c = m_CubeOfLoop[i];
     const CubeConfiguration & conf = m_Table[m_Cubes[c].configuration];
     std::uint64_t t = m_Cubes[c].firstTriangle;
