@@ -1,6 +1,7 @@
 #ifndef dcisoDelaunayTriangulation_h
 #define dcisoDelaunayTriangulation_h
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -8,33 +9,47 @@
 
 namespace dciso
 {
+/** Answers "is the triangle (a, b, c) of vertex ids a facet?" for some triangulation. */
+class FacetQuery
+{
+public:
+  virtual ~FacetQuery() = default;
+  virtual bool IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const = 0;
+};
+
+class ConflictZone;
+
 /** \brief The 3D Delaunay triangulation of a set of surface vertices (CGAL, exact predicates).
  *
  * Vertex i of the triangulation is point i of the input. The CGAL types stay in the .cxx; the
  * later stages (volume, skeleton) reach them through Impl in their own .cxx files, so that the
  * triangulation built for the surface is handed over, never rebuilt. Queries are const and
  * thread-safe. */
-class DelaunayTriangulation
+class DelaunayTriangulation final : public FacetQuery
 {
 public:
   /** `points` holds x, y, z per point, all distinct. With `facetIndex`, a sorted index of all
    * facets is built too, so that IsFacet is a binary search until the first Insert (CGAL's own
    * is_facet walks the cells around a vertex). With `threads` > 1 CGAL's parallel insertion runs
    * on that many TBB threads, with a lock grid over the points' bounding box; the triangulation is
-   * the same (unique under CGAL's symbolic perturbation). Throws std::length_error if it would not
-   * fit in memory. */
+   * the same (unique under CGAL's symbolic perturbation). With `indexedExtent` (x, y, z sizes),
+   * only the facets whose bounding box fits in that box are indexed, and IsFacet asks CGAL about
+   * larger triangles: a smaller index when the queries are local (the loops of one grid cube).
+   * Throws std::length_error if it would not fit in memory. */
   static std::shared_ptr<DelaunayTriangulation> Build(const double * points,
                                                       std::size_t numberOfPoints,
                                                       bool facetIndex = false,
-                                                      unsigned threads = 1);
+                                                      unsigned threads = 1,
+                                                      const double * indexedExtent = nullptr);
 
   ~DelaunayTriangulation();
   DelaunayTriangulation(const DelaunayTriangulation &) = delete;
   DelaunayTriangulation & operator=(const DelaunayTriangulation &) = delete;
 
-  /** Adds a point (a Steiner point of the surface); it gets the next id. Throws
-   * std::invalid_argument if the point is already a vertex. Not thread-safe. */
-  std::uint32_t Insert(double x, double y, double z);
+  /** Adds a point (a Steiner point of the surface); it gets the next id. `near`, a vertex close to
+   * the point, is where CGAL's point location starts (any vertex, or none, gives the same result).
+   * Throws std::invalid_argument if the point is already a vertex. Not thread-safe. */
+  std::uint32_t Insert(double x, double y, double z, std::uint32_t near = UINT32_MAX);
 
   /** Removes the vertex inserted last (a rejected Steiner candidate). Not thread-safe. */
   void RemoveLast();
@@ -52,10 +67,19 @@ public:
   std::vector<std::uint32_t> Neighbours(std::uint32_t id) const;
 
   std::size_t NumberOfVertices() const;
+  /** CGAL's count: a walk over all cells. */
   std::size_t NumberOfFiniteCells() const;
+  /** 3 once four points are not coplanar; less before. */
+  int Dimension() const;
   /** Is (a, b) an edge, (a, b, c) a facet of the triangulation? */
   bool IsEdge(std::uint32_t a, std::uint32_t b) const;
-  bool IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
+  bool IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const override;
+
+  /** The triangulation as it would be with the point (x, y, z) inserted, without inserting it:
+   * CGAL's conflict zone of the point, which is what an insertion replaces. Much cheaper than an
+   * Insert followed by RemoveLast. `near` as for Insert. Needs a 3D triangulation (at least one
+   * finite cell); throws std::logic_error otherwise. */
+  ConflictZone Conflicts(double x, double y, double z, std::uint32_t near = UINT32_MAX) const;
 
   struct Impl;
   const Impl & Implementation() const { return *m_Impl; }
@@ -63,6 +87,31 @@ public:
 private:
   DelaunayTriangulation();
   std::unique_ptr<Impl> m_Impl;
+};
+
+/** The facets of a DelaunayTriangulation with one more point, which would get id PointId(): the
+ * facets that the point's insertion keeps, and the new ones through it. */
+class ConflictZone final : public FacetQuery
+{
+public:
+  /** The point is a vertex already (an Insert would throw). */
+  bool OnVertex() const { return m_OnVertex; }
+  std::uint32_t PointId() const { return m_PointId; }
+  bool IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const override;
+
+private:
+  friend class DelaunayTriangulation;
+  explicit ConflictZone(const DelaunayTriangulation & base)
+    : m_Base(base)
+  {
+  }
+  const DelaunayTriangulation & m_Base;
+  std::uint32_t m_PointId{ 0 };
+  bool m_OnVertex{ false };
+  /** Facets between two cells in conflict (destroyed), as sorted ids; sorted. */
+  std::vector<std::array<std::uint32_t, 3>> m_Destroyed;
+  /** Edges of the zone's boundary facets, as sorted ids; sorted: each makes a facet with the point. */
+  std::vector<std::array<std::uint32_t, 2>> m_BoundaryEdges;
 };
 
 /** How much of a triangle surface lies in the Delaunay triangulation of its vertices. */

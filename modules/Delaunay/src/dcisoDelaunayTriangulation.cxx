@@ -22,7 +22,8 @@ DelaunayTriangulation::~DelaunayTriangulation() = default;
 std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double * points,
                                                                     std::size_t numberOfPoints,
                                                                     bool facetIndex,
-                                                                    unsigned threads)
+                                                                    unsigned threads,
+                                                                    const double * indexedExtent)
 {
   // About 6.7 cells per vertex and 0.5 kB per point (CGAL's figures); count 1 kB to be safe.
   CheckAllocationFits(std::uint64_t(numberOfPoints) * 1024, "the Delaunay triangulation of the surface vertices");
@@ -67,38 +68,83 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
   {
     return result;
   }
-  // Every finite facet under its smallest vertex id (a counting sort: two passes over the facets),
-  // each bucket sorted.
-  auto sortedIds = [](const CgalDelaunay::Facet & f)
+  // The finite facets that fit in the box `indexedExtent` (all of them without one), under their
+  // smallest vertex id, each bucket sorted. Each facet is taken from the cell with the smaller
+  // handle.
+  if (indexedExtent)
   {
-    std::array<std::uint32_t, 3> ids;
-    int k = 0;
-    for (int i = 0; i < 4; ++i)
+    for (int axis = 0; axis < 3; ++axis)
     {
-      if (i != f.second)
+      // The coordinates are scaled grid positions: allow for their rounding.
+      impl.indexedExtent[axis] = indexedExtent[axis] * (1 + 1e-9);
+    }
+  }
+  const auto infinite = impl.triangulation.infinite_vertex();
+  auto forIndexedFacets = [&](auto && emit)
+  {
+    for (auto c = impl.triangulation.tds().cells_begin(); c != impl.triangulation.tds().cells_end(); ++c)
+    {
+      std::array<std::uint32_t, 4> ids;
+      std::array<const DelaunayKernel::Point_3 *, 4> p;
+      int infiniteIndex = -1;
+      for (int k = 0; k < 4; ++k)
       {
-        ids[k++] = f.first->vertex(i)->info();
+        const auto v = c->vertex(k);
+        if (v == infinite)
+        {
+          infiniteIndex = k;
+          continue;
+        }
+        ids[k] = v->info();
+        p[k] = &v->point();
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        if ((infiniteIndex >= 0 && infiniteIndex != i) || c->neighbor(i) < CgalDelaunay::Cell_handle(c))
+        {
+          continue;
+        }
+        std::array<int, 3> f;
+        for (int k = 0, m = 0; k < 4; ++k)
+        {
+          if (k != i)
+          {
+            f[m++] = k;
+          }
+        }
+        if (!impl.FitsIndexedExtent(*p[f[0]], *p[f[1]], *p[f[2]]))
+        {
+          continue;
+        }
+        std::array<std::uint32_t, 3> sorted{ ids[f[0]], ids[f[1]], ids[f[2]] };
+        std::sort(sorted.begin(), sorted.end());
+        emit(sorted);
       }
     }
-    std::sort(ids.begin(), ids.end());
-    return ids;
   };
+  // One pass over the cells (the costly part: their vertices are scattered in memory), then a
+  // counting sort of the facets kept.
+  std::vector<std::array<std::uint32_t, 3>> facets;
+  facets.reserve(5 * numberOfPoints);
+  forIndexedFacets([&](const std::array<std::uint32_t, 3> & ids) { facets.push_back(ids); });
   impl.facetOffsets.assign(numberOfPoints + 1, 0);
-  for (auto f = impl.triangulation.finite_facets_begin(); f != impl.triangulation.finite_facets_end(); ++f)
+  for (const auto & f : facets)
   {
-    ++impl.facetOffsets[sortedIds(*f)[0] + 1];
+    ++impl.facetOffsets[f[0] + 1];
   }
   for (std::size_t v = 0; v < numberOfPoints; ++v)
   {
     impl.facetOffsets[v + 1] += impl.facetOffsets[v];
   }
-  impl.facetEntries.resize(impl.facetOffsets.back());
-  std::vector<std::uint64_t> next(impl.facetOffsets.begin(), impl.facetOffsets.end() - 1);
-  for (auto f = impl.triangulation.finite_facets_begin(); f != impl.triangulation.finite_facets_end(); ++f)
+  impl.facetEntries.resize(facets.size());
   {
-    const auto ids = sortedIds(*f);
-    impl.facetEntries[next[ids[0]]++] = { ids[1], ids[2] };
+    std::vector<std::uint64_t> next(impl.facetOffsets.begin(), impl.facetOffsets.end() - 1);
+    for (const auto & f : facets)
+    {
+      impl.facetEntries[next[f[0]]++] = { f[1], f[2] };
+    }
   }
+  facets = {};
   for (std::size_t v = 0; v < numberOfPoints; ++v)
   {
     std::sort(impl.facetEntries.begin() + std::ptrdiff_t(impl.facetOffsets[v]),
@@ -108,12 +154,12 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
   return result;
 }
 
-std::uint32_t DelaunayTriangulation::Insert(double x, double y, double z)
+std::uint32_t DelaunayTriangulation::Insert(double x, double y, double z, std::uint32_t near)
 {
   Impl & impl = *m_Impl;
   const std::size_t before = impl.triangulation.number_of_vertices();
   const auto id = static_cast<std::uint32_t>(impl.vertex.size());
-  const auto v = impl.triangulation.insert(DelaunayKernel::Point_3(x, y, z));
+  const auto v = impl.triangulation.insert(DelaunayKernel::Point_3(x, y, z), impl.StartCell(near));
   if (impl.triangulation.number_of_vertices() == before)
   {
     throw std::invalid_argument("a Steiner point coincides with a surface vertex");
@@ -189,6 +235,11 @@ std::size_t DelaunayTriangulation::NumberOfFiniteCells() const
   return m_Impl->triangulation.number_of_finite_cells();
 }
 
+int DelaunayTriangulation::Dimension() const
+{
+  return m_Impl->triangulation.dimension();
+}
+
 bool DelaunayTriangulation::IsEdge(std::uint32_t a, std::uint32_t b) const
 {
   CgalDelaunay::Cell_handle cell;
@@ -205,11 +256,105 @@ bool DelaunayTriangulation::IsFacet(std::uint32_t a, std::uint32_t b, std::uint3
     const auto & entries = m_Impl->facetEntries;
     const auto first = entries.begin() + std::ptrdiff_t(m_Impl->facetOffsets[ids[0]]);
     const auto last = entries.begin() + std::ptrdiff_t(m_Impl->facetOffsets[ids[0] + 1]);
-    return std::binary_search(first, last, std::array<std::uint32_t, 2>{ ids[1], ids[2] });
+    if (std::binary_search(first, last, std::array<std::uint32_t, 2>{ ids[1], ids[2] }))
+    {
+      return true;
+    }
+    const auto & v = m_Impl->vertex;
+    if (m_Impl->FitsIndexedExtent(v[a]->point(), v[b]->point(), v[c]->point()))
+    {
+      return false;
+    }
   }
   CgalDelaunay::Cell_handle cell;
   int i, j, k;
   return m_Impl->triangulation.is_facet(m_Impl->vertex[a], m_Impl->vertex[b], m_Impl->vertex[c], cell, i, j, k);
+}
+
+ConflictZone DelaunayTriangulation::Conflicts(double x, double y, double z, std::uint32_t near) const
+{
+  const Impl & impl = *m_Impl;
+  const CgalDelaunay & t = impl.triangulation;
+  if (t.dimension() < 3)
+  {
+    throw std::logic_error("Conflicts needs a 3D Delaunay triangulation");
+  }
+  ConflictZone zone(*this);
+  zone.m_PointId = static_cast<std::uint32_t>(impl.vertex.size());
+  const DelaunayKernel::Point_3 p(x, y, z);
+  CgalDelaunay::Locate_type type;
+  int li, lj;
+  const CgalDelaunay::Cell_handle cell = t.locate(p, type, li, lj, impl.StartCell(near));
+  if (type == CgalDelaunay::VERTEX)
+  {
+    zone.m_OnVertex = true;
+    return zone;
+  }
+  std::vector<CgalDelaunay::Facet> boundary, internal;
+  t.find_conflicts(p, cell, std::back_inserter(boundary), CGAL::Emptyset_iterator(), std::back_inserter(internal));
+  const auto infinite = t.infinite_vertex();
+  auto ids = [&](const CgalDelaunay::Facet & f, std::array<std::uint32_t, 3> & out)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto v = f.first->vertex((f.second + 1 + k) & 3);
+      if (v == infinite)
+      {
+        return false;
+      }
+      out[k] = v->info();
+    }
+    std::sort(out.begin(), out.end());
+    return true;
+  };
+  std::array<std::uint32_t, 3> f;
+  for (const auto & facet : internal)
+  {
+    if (ids(facet, f))
+    {
+      zone.m_Destroyed.push_back(f);
+    }
+  }
+  // A boundary facet with the infinite vertex still has a finite edge, which makes a facet with
+  // the point.
+  for (const auto & facet : boundary)
+  {
+    std::array<std::uint32_t, 3> v;
+    int finite = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto h = facet.first->vertex((facet.second + 1 + k) & 3);
+      if (h != infinite)
+      {
+        v[finite++] = h->info();
+      }
+    }
+    for (int a = 0; a < finite; ++a)
+    {
+      for (int b = a + 1; b < finite; ++b)
+      {
+        zone.m_BoundaryEdges.push_back({ std::min(v[a], v[b]), std::max(v[a], v[b]) });
+      }
+    }
+  }
+  std::sort(zone.m_Destroyed.begin(), zone.m_Destroyed.end());
+  std::sort(zone.m_BoundaryEdges.begin(), zone.m_BoundaryEdges.end());
+  zone.m_BoundaryEdges.erase(std::unique(zone.m_BoundaryEdges.begin(), zone.m_BoundaryEdges.end()),
+                             zone.m_BoundaryEdges.end());
+  return zone;
+}
+
+bool ConflictZone::IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const
+{
+  std::array<std::uint32_t, 3> ids{ a, b, c };
+  std::sort(ids.begin(), ids.end());
+  if (ids[2] == m_PointId)
+  {
+    return ids[1] != m_PointId && std::binary_search(m_BoundaryEdges.begin(),
+                                                     m_BoundaryEdges.end(),
+                                                     std::array<std::uint32_t, 2>{ ids[0], ids[1] });
+  }
+  return m_Base.IsFacet(a, b, c) && !std::binary_search(m_Destroyed.begin(), m_Destroyed.end(), ids);
 }
 
 DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,

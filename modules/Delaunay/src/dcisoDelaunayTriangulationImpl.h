@@ -9,7 +9,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -35,6 +37,31 @@ struct DelaunayTriangulation::Impl
   std::vector<std::uint64_t> facetOffsets;
   std::vector<std::array<std::uint32_t, 2>> facetEntries;
   bool facetIndexValid{ false };
+  /** Only the facets that fit in a box of this size are indexed; IsFacet asks CGAL about others. */
+  std::array<double, 3> indexedExtent{ HUGE_VAL, HUGE_VAL, HUGE_VAL };
+
+  /** Where CGAL's point location starts for a point near vertex `near` (none if no such vertex):
+   * a few steps instead of a walk across the triangulation. */
+  CgalDelaunay::Cell_handle StartCell(std::uint32_t near) const
+  {
+    return near < vertex.size() && vertex[near] != CgalDelaunay::Vertex_handle() ? vertex[near]->cell()
+                                                                                 : CgalDelaunay::Cell_handle();
+  }
+
+  bool FitsIndexedExtent(const DelaunayKernel::Point_3 & a,
+                         const DelaunayKernel::Point_3 & b,
+                         const DelaunayKernel::Point_3 & c) const
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double low = std::min({ a[axis], b[axis], c[axis] }), high = std::max({ a[axis], b[axis], c[axis] });
+      if (high - low > indexedExtent[axis])
+      {
+        return false;
+      }
+    }
+    return true;
+  }
 };
 } // namespace dciso
 

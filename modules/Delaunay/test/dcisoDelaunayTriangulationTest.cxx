@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace
@@ -104,4 +105,100 @@ TEST(DelaunayTriangulation, RemovalAndRenumberingGiveTheTriangulationOfTheRemain
   }
   // A new point gets the next id.
   EXPECT_EQ(dt->Insert(2, 2, 2), next);
+}
+
+namespace
+{
+/** Every triangle (a, b, c) with b and c among a's Delaunay neighbours, for a in `vertices`: the
+ * facets around them, and many non-facets. */
+template<typename F>
+void ForTrianglesAround(const dciso::DelaunayTriangulation & dt, const std::vector<std::uint32_t> & vertices, F && f)
+{
+  for (const std::uint32_t a : vertices)
+  {
+    const auto n = dt.Neighbours(a);
+    for (std::size_t i = 0; i < n.size(); ++i)
+    {
+      for (std::size_t j = i + 1; j < n.size(); ++j)
+      {
+        f(a, n[i], n[j]);
+      }
+    }
+  }
+}
+} // namespace
+
+TEST(DelaunayTriangulation, AnIndexOfTheSmallFacetsAnswersLikeCGALForAllTriangles)
+{
+  // Points spread over 6 x 6 x 6 cells of size (1, 0.5, 2): only facets that fit in one cell are
+  // indexed; larger ones must still be found (by CGAL's walk), and non-facets refused.
+  const std::size_t n = 2000;
+  std::vector<double> points = RandomPoints(n, 4242);
+  const std::array<double, 3> cell{ 1.0, 0.5, 2.0 };
+  for (std::size_t i = 0; i < 3 * n; ++i)
+  {
+    points[i] *= 6 * cell[i % 3];
+  }
+  const auto indexed = dciso::DelaunayTriangulation::Build(points.data(), n, true, 1, cell.data());
+  const auto plain = dciso::DelaunayTriangulation::Build(points.data(), n);
+  std::vector<std::uint32_t> sample;
+  for (std::uint32_t v = 0; v < n; v += 7)
+  {
+    sample.push_back(v);
+  }
+  std::size_t facets = 0, triangles = 0;
+  ForTrianglesAround(*plain,
+                     sample,
+                     [&](std::uint32_t a, std::uint32_t b, std::uint32_t c)
+                     {
+                       const bool expected = plain->IsFacet(a, b, c);
+                       ASSERT_EQ(indexed->IsFacet(c, a, b), expected) << a << " " << b << " " << c;
+                       facets += expected;
+                       ++triangles;
+                     });
+  // Both kinds were asked about.
+  EXPECT_GT(facets, 1000u);
+  EXPECT_GT(triangles - facets, 1000u);
+}
+
+TEST(DelaunayTriangulation, AConflictZoneHasTheFacetsOfTheInsertion)
+{
+  const std::size_t n = 400;
+  const std::vector<double> points = RandomPoints(n, 99);
+  const auto dt = dciso::DelaunayTriangulation::Build(points.data(), n);
+  // Points inside the hull, and outside it (the zone then holds infinite cells).
+  std::vector<double> queries = RandomPoints(30, 5);
+  queries.insert(queries.end(), { 1.5, 0.5, 0.5, -0.2, -0.3, 0.1, 0.5, 0.5, 2.0 });
+  std::size_t totalDestroyed = 0;
+  for (std::size_t q = 0; q < queries.size() / 3; ++q)
+  {
+    const double x = queries[3 * q], y = queries[3 * q + 1], z = queries[3 * q + 2];
+    const dciso::ConflictZone zone = dt->Conflicts(x, y, z, std::uint32_t(q));
+    ASSERT_FALSE(zone.OnVertex());
+    ASSERT_EQ(zone.PointId(), n);
+    // The triangulation with the point, built afresh.
+    std::vector<double> more(points);
+    more.insert(more.end(), { x, y, z });
+    const auto after = dciso::DelaunayTriangulation::Build(more.data(), n + 1);
+    // The triangles around the point's neighbours, before and after: those it made or destroyed.
+    std::vector<std::uint32_t> around = after->Neighbours(n);
+    std::size_t made = 0, destroyed = 0;
+    auto check = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c)
+    {
+      const bool expected = after->IsFacet(a, b, c);
+      ASSERT_EQ(zone.IsFacet(a, b, c), expected) << a << " " << b << " " << c;
+      made += (std::max({ a, b, c }) == n && expected) ? 1 : 0;
+      destroyed += (std::max({ a, b, c }) < n && !expected && dt->IsFacet(a, b, c)) ? 1 : 0;
+    };
+    ForTrianglesAround(*dt, around, check);
+    around.push_back(std::uint32_t(n));
+    ForTrianglesAround(*after, around, check);
+    EXPECT_GE(made, 3u);
+    totalDestroyed += destroyed;
+  }
+  EXPECT_GT(totalDestroyed, 30u);
+  EXPECT_TRUE(dt->Conflicts(points[30], points[31], points[32]).OnVertex());
+  // Coplanar points: no 3D triangulation to ask.
+  const std::vector<double> flat{ 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0 };
+  EXPECT_THROW(dciso::DelaunayTriangulation::Build(flat.data(), 4)->Conflicts(0.5, 0.5, 1), std::logic_error);
 }

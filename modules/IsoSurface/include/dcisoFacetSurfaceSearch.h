@@ -27,15 +27,16 @@ struct FacetSurfaceProblem
   int eulerCharacteristic{ 1 };
 };
 
-/** \brief Backtracking search for an oriented surface made of facets of `delaunay` with the given
- * boundary and Euler characteristic, on which every vertex of the problem is used and every
- * vertex's link is one cycle (inside) or one path (on the boundary).
+/** \brief Backtracking search for an oriented surface made of facets of `delaunay` (a
+ * triangulation, or its conflict zone with a point not yet inserted) with the given boundary and
+ * Euler characteristic, on which every vertex of the problem is used and every vertex's link is
+ * one cycle (inside) or one path (on the boundary).
  *
  * The search closes the front of unmatched half-edges, most constrained first. It gives up after
  * `nodeLimit` partial surfaces (returns false); `nodesUsed` tells how many it made. Deterministic: the first surface in
  * the order of `vertices`. */
 bool FindFacetSurface(const FacetSurfaceProblem & problem,
-                      const DelaunayTriangulation & delaunay,
+                      const FacetQuery & delaunay,
                       std::vector<std::array<std::uint32_t, 3>> & triangles,
                       std::size_t nodeLimit = 2000,
                       std::size_t * nodesUsed = nullptr);

@@ -11,7 +11,7 @@ namespace
 class Search
 {
 public:
-  Search(const FacetSurfaceProblem & problem, const DelaunayTriangulation & delaunay, std::size_t nodeLimit)
+  Search(const FacetSurfaceProblem & problem, const FacetQuery & delaunay, std::size_t nodeLimit)
     : m_Problem(problem)
     , m_Delaunay(delaunay)
     , m_N(problem.vertices.size())
@@ -247,7 +247,7 @@ private:
   }
 
   const FacetSurfaceProblem & m_Problem;
-  const DelaunayTriangulation & m_Delaunay;
+  const FacetQuery & m_Delaunay;
   const std::size_t m_N;
   std::size_t m_NodesLeft;
   bool m_Valid{ true };
@@ -263,7 +263,7 @@ private:
 } // namespace
 
 bool FindFacetSurface(const FacetSurfaceProblem & problem,
-                      const DelaunayTriangulation & delaunay,
+                      const FacetQuery & delaunay,
                       std::vector<std::array<std::uint32_t, 3>> & triangles,
                       std::size_t nodeLimit,
                       std::size_t * nodesUsed)

@@ -85,10 +85,11 @@ struct PlaneVertexIds
   std::array<std::vector<std::uint32_t, UninitialisedAllocator<std::uint32_t>>, 3> ids;
 };
 
-/** Per-slab counts: in-plane C-vertices of plane p, z-edge C-vertices from p to p + 1, triangles. */
+/** Per-slab counts: in-plane C-vertices of plane p, z-edge C-vertices from p to p + 1, triangles,
+ * surface cubes. */
 struct SlabCounts
 {
-  std::uint64_t inPlane{ 0 }, zEdges{ 0 }, triangles{ 0 };
+  std::uint64_t inPlane{ 0 }, zEdges{ 0 }, triangles{ 0 }, cubes{ 0 };
 };
 
 template<typename TPixel>
@@ -135,7 +136,10 @@ public:
                                    ForEachSurfaceCube(a,
                                                       b,
                                                       [&](Index, Index, unsigned c)
-                                                      { counts[s].triangles += m_Table[c].numberOfTriangles; });
+                                                      {
+                                                        counts[s].triangles += m_Table[c].numberOfTriangles;
+                                                        ++counts[s].cubes;
+                                                      });
                                  });
             });
     const std::uint64_t nanVoxels = std::accumulate(nans.begin(), nans.end(), std::uint64_t{ 0 });
@@ -145,11 +149,12 @@ public:
       message << "the image has " << nanVoxels << " NaN voxels; replace them before extracting a surface";
       throw std::invalid_argument(message.str());
     }
-    std::vector<std::uint64_t> vertexBase(slabs + 1, 0), triangleBase(slabs + 1, 0);
+    std::vector<std::uint64_t> vertexBase(slabs + 1, 0), triangleBase(slabs + 1, 0), cubeBase(slabs + 1, 0);
     for (std::size_t s = 0; s < slabs; ++s)
     {
       vertexBase[s + 1] = vertexBase[s] + counts[s].inPlane + counts[s].zEdges;
       triangleBase[s + 1] = triangleBase[s] + counts[s].triangles;
+      cubeBase[s + 1] = cubeBase[s] + counts[s].cubes;
     }
     const std::uint64_t totalVertices = vertexBase.back();
     const std::uint64_t totalTriangles = triangleBase.back();
@@ -165,6 +170,14 @@ public:
     mesh.triangles.resize(totalTriangles * 3);
     m_Points = mesh.points.data();
     m_Triangles = mesh.triangles.data();
+    // Conforming mode: every surface cube's record, in output order, written in place by its slab.
+    std::vector<SurfaceCubeRecord> cubes;
+    if (m_Parameters.mode == TriangulationMode::Conforming)
+    {
+      CheckAllocationFits(cubeBase.back() * sizeof(SurfaceCubeRecord), "the surface cube records");
+      cubes.resize(cubeBase.back());
+    }
+    m_Cubes = cubes.data();
 
     std::vector<SlabStatistics> statistics(chunks);
     ForEach(
@@ -177,35 +190,41 @@ public:
         PlaneVertexIds & next = lease.space->next;
         std::uint64_t unused = 0;
         bool first = true;
-        ForEachSlabOfChunk(chunk,
-                           slabs,
-                           unused,
-                           [&](std::size_t s, const PlaneFlags & a, const PlaneFlags & b)
-                           {
-                             const Index p = static_cast<Index>(s) - 1;
-                             if (first)
-                             {
-                               FillInPlaneIds(p, a, vertexBase[s], current, true);
-                               first = false;
-                             }
-                             else
-                             {
-                               std::swap(current.ids[0], next.ids[0]);
-                               std::swap(current.ids[1], next.ids[1]);
-                             }
-                             FillZIds(p, a, b, vertexBase[s] + counts[s].inPlane, current);
-                             // Plane p + 1's in-plane ids; its points are written here if its slab s + 1 is in this
-                             // chunk.
-                             const bool ownsNext = s + 1 < slabs && (s + 1) / SlabsPerChunk == chunk;
-                             FillInPlaneIds(p + 1, b, vertexBase[s + 1], next, ownsNext);
-                             EmitSlab(p, a, b, current, next, triangleBase[s], triangleBase[s + 1], statistics[chunk]);
-                           });
+        ForEachSlabOfChunk(
+          chunk,
+          slabs,
+          unused,
+          [&](std::size_t s, const PlaneFlags & a, const PlaneFlags & b)
+          {
+            const Index p = static_cast<Index>(s) - 1;
+            if (first)
+            {
+              FillInPlaneIds(p, a, vertexBase[s], current, true);
+              first = false;
+            }
+            else
+            {
+              std::swap(current.ids[0], next.ids[0]);
+              std::swap(current.ids[1], next.ids[1]);
+            }
+            FillZIds(p, a, b, vertexBase[s] + counts[s].inPlane, current);
+            // Plane p + 1's in-plane ids; its points are written here if its slab s + 1 is in this
+            // chunk.
+            const bool ownsNext = s + 1 < slabs && (s + 1) / SlabsPerChunk == chunk;
+            FillInPlaneIds(p + 1, b, vertexBase[s + 1], next, ownsNext);
+            EmitSlab(p, a, b, current, next, triangleBase[s], triangleBase[s + 1], cubeBase[s], statistics[chunk]);
+          });
       },
       progress);
 
     if (m_Parameters.mode == TriangulationMode::Conforming)
     {
-      Conform(mesh, statistics, threader);
+      std::vector<std::uint64_t> chunkCubes(chunks + 1);
+      for (std::size_t chunk = 0; chunk <= chunks; ++chunk)
+      {
+        chunkCubes[chunk] = cubeBase[std::min(slabs, chunk * SlabsPerChunk)];
+      }
+      Conform(mesh, cubes, chunkCubes, statistics, threader);
     }
     for (const SlabStatistics & st : statistics)
     {
@@ -265,13 +284,15 @@ private:
   {
     std::uint64_t surfaceCubes{ 0 }, loopsOfFourOrMore{ 0 }, tubes{ 0 }, tieTriangles{ 0 }, failures{ 0 };
     std::uint64_t conformingLoops{ 0 }, nonConformingLoops{ 0 }, facets{ 0 };
-    /** Conforming mode: every surface cube of the chunk, in output order. */
-    std::vector<SurfaceCubeRecord> jobs;
   };
 
   /** The conforming mode: the Delaunay triangulation of every C-vertex, then each recorded cube's
    * loops re-triangulated with its facets (read-only queries, in parallel). */
-  void Conform(IsoSurfaceMesh & mesh, std::vector<SlabStatistics> & statistics, itk::MultiThreaderBase * threader) const
+  void Conform(IsoSurfaceMesh & mesh,
+               std::vector<SurfaceCubeRecord> & cubes,
+               const std::vector<std::uint64_t> & chunkCubes,
+               std::vector<SlabStatistics> & statistics,
+               itk::MultiThreaderBase * threader) const
   {
     const auto start = std::chrono::steady_clock::now();
     const std::size_t n = mesh.NumberOfPoints();
@@ -281,7 +302,8 @@ private:
       scaled[i] = mesh.points[i] * m_Parameters.spacing[i % 3];
     }
     const unsigned threads = threader ? std::max(1u, unsigned(threader->GetNumberOfWorkUnits())) : 1u;
-    mesh.delaunay = DelaunayTriangulation::Build(scaled.data(), n, true, threads);
+    // Every query of the facet programme is a triangle of one grid cube: only such facets are indexed.
+    mesh.delaunay = DelaunayTriangulation::Build(scaled.data(), n, true, threads, m_Parameters.spacing.data());
     mesh.triangulationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const DelaunayTriangulation & delaunay = *mesh.delaunay;
     ForEach(threader,
@@ -289,8 +311,9 @@ private:
             [&](std::size_t chunk)
             {
               SlabStatistics & st = statistics[chunk];
-              for (SurfaceCubeRecord & job : st.jobs)
+              for (std::uint64_t k = chunkCubes[chunk]; k < chunkCubes[chunk + 1]; ++k)
               {
+                SurfaceCubeRecord & job = cubes[k];
                 const CubeConfiguration & conf = m_Table[job.configuration];
                 if (conf.tube || conf.largestLoop >= 4)
                 {
@@ -315,11 +338,6 @@ private:
     if (mesh.conformity.facets != mesh.conformity.triangles)
     {
       // Steiner refinement, sequential and in output order: deterministic.
-      std::vector<SurfaceCubeRecord> cubes;
-      for (const SlabStatistics & st : statistics)
-      {
-        cubes.insert(cubes.end(), st.jobs.begin(), st.jobs.end());
-      }
       const auto refinementStart = std::chrono::steady_clock::now();
       const SteinerRefinementOutcome refined =
         RefineWithSteinerPoints(m_Table, cubes, m_Parameters.spacing, *mesh.delaunay, mesh.points, mesh.triangles);
@@ -330,10 +348,6 @@ private:
         std::chrono::duration<double>(std::chrono::steady_clock::now() - refinementStart).count();
       mesh.conformity.triangles = mesh.NumberOfTriangles();
       mesh.conformity.facets = mesh.NumberOfTriangles() - refined.nonFacetTriangles;
-    }
-    for (SlabStatistics & st : statistics)
-    {
-      st.jobs = {};
     }
     mesh.delaunaySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -644,10 +658,12 @@ private:
                 const PlaneVertexIds & next,
                 std::uint64_t firstTriangle,
                 std::uint64_t endTriangle,
+                std::uint64_t firstCube,
                 SlabStatistics & statistics) const
   {
     const auto & edges = CubeEdges();
     std::uint32_t * out = m_Triangles + 3 * firstTriangle;
+    SurfaceCubeRecord * record = m_Cubes ? m_Cubes + firstCube : nullptr;
     ForEachSurfaceCube(
       a,
       b,
@@ -671,7 +687,7 @@ private:
         }
         if (m_Parameters.mode == TriangulationMode::Conforming)
         {
-          statistics.jobs.push_back({ static_cast<std::uint64_t>(out - m_Triangles) / 3, ids, std::uint8_t(c), false });
+          *record++ = { static_cast<std::uint64_t>(out - m_Triangles) / 3, ids, std::uint8_t(c), false };
         }
         std::array<LoopTriangle, 12> triangles;
         const CubeTriangulationOutcome o = TriangulateCube(c, m_Table, local.data(), triangles.data());
@@ -750,6 +766,7 @@ private:
   const PixelThreshold m_Threshold;
   double * m_Points{ nullptr };
   std::uint32_t * m_Triangles{ nullptr };
+  SurfaceCubeRecord * m_Cubes{ nullptr };
   mutable std::mutex m_PoolMutex;
   mutable std::vector<std::unique_ptr<WorkSpace>> m_Pool;
 };

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <stdexcept>
@@ -276,9 +277,10 @@ public:
     }
   }
 
-  std::uint32_t AddPoint(const Point & p)
+  /** Adds a Steiner point; `near` is a vertex close to it (where the point location starts). */
+  std::uint32_t AddPoint(const Point & p, std::uint32_t near)
   {
-    const std::uint32_t id = m_Delaunay.Insert(p[0] * m_Spacing[0], p[1] * m_Spacing[1], p[2] * m_Spacing[2]);
+    const std::uint32_t id = m_Delaunay.Insert(p[0] * m_Spacing[0], p[1] * m_Spacing[1], p[2] * m_Spacing[2], near);
     if (id != m_Points.size() / 3)
     {
       throw std::logic_error("Steiner point ids out of step");
@@ -483,33 +485,56 @@ public:
     // repaired in the next round, under the rule that they break nothing. Else takes them back.
     auto attempt = [&](const std::vector<Point> & points)
     {
+      // One point is tried on its conflict zone first and inserted only if it gives a surface (a
+      // removal costs far more than an insertion); several are inserted.
+      const std::uint32_t near = loop.cycles[0][0];
+      std::optional<ConflictZone> zone;
       std::vector<std::uint32_t> ids;
-      for (const Point & p : points)
+      if (points.size() == 1 && m_Delaunay.Dimension() == 3)
       {
-        try
+        const Point & p = points[0];
+        zone.emplace(m_Delaunay.Conflicts(p[0] * m_Spacing[0], p[1] * m_Spacing[1], p[2] * m_Spacing[2], near));
+        if (zone->OnVertex())
         {
-          ids.push_back(AddPoint(p));
+          return false;
         }
-        catch (const std::invalid_argument &)
+        ids.push_back(zone->PointId());
+      }
+      else
+      {
+        for (const Point & p : points)
         {
-          break; // on a vertex already
+          try
+          {
+            ids.push_back(AddPoint(p, near));
+          }
+          catch (const std::invalid_argument &)
+          {
+            break; // on a vertex already
+          }
         }
       }
+      const FacetQuery & facets = zone ? static_cast<const FacetQuery &>(*zone) : m_Delaunay;
       bool kept = false;
       if (ids.size() == points.size())
       {
         for (std::size_t e = 0; ids.size() == 1 && e < problem.boundary.size(); ++e)
         {
-          reach[e] += m_Delaunay.IsFacet(problem.boundary[e].first, problem.boundary[e].second, ids[0]) ? 1 : 0;
+          reach[e] += facets.IsFacet(problem.boundary[e].first, problem.boundary[e].second, ids[0]) ? 1 : 0;
         }
         FacetSurfaceProblem withPoints = problem;
         withPoints.vertices.insert(withPoints.vertices.end(), ids.begin(), ids.end());
         withPoints.faces.resize(withPoints.vertices.size(), 0);
         std::size_t nodes = 0;
         const bool surface =
-          budget > 0 && FindFacetSurface(withPoints, m_Delaunay, found, std::min<std::size_t>(budget, 2000), &nodes);
+          budget > 0 && FindFacetSurface(withPoints, facets, found, std::min<std::size_t>(budget, 2000), &nodes);
         budget -= std::min(budget, nodes);
         surfaces += surface ? 1 : 0;
+        if (surface && zone && AddPoint(points[0], near) != zone->PointId())
+        {
+          throw std::logic_error("a Steiner point got another id than its conflict zone said");
+        }
+        zone.reset();
         const bool mendable = surface && Mendable(ids, i, mended, unmended);
         kept = surface && (mendable || loop.forced < 2);
         if (kept)
@@ -526,6 +551,10 @@ public:
           {
             settled[j] = 0;
           }
+        }
+        else if (!surface && points.size() == 1)
+        {
+          ids.clear(); // never inserted
         }
       }
       while (!kept && !ids.empty())
@@ -589,7 +618,7 @@ public:
     std::map<std::uint32_t, std::uint32_t> renamed;
     for (const std::uint32_t old : savedInterior)
     {
-      renamed[old] = AddPoint(Position(old));
+      renamed[old] = AddPoint(Position(old), loop.cycles[0][0]);
       inserted.pop_back(); // nothing new around it
       loop.interior.push_back(renamed[old]);
     }
@@ -967,7 +996,7 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
             const Point a = r.Position(u), b = r.Position(v);
             try
             {
-              split[key] = r.AddPoint({ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) });
+              split[key] = r.AddPoint({ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]) }, u);
             }
             catch (const std::invalid_argument &)
             {
