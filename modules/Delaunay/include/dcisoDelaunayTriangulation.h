@@ -28,9 +28,10 @@ class ConflictZone;
 class DelaunayTriangulation final : public FacetQuery
 {
 public:
-  /** `points` holds x, y, z per point, all distinct. With `facetIndex`, a sorted index of all
-   * facets is built too, so that IsFacet is a binary search until the first Insert (CGAL's own
-   * is_facet walks the cells around a vertex). With `threads` > 1 CGAL's parallel insertion runs
+  /** `points` holds x, y, z per point, all distinct. With `facetIndex`, a sorted index of the
+   * facets is built too, so that IsFacet is a binary search (CGAL's own is_facet walks the cells
+   * around a vertex); after an Insert or Remove it still answers for the triangles whose vertices
+   * kept all their facets. With `threads` > 1 CGAL's parallel insertion runs
    * on that many TBB threads, with a lock grid over the points' bounding box; the triangulation is
    * the same (unique under CGAL's symbolic perturbation). With `indexedExtent` (x, y, z sizes),
    * only the facets whose bounding box fits in that box are indexed, and IsFacet asks CGAL about

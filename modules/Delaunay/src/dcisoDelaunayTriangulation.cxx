@@ -151,6 +151,7 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
               impl.facetEntries.begin() + std::ptrdiff_t(impl.facetOffsets[v + 1]));
   }
   impl.facetIndexValid = true;
+  impl.changed.assign(numberOfPoints, 0);
   return result;
 }
 
@@ -166,18 +167,16 @@ std::uint32_t DelaunayTriangulation::Insert(double x, double y, double z, std::u
   }
   v->info() = id;
   impl.vertex.push_back(v);
-  impl.facetIndexValid = false;
-  impl.facetOffsets = {};
-  impl.facetEntries = {};
+  impl.MarkChangedAround(v);
   return id;
 }
 
 void DelaunayTriangulation::RemoveLast()
 {
   Impl & impl = *m_Impl;
+  impl.MarkChangedAround(impl.vertex.back());
   impl.triangulation.remove(impl.vertex.back());
   impl.vertex.pop_back();
-  impl.facetIndexValid = false;
 }
 
 void DelaunayTriangulation::Remove(std::uint32_t id)
@@ -187,9 +186,9 @@ void DelaunayTriangulation::Remove(std::uint32_t id)
   {
     throw std::invalid_argument("no such vertex in the Delaunay triangulation");
   }
+  impl.MarkChangedAround(impl.vertex[id]);
   impl.triangulation.remove(impl.vertex[id]);
   impl.vertex[id] = CgalDelaunay::Vertex_handle();
-  impl.facetIndexValid = false;
 }
 
 void DelaunayTriangulation::Renumber(const std::vector<std::uint32_t> & newId)
@@ -209,7 +208,11 @@ void DelaunayTriangulation::Renumber(const std::vector<std::uint32_t> & newId)
     }
   }
   impl.vertex.swap(vertex);
-  impl.facetIndexValid = false;
+  // The index holds the ids it was built with: it stays valid if those did not move.
+  for (std::size_t old = 0; old < impl.changed.size() && impl.facetIndexValid; ++old)
+  {
+    impl.facetIndexValid = newId[old] == old;
+  }
 }
 
 std::vector<std::uint32_t> DelaunayTriangulation::Neighbours(std::uint32_t id) const
@@ -249,7 +252,7 @@ bool DelaunayTriangulation::IsEdge(std::uint32_t a, std::uint32_t b) const
 
 bool DelaunayTriangulation::IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const
 {
-  if (m_Impl->facetIndexValid)
+  if (m_Impl->IndexAnswers(a, b, c))
   {
     std::array<std::uint32_t, 3> ids{ a, b, c };
     std::sort(ids.begin(), ids.end());
@@ -368,24 +371,33 @@ DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delau
                                              std::size_t numberOfTriangles)
 {
   DelaunayConformity c;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  // Each edge with a flag: is it a side of a triangle that is a facet (then it is a Delaunay edge,
+  // with no question to CGAL)?
+  std::vector<std::array<std::uint32_t, 3>> edges;
   edges.reserve(3 * numberOfTriangles);
   for (std::size_t t = 0; t < 3 * numberOfTriangles; t += 3)
   {
     ++c.triangles;
-    c.facets += delaunay.IsFacet(triangles[t], triangles[t + 1], triangles[t + 2]);
+    const bool facet = delaunay.IsFacet(triangles[t], triangles[t + 1], triangles[t + 2]);
+    c.facets += facet;
     for (int k = 0; k < 3; ++k)
     {
       const std::uint32_t a = triangles[t + k], b = triangles[t + (k + 1) % 3];
-      edges.emplace_back(std::min(a, b), std::max(a, b));
+      // Flag 0 sorts first: the first copy of an edge says whether any of its triangles is a facet.
+      edges.push_back({ std::min(a, b), std::max(a, b), facet ? 0u : 1u });
     }
   }
   std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  c.edges = edges.size();
-  for (const auto & [a, b] : edges)
+  std::array<std::uint32_t, 2> previous{ UINT32_MAX, UINT32_MAX };
+  for (const auto & [a, b, notInFacet] : edges)
   {
-    c.delaunayEdges += delaunay.IsEdge(a, b);
+    if (a == previous[0] && b == previous[1])
+    {
+      continue;
+    }
+    previous = { a, b };
+    ++c.edges;
+    c.delaunayEdges += (notInFacet == 0 || delaunay.IsEdge(a, b)) ? 1 : 0;
   }
   return c;
 }

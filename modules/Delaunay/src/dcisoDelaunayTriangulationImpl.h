@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <cstdint>
 #include <vector>
 
@@ -32,11 +33,35 @@ struct DelaunayTriangulation::Impl
   std::vector<CgalDelaunay::Vertex_handle> vertex; // by input point id
   /** Every finite facet as its sorted vertex ids (a, b, c): the pairs (b, c) of the facets whose
    * smallest vertex is a are facetEntries[facetOffsets[a] .. facetOffsets[a + 1]), sorted. A binary
-   * search there answers IsFacet faster than CGAL's walk over incident cells. Valid until the first
-   * Insert. */
+   * search there answers IsFacet faster than CGAL's walk over incident cells. */
   std::vector<std::uint64_t> facetOffsets;
   std::vector<std::array<std::uint32_t, 2>> facetEntries;
   bool facetIndexValid{ false };
+  /** By indexed vertex: have its facets changed since the index was built? An insertion creates
+   * and destroys facets among the new point's neighbours only (its conflict zone's vertices), a
+   * removal among the removed vertex's neighbours only. So the index still answers for a triangle
+   * of unchanged vertices; the others, and the vertices added later, go to CGAL. */
+  std::vector<char> changed;
+
+  void MarkChangedAround(CgalDelaunay::Vertex_handle v)
+  {
+    std::vector<CgalDelaunay::Vertex_handle> around;
+    triangulation.finite_adjacent_vertices(v, std::back_inserter(around));
+    around.push_back(v);
+    for (const auto & w : around)
+    {
+      if (w->info() < changed.size())
+      {
+        changed[w->info()] = 1;
+      }
+    }
+  }
+
+  bool IndexAnswers(std::uint32_t a, std::uint32_t b, std::uint32_t c) const
+  {
+    const std::size_t n = changed.size();
+    return facetIndexValid && a < n && b < n && c < n && !changed[a] && !changed[b] && !changed[c];
+  }
   /** Only the facets that fit in a box of this size are indexed; IsFacet asks CGAL about others. */
   std::array<double, 3> indexedExtent{ HUGE_VAL, HUGE_VAL, HUGE_VAL };
 

@@ -43,6 +43,14 @@ TEST(DelaunayTriangulation, ConvexHullFacetsAreFacetsAndADiagonalIsNot)
   const auto b = dciso::MeasureDelaunayConformity(points, bad);
   EXPECT_EQ(b.facets, 0u);
   EXPECT_NEAR(b.FacetShare(), 0.0, 0.0);
+  EXPECT_EQ(b.edges, 5u);
+  EXPECT_EQ(b.delaunayEdges, 4u);
+  // A facet next to a triangle that is not: the edge they share is counted once, as an edge.
+  const std::vector<std::uint32_t> mixed{ 0, 2, 4, 0, 4, 1 };
+  const auto m = dciso::MeasureDelaunayConformity(*dt, mixed);
+  EXPECT_EQ(m.facets, 1u);
+  EXPECT_EQ(m.edges, 5u);
+  EXPECT_EQ(m.delaunayEdges, 4u);
 }
 
 TEST(DelaunayTriangulation, RefusesDuplicatePoints)
@@ -159,6 +167,44 @@ TEST(DelaunayTriangulation, AnIndexOfTheSmallFacetsAnswersLikeCGALForAllTriangle
   // Both kinds were asked about.
   EXPECT_GT(facets, 1000u);
   EXPECT_GT(triangles - facets, 1000u);
+
+  // After insertions and removals the index answers only where nothing changed: the same
+  // operations on both, then all triangles around the changes (and the sample) again.
+  const std::vector<double> more = RandomPoints(40, 17);
+  std::vector<std::uint32_t> touched;
+  for (std::size_t q = 0; q < 40; ++q)
+  {
+    const double x = more[3 * q] * 6 * cell[0], y = more[3 * q + 1] * 6 * cell[1], z = more[3 * q + 2] * 6 * cell[2];
+    const std::uint32_t id = indexed->Insert(x, y, z, std::uint32_t(q));
+    ASSERT_EQ(plain->Insert(x, y, z), id);
+    touched.push_back(id);
+    if (q % 4 == 3)
+    {
+      indexed->RemoveLast();
+      plain->RemoveLast();
+      touched.pop_back();
+    }
+  }
+  for (const std::uint32_t v : { 10u, 500u, 1999u })
+  {
+    const auto around = plain->Neighbours(v);
+    touched.insert(touched.end(), around.begin(), around.end());
+    indexed->Remove(v);
+    plain->Remove(v);
+  }
+  touched.insert(touched.end(), sample.begin(), sample.end());
+  touched.erase(
+    std::remove_if(touched.begin(), touched.end(), [](std::uint32_t v) { return v == 10u || v == 500u || v == 1999u; }),
+    touched.end());
+  std::size_t checked = 0;
+  ForTrianglesAround(*plain,
+                     touched,
+                     [&](std::uint32_t a, std::uint32_t b, std::uint32_t c)
+                     {
+                       ASSERT_EQ(indexed->IsFacet(b, c, a), plain->IsFacet(a, b, c)) << a << " " << b << " " << c;
+                       ++checked;
+                     });
+  EXPECT_GT(checked, 10000u);
 }
 
 TEST(DelaunayTriangulation, AConflictZoneHasTheFacetsOfTheInsertion)

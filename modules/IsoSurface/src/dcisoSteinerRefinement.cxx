@@ -390,12 +390,32 @@ public:
   /** The triangles, loop after loop. */
   TTriangleVector Rebuild() const
   {
+    // The cubes of the held loops, in output order; the triangles between them are copied as the
+    // extractor wrote them.
+    std::vector<std::uint32_t> heldCubes;
+    heldCubes.reserve(m_Held.size());
+    for (const auto & entry : m_Held)
+    {
+      heldCubes.push_back(m_CubeOfLoop[entry.first]);
+    }
+    std::sort(heldCubes.begin(), heldCubes.end());
+    heldCubes.erase(std::unique(heldCubes.begin(), heldCubes.end()), heldCubes.end());
     TTriangleVector rebuilt;
     rebuilt.reserve(m_Triangles.size() + 16 * m_Held.size());
-    for (std::size_t i = 0; i < NumberOfLoops(); ++i)
+    std::uint64_t copied = 0; // triangles of the extractor copied so far
+    for (const std::uint32_t c : heldCubes)
     {
-      ForTriangles(i, [&](const Triangle & t) { rebuilt.insert(rebuilt.end(), t.begin(), t.end()); });
+      const SurfaceCubeRecord & cube = m_Cubes[c];
+      rebuilt.insert(rebuilt.end(),
+                     m_Triangles.begin() + std::ptrdiff_t(3 * copied),
+                     m_Triangles.begin() + std::ptrdiff_t(3 * cube.firstTriangle));
+      for (std::uint64_t i = m_LoopStart[c]; i < m_LoopStart[c + 1]; ++i)
+      {
+        ForTriangles(i, [&](const Triangle & t) { rebuilt.insert(rebuilt.end(), t.begin(), t.end()); });
+      }
+      copied = cube.firstTriangle + m_Table[cube.configuration].numberOfTriangles;
     }
+    rebuilt.insert(rebuilt.end(), m_Triangles.begin() + std::ptrdiff_t(3 * copied), m_Triangles.end());
     return rebuilt;
   }
 
