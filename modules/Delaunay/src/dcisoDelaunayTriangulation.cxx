@@ -2,7 +2,10 @@
 
 #include "dcisoResourceChecks.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <iterator>
@@ -80,13 +83,21 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
     }
   }
   const auto infinite = impl.triangulation.infinite_vertex();
-  auto forIndexedFacets = [&](auto && emit)
+  using CellIterator = CgalDelaunay::Triangulation_data_structure::Cell_iterator;
+  // The facets of cells [first, last) that the index keeps, as sorted ids.
+  auto collect = [&](CellIterator first, CellIterator last, std::vector<std::array<std::uint32_t, 3>> & out)
   {
-    for (auto c = impl.triangulation.tds().cells_begin(); c != impl.triangulation.tds().cells_end(); ++c)
+    struct Corner
     {
-      std::array<std::uint32_t, 4> ids;
-      std::array<const DelaunayKernel::Point_3 *, 4> p;
-      int infiniteIndex = -1;
+      std::uint32_t id;
+      int index; // in the cell
+      const DelaunayKernel::Point_3 * point;
+    };
+    for (auto c = first; c != last; ++c)
+    {
+      // The finite corners sorted by id: each facet's ids are then the other three, in order.
+      std::array<Corner, 4> corners;
+      int n = 0, infiniteIndex = -1;
       for (int k = 0; k < 4; ++k)
       {
         const auto v = c->vertex(k);
@@ -95,56 +106,87 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
           infiniteIndex = k;
           continue;
         }
-        ids[k] = v->info();
-        p[k] = &v->point();
+        corners[n++] = { v->info(), k, &v->point() };
       }
+      std::sort(corners.begin(), corners.begin() + n, [](const Corner & x, const Corner & y) { return x.id < y.id; });
       for (int i = 0; i < 4; ++i)
       {
         if ((infiniteIndex >= 0 && infiniteIndex != i) || c->neighbor(i) < CgalDelaunay::Cell_handle(c))
         {
           continue;
         }
-        std::array<int, 3> f;
-        for (int k = 0, m = 0; k < 4; ++k)
+        std::array<const Corner *, 3> f;
+        for (int k = 0, m = 0; k < n; ++k)
         {
-          if (k != i)
+          if (corners[k].index != i)
           {
-            f[m++] = k;
+            f[m++] = &corners[k];
           }
         }
-        if (!impl.FitsIndexedExtent(*p[f[0]], *p[f[1]], *p[f[2]]))
+        if (impl.FitsIndexedExtent(*f[0]->point, *f[1]->point, *f[2]->point))
         {
-          continue;
+          out.push_back({ f[0]->id, f[1]->id, f[2]->id });
         }
-        std::array<std::uint32_t, 3> sorted{ ids[f[0]], ids[f[1]], ids[f[2]] };
-        std::sort(sorted.begin(), sorted.end());
-        emit(sorted);
       }
     }
   };
-  // One pass over the cells (the costly part: their vertices are scattered in memory), then a
-  // counting sort of the facets kept.
-  std::vector<std::array<std::uint32_t, 3>> facets;
-  facets.reserve(5 * numberOfPoints);
-  forIndexedFacets([&](const std::array<std::uint32_t, 3> & ids) { facets.push_back(ids); });
-  impl.facetOffsets.assign(numberOfPoints + 1, 0);
-  for (const auto & f : facets)
+  // One pass over the cells (the costly part: their vertices are scattered in memory), in blocks
+  // run by the TBB threads, then a counting sort of the facets kept.
+  std::vector<CellIterator> blocks{ impl.triangulation.tds().cells_begin() };
+  std::size_t inBlock = 0;
+  for (auto c = impl.triangulation.tds().cells_begin(); c != impl.triangulation.tds().cells_end(); ++c)
   {
-    ++impl.facetOffsets[f[0] + 1];
+    if (++inBlock == (1u << 16))
+    {
+      blocks.push_back(std::next(c));
+      inBlock = 0;
+    }
+  }
+  blocks.push_back(impl.triangulation.tds().cells_end());
+  std::vector<std::vector<std::array<std::uint32_t, 3>>> kept(blocks.size() - 1);
+  auto collectBlocks = [&](const tbb::blocked_range<std::size_t> & range)
+  {
+    for (std::size_t b = range.begin(); b != range.end(); ++b)
+    {
+      kept[b].reserve(std::size_t(1) << 16);
+      collect(blocks[b], blocks[b + 1], kept[b]);
+    }
+  };
+  if (threads > 1)
+  {
+    tbb::task_arena arena(static_cast<int>(threads));
+    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept.size()), collectBlocks); });
+  }
+  else
+  {
+    collectBlocks(tbb::blocked_range<std::size_t>(0, kept.size()));
+  }
+  impl.facetOffsets.assign(numberOfPoints + 1, 0);
+  std::size_t total = 0;
+  for (const auto & block : kept)
+  {
+    total += block.size();
+    for (const auto & f : block)
+    {
+      ++impl.facetOffsets[f[0] + 1];
+    }
   }
   for (std::size_t v = 0; v < numberOfPoints; ++v)
   {
     impl.facetOffsets[v + 1] += impl.facetOffsets[v];
   }
-  impl.facetEntries.resize(facets.size());
+  impl.facetEntries.resize(total);
   {
     std::vector<std::uint64_t> next(impl.facetOffsets.begin(), impl.facetOffsets.end() - 1);
-    for (const auto & f : facets)
+    for (auto & block : kept)
     {
-      impl.facetEntries[next[f[0]]++] = { f[1], f[2] };
+      for (const auto & f : block)
+      {
+        impl.facetEntries[next[f[0]]++] = { f[1], f[2] };
+      }
+      block = {};
     }
   }
-  facets = {};
   for (std::size_t v = 0; v < numberOfPoints; ++v)
   {
     std::sort(impl.facetEntries.begin() + std::ptrdiff_t(impl.facetOffsets[v]),

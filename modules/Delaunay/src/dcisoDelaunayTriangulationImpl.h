@@ -73,9 +73,9 @@ struct DelaunayTriangulation::Impl
                                                                                  : CgalDelaunay::Cell_handle();
   }
 
-  bool FitsIndexedExtent(const DelaunayKernel::Point_3 & a,
-                         const DelaunayKernel::Point_3 & b,
-                         const DelaunayKernel::Point_3 & c) const
+  inline bool FitsIndexedExtent(const DelaunayKernel::Point_3 & a,
+                                const DelaunayKernel::Point_3 & b,
+                                const DelaunayKernel::Point_3 & c) const
   {
     for (int axis = 0; axis < 3; ++axis)
     {

@@ -315,16 +315,34 @@ private:
               {
                 SurfaceCubeRecord & job = cubes[k];
                 const CubeConfiguration & conf = m_Table[job.configuration];
+                std::uint32_t * cubeTriangles = m_Triangles + 3 * job.firstTriangle;
+                ConformingCubeOutcome o;
                 if (conf.tube || conf.largestLoop >= 4)
                 {
-                  const ConformingCubeOutcome o = RetriangulateCubeOnDelaunay(
-                    job.configuration, m_Table, job.ids.data(), delaunay, m_Triangles + 3 * job.firstTriangle);
+                  o = RetriangulateCubeOnDelaunay(job.configuration, m_Table, job.ids.data(), delaunay, cubeTriangles);
                   st.conformingLoops += o.conformingLoops;
                   st.nonConformingLoops += o.nonConformingLoops;
                 }
-                // Facets only here (the edge share is the validation suite's business).
+                // Facets only here (the edge share is the validation suite's business). The facet
+                // programme's triangles are facets; the other loops are asked about.
                 const std::size_t count = conf.numberOfTriangles;
-                const std::size_t found = CountDelaunayFacets(delaunay, m_Triangles + 3 * job.firstTriangle, count);
+                std::size_t found = 0;
+                if (o.nonConformingLoops > 0)
+                {
+                  found = CountDelaunayFacets(delaunay, cubeTriangles, count);
+                }
+                else if (conf.tube)
+                {
+                  found = count;
+                }
+                else
+                {
+                  for (int l = 0, t = 0; l < conf.numberOfLoops; t += conf.loops[l].size - 2, ++l)
+                  {
+                    found += conf.loops[l].size > 3 ? conf.loops[l].size - 2
+                                                    : CountDelaunayFacets(delaunay, cubeTriangles + 3 * t, 1);
+                  }
+                }
                 job.allFacets = found == count;
                 st.facets += found;
               }
