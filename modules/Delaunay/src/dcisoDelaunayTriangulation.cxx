@@ -154,7 +154,8 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
   };
   if (threads > 1)
   {
-    tbb::task_arena arena(static_cast<int>(threads));
+    // No more threads than TBB may run here (asking for more makes it print a warning).
+    tbb::task_arena arena(std::min(static_cast<int>(threads), tbb::this_task_arena::max_concurrency()));
     arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept.size()), collectBlocks); });
   }
   else
