@@ -297,13 +297,22 @@ void WriteMesh(const OutputMesh * mesh, const std::string & path, const std::str
   AtomicOutput output(path);
   const char * file = output.TemporaryPath().c_str();
   int ok = 1;
+  // The XML writers: appended data, zlib at level 1. On the bone phantom 256^3 (2.4 M points) that
+  // writes in 4.0 s instead of 8.7 s at VTK's default level, for 72.5 MB instead of 67.1 MB (LZ4:
+  // 2.0 s, 130 MB).
+  auto writeXml = [&](auto & writer)
+  {
+    writer->SetFileName(file);
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToZLib();
+    writer->SetCompressionLevel(1);
+    return writer->Write();
+  };
   if (ext == ".vtu")
   {
     auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
     writer->SetInputData(ToUnstructuredGrid(mesh, pointDataName));
-    writer->SetFileName(file);
-    writer->SetDataModeToAppended();
-    ok = writer->Write();
+    ok = writeXml(writer);
   }
   else
   {
@@ -312,9 +321,7 @@ void WriteMesh(const OutputMesh * mesh, const std::string & path, const std::str
     {
       auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
       writer->SetInputData(poly);
-      writer->SetFileName(file);
-      writer->SetDataModeToAppended();
-      ok = writer->Write();
+      ok = writeXml(writer);
     }
     else if (ext == ".vtk")
     {
