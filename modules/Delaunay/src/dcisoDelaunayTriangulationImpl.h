@@ -31,9 +31,9 @@ struct DelaunayTriangulation::Impl
 {
   CgalDelaunay triangulation;
   std::vector<CgalDelaunay::Vertex_handle> vertex; // by input point id
-  /** Every finite facet as its sorted vertex ids (a, b, c): the pairs (b, c) of the facets whose
-   * smallest vertex is a are facetEntries[facetOffsets[a] .. facetOffsets[a + 1]), sorted. A binary
-   * search there answers IsFacet faster than CGAL's walk over incident cells. */
+  /** Every finite facet that fits in `indexedExtent`, as its sorted vertex ids (a, b, c): the pairs (b, c) of the
+   * facets whose smallest vertex is a are facetEntries[facetOffsets[a] .. facetOffsets[a + 1]), sorted. A binary search
+   * there answers IsFacet faster than CGAL's walk over incident cells. */
   std::vector<std::uint64_t> facetOffsets;
   std::vector<std::array<std::uint32_t, 2>> facetEntries;
   bool facetIndexValid{ false };
