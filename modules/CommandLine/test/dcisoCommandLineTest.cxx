@@ -130,6 +130,15 @@ TEST(CommandLine, SurfaceWritesAMeshAndAReport)
   EXPECT_EQ(report["delaunay_facets"], report["triangles"]);
   EXPECT_DOUBLE_EQ(report["delaunay_facet_share"].get<double>(), 1.0);
   EXPECT_EQ(report["non_conforming_loops"], 0);
+  // More work units than cores: the same surface, and nothing on stderr (TBB warns when asked for
+  // more threads than it may run).
+  const Result many = RunDciso("surface " + P("t.nrrd") + " --level 100 --connectivity 18,6 --threads 64 --quiet -o " +
+                               P("t64.vtp") + " --report " + P("t64-report.json"));
+  ASSERT_EQ(many.exitCode, 0) << many.err;
+  EXPECT_EQ(many.err, "");
+  const auto report64 = nlohmann::json::parse(Slurp(P("t64-report.json")));
+  EXPECT_EQ(report64["triangles"], report["triangles"]);
+  EXPECT_EQ(report64["delaunay_facets"], report["triangles"]);
   // Hull mode reports its (lower) conformity, measured on a fresh triangulation.
   ASSERT_EQ(RunDciso("phantom ellipsoid --size 24,24,24 --semi-axes 10,7,5 -o " + P("e.nrrd")).exitCode, 0);
   ASSERT_EQ(RunDciso("surface " + P("e.nrrd") + " --level 100 --triangulation hull -o " + P("e.vtp") + " --report " +
