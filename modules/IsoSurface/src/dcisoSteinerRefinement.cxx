@@ -534,7 +534,9 @@ public:
           }
         }
       }
-      const FacetQuery & facets = zone ? static_cast<const FacetQuery &>(*zone) : m_Delaunay;
+      // On its conflict zone, the point is not in the triangulation until a surface is found.
+      const bool onTrial = zone.has_value();
+      const FacetQuery & facets = onTrial ? static_cast<const FacetQuery &>(*zone) : m_Delaunay;
       bool kept = false;
       if (ids.size() == points.size())
       {
@@ -550,11 +552,14 @@ public:
           budget > 0 && FindFacetSurface(withPoints, facets, found, std::min<std::size_t>(budget, 2000), &nodes);
         budget -= std::min(budget, nodes);
         surfaces += surface ? 1 : 0;
-        if (surface && zone && AddPoint(points[0], near) != zone->PointId())
+        if (onTrial && !surface)
+        {
+          return false; // nothing was inserted
+        }
+        if (onTrial && AddPoint(points[0], near) != zone->PointId())
         {
           throw std::logic_error("a Steiner point got another id than its conflict zone said");
         }
-        zone.reset();
         const bool mendable = surface && Mendable(ids, i, mended, unmended);
         kept = surface && (mendable || loop.forced < 2);
         if (kept)
@@ -571,10 +576,6 @@ public:
           {
             settled[j] = 0;
           }
-        }
-        else if (!surface && points.size() == 1)
-        {
-          ids.clear(); // never inserted
         }
       }
       while (!kept && !ids.empty())
