@@ -338,48 +338,40 @@ ConflictZone DelaunayTriangulation::Conflicts(double x, double y, double z, std:
   }
   std::vector<CgalDelaunay::Facet> boundary, internal;
   t.find_conflicts(p, cell, std::back_inserter(boundary), CGAL::Emptyset_iterator(), std::back_inserter(internal));
+  // The ids of a facet's finite vertices, sorted; how many there are.
   const auto infinite = t.infinite_vertex();
-  auto ids = [&](const CgalDelaunay::Facet & f, std::array<std::uint32_t, 3> & out)
+  auto finiteIds = [&](const CgalDelaunay::Facet & f, std::array<std::uint32_t, 3> & out)
   {
+    int n = 0;
     for (int k = 0; k < 3; ++k)
     {
       const auto v = f.first->vertex((f.second + 1 + k) & 3);
-      if (v == infinite)
+      if (v != infinite)
       {
-        return false;
+        out[n++] = v->info();
       }
-      out[k] = v->info();
     }
-    std::sort(out.begin(), out.end());
-    return true;
+    std::sort(out.begin(), out.begin() + n);
+    return n;
   };
-  std::array<std::uint32_t, 3> f;
+  std::array<std::uint32_t, 3> v;
   for (const auto & facet : internal)
   {
-    if (ids(facet, f))
+    if (finiteIds(facet, v) == 3)
     {
-      zone.m_Destroyed.push_back(f);
+      zone.m_Destroyed.push_back(v);
     }
   }
-  // A boundary facet with the infinite vertex still has a finite edge, which makes a facet with
-  // the point.
+  // Each edge of a boundary facet makes a facet with the point; a boundary facet with the infinite
+  // vertex still has one finite edge.
   for (const auto & facet : boundary)
   {
-    std::array<std::uint32_t, 3> v;
-    int finite = 0;
-    for (int k = 0; k < 3; ++k)
+    const int n = finiteIds(facet, v);
+    for (int a = 0; a < n; ++a)
     {
-      const auto h = facet.first->vertex((facet.second + 1 + k) & 3);
-      if (h != infinite)
+      for (int b = a + 1; b < n; ++b)
       {
-        v[finite++] = h->info();
-      }
-    }
-    for (int a = 0; a < finite; ++a)
-    {
-      for (int b = a + 1; b < finite; ++b)
-      {
-        zone.m_BoundaryEdges.push_back({ std::min(v[a], v[b]), std::max(v[a], v[b]) });
+        zone.m_BoundaryEdges.push_back({ v[a], v[b] });
       }
     }
   }
