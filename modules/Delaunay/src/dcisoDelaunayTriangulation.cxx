@@ -131,7 +131,8 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
     }
   };
   // One pass over the cells (the costly part: their vertices are scattered in memory), in blocks
-  // run by the TBB threads, then a counting sort of the facets kept.
+  // run by the TBB threads. Each block leaves its facets grouped by parts of the vertex range (of
+  // their smallest id); then each part's counting sort runs on its own, with its offsets in cache.
   std::vector<CellIterator> blocks{ impl.triangulation.tds().cells_begin() };
   std::size_t inBlock = 0;
   for (auto c = impl.triangulation.tds().cells_begin(); c != impl.triangulation.tds().cells_end(); ++c)
@@ -143,56 +144,104 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
     }
   }
   blocks.push_back(impl.triangulation.tds().cells_end());
-  std::vector<std::vector<std::array<std::uint32_t, 3>>> kept(blocks.size() - 1);
+  using Facet = std::array<std::uint32_t, 3>;
+  constexpr std::size_t verticesPerPart = std::size_t(1) << 15;
+  const std::size_t parts = (numberOfPoints + verticesPerPart - 1) / verticesPerPart;
+  const std::size_t numberOfBlocks = blocks.size() - 1;
+  std::vector<std::vector<Facet>> kept(numberOfBlocks);
+  std::vector<std::uint32_t> partStart(numberOfBlocks * (parts + 1), 0); // by block, then part
   auto collectBlocks = [&](const tbb::blocked_range<std::size_t> & range)
   {
+    std::vector<Facet> found;
+    found.reserve(std::size_t(1) << 16);
     for (std::size_t b = range.begin(); b != range.end(); ++b)
     {
-      kept[b].reserve(std::size_t(1) << 16);
-      collect(blocks[b], blocks[b + 1], kept[b]);
+      found.clear();
+      collect(blocks[b], blocks[b + 1], found);
+      std::uint32_t * start = partStart.data() + b * (parts + 1);
+      for (const Facet & f : found)
+      {
+        ++start[f[0] / verticesPerPart + 1];
+      }
+      for (std::size_t p = 0; p < parts; ++p)
+      {
+        start[p + 1] += start[p];
+      }
+      std::vector<std::uint32_t> next(start, start + parts);
+      kept[b].resize(found.size());
+      for (const Facet & f : found)
+      {
+        kept[b][next[f[0] / verticesPerPart]++] = f;
+      }
     }
   };
-  if (threads > 1)
+  std::vector<std::uint64_t> partBase(parts + 1, 0);
+  impl.facetOffsets.resize(numberOfPoints + 1);
+  auto sortParts = [&](const tbb::blocked_range<std::size_t> & range)
   {
-    // No more threads than TBB may run here (asking for more makes it print a warning).
-    tbb::task_arena arena(std::min(static_cast<int>(threads), tbb::this_task_arena::max_concurrency()));
-    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kept.size()), collectBlocks); });
-  }
-  else
-  {
-    collectBlocks(tbb::blocked_range<std::size_t>(0, kept.size()));
-  }
-  impl.facetOffsets.assign(numberOfPoints + 1, 0);
-  std::size_t total = 0;
-  for (const auto & block : kept)
-  {
-    total += block.size();
-    for (const auto & f : block)
+    std::vector<std::uint64_t> next;
+    for (std::size_t p = range.begin(); p != range.end(); ++p)
     {
-      ++impl.facetOffsets[f[0] + 1];
-    }
-  }
-  for (std::size_t v = 0; v < numberOfPoints; ++v)
-  {
-    impl.facetOffsets[v + 1] += impl.facetOffsets[v];
-  }
-  impl.facetEntries.resize(total);
-  {
-    std::vector<std::uint64_t> next(impl.facetOffsets.begin(), impl.facetOffsets.end() - 1);
-    for (auto & block : kept)
-    {
-      for (const auto & f : block)
+      const std::size_t low = p * verticesPerPart, high = std::min(numberOfPoints, low + verticesPerPart);
+      std::uint64_t * offsets = impl.facetOffsets.data() + low;
+      std::fill(offsets, offsets + (high - low), 0);
+      for (std::size_t b = 0; b < numberOfBlocks; ++b)
       {
-        impl.facetEntries[next[f[0]]++] = { f[1], f[2] };
+        const std::uint32_t * start = partStart.data() + b * (parts + 1);
+        for (std::uint32_t k = start[p]; k < start[p + 1]; ++k)
+        {
+          ++offsets[kept[b][k][0] - low];
+        }
       }
-      block = {};
+      next.resize(high - low);
+      std::uint64_t sum = partBase[p];
+      for (std::size_t v = 0; v < high - low; ++v)
+      {
+        next[v] = sum;
+        sum += offsets[v];
+        offsets[v] = next[v];
+      }
+      for (std::size_t b = 0; b < numberOfBlocks; ++b)
+      {
+        const std::uint32_t * start = partStart.data() + b * (parts + 1);
+        for (std::uint32_t k = start[p]; k < start[p + 1]; ++k)
+        {
+          const Facet & f = kept[b][k];
+          impl.facetEntries[next[f[0] - low]++] = { f[1], f[2] };
+        }
+      }
+      for (std::size_t v = 0; v < high - low; ++v)
+      {
+        std::sort(impl.facetEntries.begin() + std::ptrdiff_t(offsets[v]),
+                  impl.facetEntries.begin() + std::ptrdiff_t(next[v]));
+      }
+    }
+  };
+  auto run = [&](std::size_t count, const auto & body)
+  {
+    if (threads > 1)
+    {
+      // No more threads than TBB may run here (asking for more makes it print a warning).
+      tbb::task_arena arena(std::min(static_cast<int>(threads), tbb::this_task_arena::max_concurrency()));
+      arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), body); });
+    }
+    else
+    {
+      body(tbb::blocked_range<std::size_t>(0, count));
+    }
+  };
+  run(numberOfBlocks, collectBlocks);
+  for (std::size_t p = 0; p < parts; ++p)
+  {
+    partBase[p + 1] = partBase[p];
+    for (std::size_t b = 0; b < numberOfBlocks; ++b)
+    {
+      partBase[p + 1] += partStart[b * (parts + 1) + p + 1] - partStart[b * (parts + 1) + p];
     }
   }
-  for (std::size_t v = 0; v < numberOfPoints; ++v)
-  {
-    std::sort(impl.facetEntries.begin() + std::ptrdiff_t(impl.facetOffsets[v]),
-              impl.facetEntries.begin() + std::ptrdiff_t(impl.facetOffsets[v + 1]));
-  }
+  impl.facetEntries.resize(partBase[parts]);
+  run(parts, sortParts);
+  impl.facetOffsets[numberOfPoints] = partBase[parts];
   impl.facetIndexValid = true;
   impl.changed.assign(numberOfPoints, 0);
   return result;
