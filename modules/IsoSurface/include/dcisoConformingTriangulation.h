@@ -4,6 +4,7 @@
 #include "dcisoCubeConfigurationTable.h"
 #include "dcisoDelaunayTriangulation.h"
 #include "dcisoLoopTriangulation.h"
+#include "dcisoUninitialisedAllocator.h"
 
 #include <array>
 #include <cstdint>
@@ -45,6 +46,9 @@ struct SurfaceCubeRecord
   bool allFacets;
 };
 
+/** Written in place by the extractor's slabs, every record whole: not zero-filled first. */
+using SurfaceCubeRecords = std::vector<SurfaceCubeRecord, UninitialisedAllocator<SurfaceCubeRecord>>;
+
 struct SteinerRefinementOutcome
 {
   /** Steiner points in the final surface. */
@@ -76,7 +80,7 @@ struct SteinerRefinementOutcome
  * deterministic. */
 template<typename TPointVector, typename TTriangleVector>
 SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & table,
-                                                 const std::vector<SurfaceCubeRecord> & cubes,
+                                                 const SurfaceCubeRecords & cubes,
                                                  const std::array<double, 3> & spacing,
                                                  DelaunayTriangulation & delaunay,
                                                  TPointVector & points,

@@ -3,6 +3,7 @@
 
 #include "dcisoConnectednessPair.h"
 #include "dcisoDelaunayTriangulation.h"
+#include "dcisoUninitialisedAllocator.h"
 
 #include <array>
 #include <cstddef>
@@ -43,33 +44,6 @@ struct IsoSurfaceParameters
   double label{ 1.0 };
   /** Voxel spacing: the Delaunay triangulation is built on index * spacing (conforming mode). */
   std::array<double, 3> spacing{ 1.0, 1.0, 1.0 };
-};
-
-/** An allocator that leaves new elements uninitialised: the extractor writes every element, and
- * zero-filling large outputs first would cost a pass over memory. */
-template<typename T>
-struct UninitialisedAllocator : std::allocator<T>
-{
-  template<typename U>
-  struct rebind
-  {
-    using other = UninitialisedAllocator<U>;
-  };
-  UninitialisedAllocator() = default;
-  template<typename U>
-  UninitialisedAllocator(const UninitialisedAllocator<U> &) noexcept
-  {
-  }
-  template<typename U>
-  void construct(U * p) noexcept
-  {
-    ::new (static_cast<void *>(p)) U;
-  }
-  template<typename U, typename... Args>
-  void construct(U * p, Args &&... args)
-  {
-    ::new (static_cast<void *>(p)) U(std::forward<Args>(args)...);
-  }
 };
 
 /** A triangle surface in continuous index coordinates (voxel centres at integers). */

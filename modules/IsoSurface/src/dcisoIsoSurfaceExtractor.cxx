@@ -171,7 +171,7 @@ public:
     m_Points = mesh.points.data();
     m_Triangles = mesh.triangles.data();
     // Conforming mode: every surface cube's record, in output order, written in place by its slab.
-    std::vector<SurfaceCubeRecord> cubes;
+    SurfaceCubeRecords cubes;
     if (m_Parameters.mode == TriangulationMode::Conforming)
     {
       CheckAllocationFits(cubeBase.back() * sizeof(SurfaceCubeRecord), "the surface cube records");
@@ -289,7 +289,7 @@ private:
   /** The conforming mode: the Delaunay triangulation of every C-vertex, then each recorded cube's
    * loops re-triangulated with its facets (read-only queries, in parallel). */
   void Conform(IsoSurfaceMesh & mesh,
-               std::vector<SurfaceCubeRecord> & cubes,
+               SurfaceCubeRecords & cubes,
                const std::vector<std::uint64_t> & chunkCubes,
                std::vector<SlabStatistics> & statistics,
                itk::MultiThreaderBase * threader) const

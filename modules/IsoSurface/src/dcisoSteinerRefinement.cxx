@@ -126,7 +126,7 @@ class Refinement
 {
 public:
   Refinement(const CubeConfigurationTable & table,
-             const std::vector<SurfaceCubeRecord> & cubes,
+             const SurfaceCubeRecords & cubes,
              const TTriangleVector & triangles,
              const std::array<double, 3> & spacing,
              DelaunayTriangulation & delaunay,
@@ -933,7 +933,7 @@ private:
   }
 
   const CubeConfigurationTable & m_Table;
-  const std::vector<SurfaceCubeRecord> & m_Cubes;
+  const SurfaceCubeRecords & m_Cubes;
   const TTriangleVector & m_Triangles;
   const std::array<double, 3> m_Spacing;
   DelaunayTriangulation & m_Delaunay;
@@ -951,7 +951,7 @@ private:
 
 template<typename TPointVector, typename TTriangleVector>
 SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & table,
-                                                 const std::vector<SurfaceCubeRecord> & cubes,
+                                                 const SurfaceCubeRecords & cubes,
                                                  const std::array<double, 3> & spacing,
                                                  DelaunayTriangulation & delaunay,
                                                  TPointVector & points,
@@ -1128,7 +1128,7 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
 }
 
 template SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable &,
-                                                          const std::vector<SurfaceCubeRecord> &,
+                                                          const SurfaceCubeRecords &,
                                                           const std::array<double, 3> &,
                                                           DelaunayTriangulation &,
                                                           decltype(IsoSurfaceMesh::points) &,
