@@ -286,20 +286,27 @@ void DelaunayTriangulation::Remove(std::uint32_t id)
 void DelaunayTriangulation::Renumber(const std::vector<std::uint32_t> & newId)
 {
   Impl & impl = *m_Impl;
-  std::vector<CgalDelaunay::Vertex_handle> vertex(impl.triangulation.number_of_vertices());
+  // In place: the ids only move down. The vertices that keep theirs are not touched (3 M of them
+  // are scattered in memory).
+  std::size_t present = 0;
   for (std::size_t old = 0; old < impl.vertex.size(); ++old)
   {
-    if (impl.vertex[old] != CgalDelaunay::Vertex_handle())
+    if (impl.vertex[old] == CgalDelaunay::Vertex_handle())
     {
-      if (newId[old] >= vertex.size())
-      {
-        throw std::logic_error("Renumber: ids out of range");
-      }
-      impl.vertex[old]->info() = newId[old];
-      vertex[newId[old]] = impl.vertex[old];
+      continue;
     }
+    if (newId[old] != present)
+    {
+      throw std::logic_error("Renumber: the ids of the vertices present must be 0, 1, ... in order");
+    }
+    if (present != old)
+    {
+      impl.vertex[old]->info() = std::uint32_t(present);
+      impl.vertex[present] = impl.vertex[old];
+    }
+    ++present;
   }
-  impl.vertex.swap(vertex);
+  impl.vertex.resize(present);
   // The index holds the ids it was built with: it stays valid if those did not move.
   for (std::size_t old = 0; old < impl.changed.size() && impl.facetIndexValid; ++old)
   {

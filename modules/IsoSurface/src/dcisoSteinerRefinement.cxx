@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <unordered_map>
@@ -662,15 +663,19 @@ public:
     {
       return;
     }
+    // Only Steiner points are removed: the ids below the first removed one stay, and only the
+    // triangles of held loops have larger ones.
     const std::size_t n = m_Points.size() / 3;
+    const std::uint32_t first = *std::min_element(m_Removed.begin(), m_Removed.end());
     std::vector<char> removed(n, 0);
     for (const std::uint32_t id : m_Removed)
     {
       removed[id] = 1;
     }
-    std::vector<std::uint32_t> newId(n, 0);
-    std::size_t next = 0;
-    for (std::size_t old = 0; old < n; ++old)
+    std::vector<std::uint32_t> newId(n);
+    std::iota(newId.begin(), newId.begin() + first, 0u);
+    std::size_t next = first;
+    for (std::size_t old = first; old < n; ++old)
     {
       newId[old] = std::uint32_t(next);
       if (!removed[old])
@@ -685,6 +690,10 @@ public:
     m_Points.resize(3 * next);
     for (auto & v : triangles)
     {
+      if (v < first)
+      {
+        continue;
+      }
       if (removed[v])
       {
         throw std::logic_error("a removed Steiner point is still in a triangle");
