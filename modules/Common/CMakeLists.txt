@@ -1,3 +1,3 @@
 dciso_add_module(NAME DcisoCommon
-  SOURCES src/dcisoConnectednessPair.cxx src/dcisoAtomicOutput.cxx src/dcisoResourceChecks.cxx)
+  SOURCES src/dcisoConnectednessPair.cxx src/dcisoAtomicOutput.cxx src/dcisoResourceChecks.cxx src/dcisoLargeArrayAllocator.cxx)
 dciso_add_test(NAME DcisoCommonTests SOURCES test/dcisoCommonTest.cxx DEPENDS DcisoCommon)

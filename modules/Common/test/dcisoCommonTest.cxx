@@ -1,11 +1,15 @@
 #include "dcisoAtomicOutput.h"
 #include "dcisoConnectednessPair.h"
+#include "dcisoLargeArrayAllocator.h"
 #include "dcisoResourceChecks.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <cstdint>
 #include <fstream>
+#include <numeric>
 #include <stdexcept>
 
 namespace fs = std::filesystem;
@@ -85,4 +89,29 @@ TEST(ResourceChecks, DirectionMustBeARotationPossiblyFlipped)
   EXPECT_NO_THROW(dciso::CheckDirectionIsOrthogonal(flipped));
   EXPECT_DOUBLE_EQ(dciso::Determinant(flipped), -1.0);
   EXPECT_THROW(dciso::CheckDirectionIsOrthogonal(sheared), std::invalid_argument);
+}
+
+TEST(LargeArrayAllocator, LargeArraysSitOnHugePageBoundariesAndKeepTheirValues)
+{
+  // 3 MiB of 8-byte values: a large array, 2 MiB-aligned; grown past a second huge page and
+  // shrunk below the threshold, its values survive every reallocation.
+  dciso::LargeArray<std::uint64_t> values(3 * dciso::LargeArrayBytes / 8 / 2);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(values.data()) % dciso::LargeArrayBytes, 0u);
+  std::iota(values.begin(), values.end(), std::uint64_t(7));
+  values.resize(5 * dciso::LargeArrayBytes / 8 / 2);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(values.data()) % dciso::LargeArrayBytes, 0u);
+  for (std::size_t i = 0; i < 3 * dciso::LargeArrayBytes / 8 / 2; ++i)
+  {
+    ASSERT_EQ(values[i], 7 + i);
+  }
+  values.resize(1000);
+  values.shrink_to_fit();
+  EXPECT_EQ(values.capacity(), 1000u);
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    ASSERT_EQ(values[i], 7 + i);
+  }
+  // Values given on construction are written; only default-constructed ones are left as they are.
+  const dciso::LargeArray<char> filled(dciso::LargeArrayBytes + 1, 3);
+  EXPECT_EQ(std::count(filled.begin(), filled.end(), 3), std::ptrdiff_t(filled.size()));
 }

@@ -31,7 +31,7 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
   // About 6.7 cells per vertex and 0.5 kB per point (CGAL's figures); count 1 kB to be safe.
   CheckAllocationFits(std::uint64_t(numberOfPoints) * 1024, "the Delaunay triangulation of the surface vertices");
   std::shared_ptr<DelaunayTriangulation> result(new DelaunayTriangulation());
-  std::vector<std::pair<DelaunayKernel::Point_3, std::uint32_t>> input;
+  LargeArray<std::pair<DelaunayKernel::Point_3, std::uint32_t>> input;
   input.reserve(numberOfPoints);
   for (std::size_t i = 0; i < numberOfPoints; ++i)
   {

@@ -4,7 +4,7 @@
 // The CGAL side of DelaunayTriangulation: included by .cxx files only.
 
 #include "dcisoDelaunayTriangulation.h"
-#include "dcisoUninitialisedAllocator.h"
+#include "dcisoLargeArrayAllocator.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -31,18 +31,18 @@ using CgalDelaunay = CGAL::Delaunay_triangulation_3<DelaunayKernel, DelaunayData
 struct DelaunayTriangulation::Impl
 {
   CgalDelaunay triangulation;
-  std::vector<CgalDelaunay::Vertex_handle> vertex; // by input point id
+  LargeArray<CgalDelaunay::Vertex_handle> vertex; // by input point id
   /** Every finite facet that fits in `indexedExtent`, as its sorted vertex ids (a, b, c): the pairs (b, c) of the
    * facets whose smallest vertex is a are facetEntries[facetOffsets[a] .. facetOffsets[a + 1]), sorted. A binary search
    * there answers IsFacet faster than CGAL's walk over incident cells. */
-  std::vector<std::uint64_t, UninitialisedAllocator<std::uint64_t>> facetOffsets;
-  std::vector<std::array<std::uint32_t, 2>, UninitialisedAllocator<std::array<std::uint32_t, 2>>> facetEntries;
+  LargeArray<std::uint64_t> facetOffsets;
+  LargeArray<std::array<std::uint32_t, 2>> facetEntries;
   bool facetIndexValid{ false };
   /** By indexed vertex: have its facets changed since the index was built? An insertion creates
    * and destroys facets among the new point's neighbours only (its conflict zone's vertices), a
    * removal among the removed vertex's neighbours only. So the index still answers for a triangle
    * of unchanged vertices; the others, and the vertices added later, go to CGAL. */
-  std::vector<char> changed;
+  LargeArray<char> changed;
 
   void MarkChangedAround(CgalDelaunay::Vertex_handle v)
   {

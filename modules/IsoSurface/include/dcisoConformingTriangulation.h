@@ -4,7 +4,7 @@
 #include "dcisoCubeConfigurationTable.h"
 #include "dcisoDelaunayTriangulation.h"
 #include "dcisoLoopTriangulation.h"
-#include "dcisoUninitialisedAllocator.h"
+#include "dcisoLargeArrayAllocator.h"
 
 #include <array>
 #include <cstdint>
@@ -47,7 +47,7 @@ struct SurfaceCubeRecord
 };
 
 /** Written in place by the extractor's slabs, every record whole: not zero-filled first. */
-using SurfaceCubeRecords = std::vector<SurfaceCubeRecord, UninitialisedAllocator<SurfaceCubeRecord>>;
+using SurfaceCubeRecords = std::vector<SurfaceCubeRecord, LargeArrayAllocator<SurfaceCubeRecord>>;
 
 struct SteinerRefinementOutcome
 {

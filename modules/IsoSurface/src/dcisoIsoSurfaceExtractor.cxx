@@ -82,7 +82,7 @@ enum RowState : std::uint8_t
 struct PlaneVertexIds
 {
   // Only the entries of edges with a C-vertex are written and read: no need to initialise.
-  std::array<std::vector<std::uint32_t, UninitialisedAllocator<std::uint32_t>>, 3> ids;
+  std::array<std::vector<std::uint32_t, LargeArrayAllocator<std::uint32_t>>, 3> ids;
 };
 
 /** Per-slab counts: in-plane C-vertices of plane p, z-edge C-vertices from p to p + 1, triangles,
@@ -296,7 +296,7 @@ private:
   {
     const auto start = std::chrono::steady_clock::now();
     const std::size_t n = mesh.NumberOfPoints();
-    std::vector<double> scaled(3 * n);
+    LargeArray<double> scaled(3 * n);
     for (std::size_t i = 0; i < 3 * n; ++i)
     {
       scaled[i] = mesh.points[i] * m_Parameters.spacing[i % 3];

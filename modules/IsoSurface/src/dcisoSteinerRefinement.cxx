@@ -172,7 +172,7 @@ public:
       m_CubesOfVertexStart[v + 1] += m_CubesOfVertexStart[v];
     }
     m_CubesOfVertex.resize(m_CubesOfVertexStart.back());
-    std::vector<std::uint64_t> next(m_CubesOfVertexStart.begin(), m_CubesOfVertexStart.end() - 1);
+    LargeArray<std::uint64_t> next(m_CubesOfVertexStart.begin(), m_CubesOfVertexStart.end() - 1);
     for (std::size_t c = 0; c < cubes.size(); ++c)
     {
       forVertices(cubes[c], [&](std::uint32_t v) { m_CubesOfVertex[next[v]++] = std::uint32_t(c); });
@@ -192,7 +192,7 @@ public:
   /** Points inserted in the current round: the loops around them are checked again. */
   std::vector<std::uint32_t> inserted;
   /** Loops known to be made of facets. */
-  std::vector<char> settled;
+  LargeArray<char> settled;
   /** C-edges to split in the next round although they are Delaunay edges: no point inside the
    * cube of a loop that failed its repair made a facet with them. */
   std::set<std::pair<std::uint32_t, std::uint32_t>> toSplit;
@@ -948,10 +948,10 @@ private:
   DelaunayTriangulation & m_Delaunay;
   TPointVector & m_Points;
   const std::size_t m_SurfaceVertices;
-  std::vector<std::uint64_t> m_LoopStart;          // by cube; one more at the end
-  std::vector<std::uint32_t> m_CubeOfLoop;         // by loop
-  std::vector<std::uint64_t> m_CubesOfVertexStart; // by C-vertex; one more at the end
-  std::vector<std::uint32_t> m_CubesOfVertex;
+  LargeArray<std::uint64_t> m_LoopStart;          // by cube; one more at the end
+  LargeArray<std::uint32_t> m_CubeOfLoop;         // by loop
+  LargeArray<std::uint64_t> m_CubesOfVertexStart; // by C-vertex; one more at the end
+  LargeArray<std::uint32_t> m_CubesOfVertex;
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_LoopsOfSteinerPoint;
   std::unordered_map<std::uint32_t, LoopState> m_Held;
   std::vector<std::uint32_t> m_Removed;
@@ -974,7 +974,7 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
   // settled. From then on, the loops around new points are checked again: an insertion only
   // destroys facets between the new point's Delaunay neighbours.
   r.settled.assign(numberOfLoops, 1);
-  std::vector<char> candidate(numberOfLoops, 0);
+  LargeArray<char> candidate(numberOfLoops, 0);
   for (std::size_t i = 0; i < numberOfLoops; ++i)
   {
     candidate[i] = r.CubeOfLoop(i).allFacets ? 0 : 1;
@@ -989,7 +989,7 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
   };
 
   SteinerRefinementOutcome outcome;
-  std::vector<char> changed(numberOfLoops, 0);
+  LargeArray<char> changed(numberOfLoops, 0);
   for (int round = 0; round < maximumRounds; ++round)
   {
     markAroundInserted();
