@@ -75,6 +75,10 @@ public:
   /** Is (a, b) an edge, (a, b, c) a facet of the triangulation? */
   bool IsEdge(std::uint32_t a, std::uint32_t b) const;
   bool IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const override;
+  /** The same for a triangle the caller knows fits in `indexedExtent` (three C-vertices of one
+   * grid cube): where the index answers, a miss there is a "no" without reading the points
+   * (IsFacet looks at them to tell a small non-facet from a large triangle the index leaves out). */
+  bool IsFacetInIndexedExtent(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
 
   /** The triangulation as it would be with the point (x, y, z) inserted, without inserting it:
    * CGAL's conflict zone of the point, which is what an insertion replaces. Much cheaper than an
@@ -135,10 +139,12 @@ DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delau
 DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
                                              const std::vector<std::uint32_t> & triangles);
 
-/** Facets only (no edge check): the hot path of the conforming mode. */
+/** Facets only (no edge check): the hot path of the conforming mode. With `inIndexedExtent`, the
+ * caller knows that every triangle fits in the index's extent (IsFacetInIndexedExtent). */
 std::size_t CountDelaunayFacets(const DelaunayTriangulation & delaunay,
                                 const std::uint32_t * triangles,
-                                std::size_t numberOfTriangles);
+                                std::size_t numberOfTriangles,
+                                bool inIndexedExtent = false);
 
 /** The same, building the triangulation of `points` (x, y, z per point) first. */
 DelaunayConformity MeasureDelaunayConformity(const std::vector<double> & points,

@@ -349,28 +349,60 @@ bool DelaunayTriangulation::IsEdge(std::uint32_t a, std::uint32_t b) const
   return m_Impl->triangulation.is_edge(m_Impl->vertex[a], m_Impl->vertex[b], cell, i, j);
 }
 
-bool DelaunayTriangulation::IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const
+namespace
 {
-  if (m_Impl->IndexAnswers(a, b, c))
+enum class IndexAnswer
+{
+  Facet,
+  NotIndexed, // a small triangle that is no facet, or a large one
+  Unknown     // the index does not answer for these vertices
+};
+
+IndexAnswer AskIndex(const DelaunayTriangulation::Impl & impl, std::uint32_t a, std::uint32_t b, std::uint32_t c)
+{
+  if (!impl.IndexAnswers(a, b, c))
   {
-    std::array<std::uint32_t, 3> ids{ a, b, c };
-    std::sort(ids.begin(), ids.end());
-    const auto & entries = m_Impl->facetEntries;
-    const auto first = entries.begin() + std::ptrdiff_t(m_Impl->facetOffsets[ids[0]]);
-    const auto last = entries.begin() + std::ptrdiff_t(m_Impl->facetOffsets[ids[0] + 1]);
-    if (std::binary_search(first, last, std::array<std::uint32_t, 2>{ ids[1], ids[2] }))
-    {
-      return true;
-    }
-    const auto & v = m_Impl->vertex;
-    if (m_Impl->FitsIndexedExtent(v[a]->point(), v[b]->point(), v[c]->point()))
-    {
-      return false;
-    }
+    return IndexAnswer::Unknown;
   }
+  std::array<std::uint32_t, 3> ids{ a, b, c };
+  std::sort(ids.begin(), ids.end());
+  const auto first = impl.facetEntries.begin() + std::ptrdiff_t(impl.facetOffsets[ids[0]]);
+  const auto last = impl.facetEntries.begin() + std::ptrdiff_t(impl.facetOffsets[ids[0] + 1]);
+  return std::binary_search(first, last, std::array<std::uint32_t, 2>{ ids[1], ids[2] }) ? IndexAnswer::Facet
+                                                                                         : IndexAnswer::NotIndexed;
+}
+
+bool CgalIsFacet(const DelaunayTriangulation::Impl & impl, std::uint32_t a, std::uint32_t b, std::uint32_t c)
+{
   CgalDelaunay::Cell_handle cell;
   int i, j, k;
-  return m_Impl->triangulation.is_facet(m_Impl->vertex[a], m_Impl->vertex[b], m_Impl->vertex[c], cell, i, j, k);
+  return impl.triangulation.is_facet(impl.vertex[a], impl.vertex[b], impl.vertex[c], cell, i, j, k);
+}
+} // namespace
+
+bool DelaunayTriangulation::IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const
+{
+  const Impl & impl = *m_Impl;
+  switch (AskIndex(impl, a, b, c))
+  {
+    case IndexAnswer::Facet:
+      return true;
+    case IndexAnswer::NotIndexed:
+      if (impl.FitsIndexedExtent(impl.vertex[a]->point(), impl.vertex[b]->point(), impl.vertex[c]->point()))
+      {
+        return false;
+      }
+      break;
+    case IndexAnswer::Unknown:
+      break;
+  }
+  return CgalIsFacet(impl, a, b, c);
+}
+
+bool DelaunayTriangulation::IsFacetInIndexedExtent(std::uint32_t a, std::uint32_t b, std::uint32_t c) const
+{
+  const IndexAnswer answer = AskIndex(*m_Impl, a, b, c);
+  return answer == IndexAnswer::Unknown ? CgalIsFacet(*m_Impl, a, b, c) : answer == IndexAnswer::Facet;
 }
 
 ConflictZone DelaunayTriangulation::Conflicts(double x, double y, double z, std::uint32_t near) const
@@ -495,12 +527,14 @@ DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delau
 
 std::size_t CountDelaunayFacets(const DelaunayTriangulation & delaunay,
                                 const std::uint32_t * triangles,
-                                std::size_t numberOfTriangles)
+                                std::size_t numberOfTriangles,
+                                bool inIndexedExtent)
 {
   std::size_t facets = 0;
   for (std::size_t t = 0; t < 3 * numberOfTriangles; t += 3)
   {
-    facets += delaunay.IsFacet(triangles[t], triangles[t + 1], triangles[t + 2]);
+    facets += inIndexedExtent ? delaunay.IsFacetInIndexedExtent(triangles[t], triangles[t + 1], triangles[t + 2])
+                              : delaunay.IsFacet(triangles[t], triangles[t + 1], triangles[t + 2]);
   }
   return facets;
 }

@@ -134,6 +134,24 @@ void ForTrianglesAround(const dciso::DelaunayTriangulation & dt, const std::vect
     }
   }
 }
+
+/** Does the bounding box of points a, b, c fit in a box of size `cell`? */
+bool FitsIn(const std::vector<double> & points,
+            const std::array<double, 3> & cell,
+            std::uint32_t a,
+            std::uint32_t b,
+            std::uint32_t c)
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double x = points[3 * a + axis], y = points[3 * b + axis], z = points[3 * c + axis];
+    if (std::max({ x, y, z }) - std::min({ x, y, z }) > cell[axis])
+    {
+      return false;
+    }
+  }
+  return true;
+}
 } // namespace
 
 TEST(DelaunayTriangulation, AnIndexOfTheSmallFacetsAnswersLikeCGALForAllTriangles)
@@ -154,19 +172,25 @@ TEST(DelaunayTriangulation, AnIndexOfTheSmallFacetsAnswersLikeCGALForAllTriangle
   {
     sample.push_back(v);
   }
-  std::size_t facets = 0, triangles = 0;
+  std::size_t facets = 0, triangles = 0, small = 0;
   ForTrianglesAround(*plain,
                      sample,
                      [&](std::uint32_t a, std::uint32_t b, std::uint32_t c)
                      {
                        const bool expected = plain->IsFacet(a, b, c);
                        ASSERT_EQ(indexed->IsFacet(c, a, b), expected) << a << " " << b << " " << c;
+                       if (FitsIn(points, cell, a, b, c))
+                       {
+                         ASSERT_EQ(indexed->IsFacetInIndexedExtent(b, a, c), expected) << a << " " << b << " " << c;
+                         ++small;
+                       }
                        facets += expected;
                        ++triangles;
                      });
   // Both kinds were asked about.
   EXPECT_GT(facets, 1000u);
   EXPECT_GT(triangles - facets, 1000u);
+  EXPECT_GT(small, 1000u);
 
   // After insertions and removals the index answers only where nothing changed: the same
   // operations on both, then all triangles around the changes (and the sample) again.
@@ -201,7 +225,12 @@ TEST(DelaunayTriangulation, AnIndexOfTheSmallFacetsAnswersLikeCGALForAllTriangle
                      touched,
                      [&](std::uint32_t a, std::uint32_t b, std::uint32_t c)
                      {
-                       ASSERT_EQ(indexed->IsFacet(b, c, a), plain->IsFacet(a, b, c)) << a << " " << b << " " << c;
+                       const bool expected = plain->IsFacet(a, b, c);
+                       ASSERT_EQ(indexed->IsFacet(b, c, a), expected) << a << " " << b << " " << c;
+                       if (FitsIn(points, cell, a, b, c) && a < n && b < n && c < n)
+                       {
+                         ASSERT_EQ(indexed->IsFacetInIndexedExtent(c, b, a), expected) << a << " " << b << " " << c;
+                       }
                        ++checked;
                      });
   EXPECT_GT(checked, 10000u);

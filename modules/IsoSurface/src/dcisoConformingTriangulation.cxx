@@ -31,7 +31,10 @@ ConformingCubeOutcome RetriangulateCubeOnDelaunay(unsigned configuration,
       v[3 + i] = ids[conf.loops[1].edges[i]];
     }
     auto verdict = [&](const LoopTriangle & t)
-    { return delaunay.IsFacet(v[t[0]], v[t[1]], v[t[2]]) ? TriangleVerdict::Strict : TriangleVerdict::Invalid; };
+    {
+      return delaunay.IsFacetInIndexedExtent(v[t[0]], v[t[1]], v[t[2]]) ? TriangleVerdict::Strict
+                                                                        : TriangleVerdict::Invalid;
+    };
     int ties = 0;
     if (TriangulateBand(verdict, chosen.data(), ties))
     {
@@ -69,7 +72,7 @@ ConformingCubeOutcome RetriangulateCubeOnDelaunay(unsigned configuration,
         {
           return TriangleVerdict::Invalid;
         }
-        return delaunay.IsFacet(v[i], v[j], v[m]) ? TriangleVerdict::Strict : TriangleVerdict::Invalid;
+        return delaunay.IsFacetInIndexedExtent(v[i], v[j], v[m]) ? TriangleVerdict::Strict : TriangleVerdict::Invalid;
       };
       int ties = 0;
       if (TriangulatePolygonByChords(k, verdict, chosen.data(), ties))

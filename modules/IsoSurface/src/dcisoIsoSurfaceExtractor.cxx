@@ -329,7 +329,7 @@ private:
                 std::size_t found = 0;
                 if (o.nonConformingLoops > 0)
                 {
-                  found = CountDelaunayFacets(delaunay, cubeTriangles, count);
+                  found = CountDelaunayFacets(delaunay, cubeTriangles, count, true);
                 }
                 else if (conf.tube)
                 {
@@ -340,7 +340,7 @@ private:
                   for (int l = 0, t = 0; l < conf.numberOfLoops; t += conf.loops[l].size - 2, ++l)
                   {
                     found += conf.loops[l].size > 3 ? conf.loops[l].size - 2
-                                                    : CountDelaunayFacets(delaunay, cubeTriangles + 3 * t, 1);
+                                                    : CountDelaunayFacets(delaunay, cubeTriangles + 3 * t, 1, true);
                   }
                 }
                 job.allFacets = found == count;
