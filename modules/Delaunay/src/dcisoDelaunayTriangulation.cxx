@@ -95,23 +95,43 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
     };
     for (auto c = first; c != last; ++c)
     {
-      // The finite corners sorted by id: each facet's ids are then the other three, in order.
-      std::array<Corner, 4> corners;
-      int n = 0, infiniteIndex = -1;
+      // The facets this cell reports, from handles alone: finite ones, whose other cell has a
+      // larger handle. About a fifth of the cells report none, and their vertices (scattered in
+      // memory) are not read.
+      int infiniteIndex = -1;
       for (int k = 0; k < 4; ++k)
       {
-        const auto v = c->vertex(k);
-        if (v == infinite)
+        infiniteIndex = c->vertex(k) == infinite ? k : infiniteIndex;
+      }
+      unsigned mask = 0;
+      for (int i = 0; i < 4; ++i)
+      {
+        if ((infiniteIndex < 0 || infiniteIndex == i) && !(c->neighbor(i) < CgalDelaunay::Cell_handle(c)))
         {
-          infiniteIndex = k;
-          continue;
+          mask |= 1u << i;
         }
-        corners[n++] = { v->info(), k, &v->point() };
+      }
+      if (mask == 0)
+      {
+        continue;
+      }
+      // The corners the facets need (three for one facet), sorted by id: each facet's ids are then
+      // the other corners, in order.
+      const int unused = (mask & (mask - 1)) == 0 ? __builtin_ctz(mask) : -1;
+      std::array<Corner, 4> corners;
+      int n = 0;
+      for (int k = 0; k < 4; ++k)
+      {
+        if (k != unused)
+        {
+          const auto v = c->vertex(k);
+          corners[n++] = { v->info(), k, &v->point() };
+        }
       }
       std::sort(corners.begin(), corners.begin() + n, [](const Corner & x, const Corner & y) { return x.id < y.id; });
       for (int i = 0; i < 4; ++i)
       {
-        if ((infiniteIndex >= 0 && infiniteIndex != i) || c->neighbor(i) < CgalDelaunay::Cell_handle(c))
+        if ((mask & (1u << i)) == 0)
         {
           continue;
         }
