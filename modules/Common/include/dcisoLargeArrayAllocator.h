@@ -38,6 +38,10 @@ struct LargeArrayAllocator : std::allocator<T>
   }
   T * allocate(std::size_t n)
   {
+    if (n > std::size_t(-1) / sizeof(T))
+    {
+      throw std::bad_array_new_length();
+    }
     return n * sizeof(T) >= LargeArrayBytes ? static_cast<T *>(AllocateLargeArray(n * sizeof(T)))
                                             : std::allocator<T>::allocate(n);
   }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <cstdint>
 #include <fstream>
+#include <new>
 #include <numeric>
 #include <stdexcept>
 
@@ -114,4 +115,8 @@ TEST(LargeArrayAllocator, LargeArraysSitOnHugePageBoundariesAndKeepTheirValues)
   // Values given on construction are written; only default-constructed ones are left as they are.
   const dciso::LargeArray<char> filled(dciso::LargeArrayBytes + 1, 3);
   EXPECT_EQ(std::count(filled.begin(), filled.end(), 3), std::ptrdiff_t(filled.size()));
+  // Sizes that cannot be had fail cleanly instead of wrapping around to a small block.
+  EXPECT_THROW(dciso::AllocateLargeArray(std::size_t(-1)), std::bad_alloc);
+  dciso::LargeArrayAllocator<std::uint64_t> allocator;
+  EXPECT_THROW(static_cast<void>(allocator.allocate(std::size_t(-1) / 4)), std::bad_array_new_length);
 }
