@@ -20,6 +20,10 @@
 #include <map>
 #include <memory>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 namespace
 {
 using ImageType = itk::Image<float, 3>;
@@ -64,6 +68,17 @@ const ImageType * PhantomImage(Phantom phantom, unsigned n)
     image->DisconnectPipeline();
   }
   return image;
+}
+
+/** Hands the memory freed by earlier benchmarks back to the system, so that the next one starts
+ * from fresh pages, as a new `dciso` process does. Without it, whichever of the conforming mode and
+ * its peer ran second reused the pages of the first one's triangulation (2 GB on bone 256^3), and
+ * on this machine that alone moved the one-thread ratio between 1.16 and 1.37. */
+void StartFromFreshPages()
+{
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
 }
 
 vtkSmartPointer<vtkImageData> AsVtk(const ImageType * image)
@@ -130,6 +145,7 @@ void BM_ConformingSurfaceCore(benchmark::State & state, Phantom phantom)
     threader->SetMaximumNumberOfThreads(threads);
     threader->SetNumberOfWorkUnits(threads);
   }
+  StartFromFreshPages();
   for (auto _ : state)
   {
     const auto mesh = dciso::ExtractIsoSurface<float>(
@@ -160,6 +176,7 @@ void BM_DelaunayOfSurfaceVertices(benchmark::State & state, Phantom phantom)
     dciso::ExtractIsoSurface<float>(image->GetBufferPointer(), { n[0], n[1], n[2] }, p, nullptr, nullptr);
   std::vector<double> points(mesh.points.begin(), mesh.points.end());
   std::size_t cells = 0;
+  StartFromFreshPages();
   for (auto _ : state)
   {
     cells = dciso::DelaunayTriangulation::Build(points.data(), points.size() / 3, false, unsigned(state.range(1)))
