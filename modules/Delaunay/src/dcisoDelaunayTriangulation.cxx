@@ -22,66 +22,28 @@ DelaunayTriangulation::DelaunayTriangulation()
 
 DelaunayTriangulation::~DelaunayTriangulation() = default;
 
-std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double * points,
-                                                                    std::size_t numberOfPoints,
-                                                                    bool facetIndex,
-                                                                    unsigned threads,
-                                                                    const double * indexedExtent)
+namespace
 {
-  // About 6.7 cells per vertex and 0.5 kB per point (CGAL's figures); count 1 kB to be safe.
-  CheckAllocationFits(std::uint64_t(numberOfPoints) * 1024, "the Delaunay triangulation of the surface vertices");
-  std::shared_ptr<DelaunayTriangulation> result(new DelaunayTriangulation());
-  LargeArray<std::pair<DelaunayKernel::Point_3, std::uint32_t>> input;
-  input.reserve(numberOfPoints);
-  for (std::size_t i = 0; i < numberOfPoints; ++i)
+/** body(range) over [0, count): on up to `threads` TBB threads, or here for one. */
+template<typename TBody>
+void RunOnThreads(std::size_t count, unsigned threads, const TBody & body)
+{
+  if (threads > 1)
   {
-    input.emplace_back(DelaunayKernel::Point_3(points[3 * i], points[3 * i + 1], points[3 * i + 2]),
-                       static_cast<std::uint32_t>(i));
-  }
-  Impl & impl = *result->m_Impl;
-  // Measured (benchmarks/README.md): on 2 cores the lock grid costs more than it gains below a few
-  // hundred thousand points (147 k: 1.29 s parallel, 0.93 s sequential; 3.4 M: 18.5 s and 28.6 s).
-  if (threads > 1 && numberOfPoints >= 500000)
-  {
-    CGAL::Bbox_3 box;
-    for (const auto & p : input)
-    {
-      box += p.first.bbox();
-    }
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    CgalDelaunay::Lock_data_structure locks(box, 50);
-    impl.triangulation.set_lock_data_structure(&locks);
-    impl.triangulation.insert(input.begin(), input.end());
-    impl.triangulation.set_lock_data_structure(nullptr);
+    // No more threads than TBB may run here (asking for more makes it print a warning).
+    tbb::task_arena arena(std::min(static_cast<int>(threads), tbb::this_task_arena::max_concurrency()));
+    arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), body); });
   }
   else
   {
-    impl.triangulation.insert(input.begin(), input.end());
+    body(tbb::blocked_range<std::size_t>(0, count));
   }
-  impl.vertex.assign(numberOfPoints, CgalDelaunay::Vertex_handle());
-  for (auto v : impl.triangulation.finite_vertex_handles())
-  {
-    impl.vertex[v->info()] = v;
-  }
-  if (impl.triangulation.number_of_vertices() != numberOfPoints)
-  {
-    throw std::invalid_argument("the Delaunay triangulation needs distinct points");
-  }
-  if (!facetIndex)
-  {
-    return result;
-  }
-  // The finite facets that fit in the box `indexedExtent` (all of them without one), under their
-  // smallest vertex id, each bucket sorted. Each facet is taken from the cell with the smaller
-  // handle.
-  if (indexedExtent)
-  {
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      // The coordinates are scaled grid positions: allow for their rounding.
-      impl.indexedExtent[axis] = indexedExtent[axis] * (1 + 1e-9);
-    }
-  }
+}
+
+/** The index of the finite facets that fit in impl.indexedExtent, under their smallest vertex id,
+ * each bucket sorted (Impl::facetOffsets, Impl::facetEntries). */
+void BuildFacetIndex(DelaunayTriangulation::Impl & impl, std::size_t numberOfPoints, unsigned threads)
+{
   const auto infinite = impl.triangulation.infinite_vertex();
   using CellIterator = CgalDelaunay::Triangulation_data_structure::Cell_iterator;
   // The facets of cells [first, last) that the index keeps, as sorted ids.
@@ -237,20 +199,7 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
       }
     }
   };
-  auto run = [&](std::size_t count, const auto & body)
-  {
-    if (threads > 1)
-    {
-      // No more threads than TBB may run here (asking for more makes it print a warning).
-      tbb::task_arena arena(std::min(static_cast<int>(threads), tbb::this_task_arena::max_concurrency()));
-      arena.execute([&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), body); });
-    }
-    else
-    {
-      body(tbb::blocked_range<std::size_t>(0, count));
-    }
-  };
-  run(numberOfBlocks, collectBlocks);
+  RunOnThreads(numberOfBlocks, threads, collectBlocks);
   for (std::size_t p = 0; p < parts; ++p)
   {
     partBase[p + 1] = partBase[p];
@@ -260,10 +209,74 @@ std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double
     }
   }
   impl.facetEntries.resize(partBase[parts]);
-  run(parts, sortParts);
+  RunOnThreads(parts, threads, sortParts);
   impl.facetOffsets[numberOfPoints] = partBase[parts];
   impl.facetIndexValid = true;
   impl.changed.assign(numberOfPoints, 0);
+}
+} // namespace
+
+std::shared_ptr<DelaunayTriangulation> DelaunayTriangulation::Build(const double * points,
+                                                                    std::size_t numberOfPoints,
+                                                                    bool facetIndex,
+                                                                    unsigned threads,
+                                                                    const double * indexedExtent)
+{
+  // About 6.7 cells per vertex and 0.5 kB per point (CGAL's figures); count 1 kB to be safe.
+  CheckAllocationFits(std::uint64_t(numberOfPoints) * 1024, "the Delaunay triangulation of the surface vertices");
+  std::shared_ptr<DelaunayTriangulation> result(new DelaunayTriangulation());
+  LargeArray<std::pair<DelaunayKernel::Point_3, std::uint32_t>> input;
+  input.reserve(numberOfPoints);
+  for (std::size_t i = 0; i < numberOfPoints; ++i)
+  {
+    input.emplace_back(DelaunayKernel::Point_3(points[3 * i], points[3 * i + 1], points[3 * i + 2]),
+                       static_cast<std::uint32_t>(i));
+  }
+  Impl & impl = *result->m_Impl;
+  // Measured (benchmarks/README.md): on 2 cores the lock grid costs more than it gains below a few
+  // hundred thousand points (147 k: 1.29 s parallel, 0.93 s sequential; 3.4 M: 18.5 s and 28.6 s).
+  if (threads > 1 && numberOfPoints >= 500000)
+  {
+    CGAL::Bbox_3 box;
+    for (const auto & p : input)
+    {
+      box += p.first.bbox();
+    }
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    CgalDelaunay::Lock_data_structure locks(box, 50);
+    impl.triangulation.set_lock_data_structure(&locks);
+    impl.triangulation.insert(input.begin(), input.end());
+    impl.triangulation.set_lock_data_structure(nullptr);
+  }
+  else
+  {
+    impl.triangulation.insert(input.begin(), input.end());
+  }
+  impl.vertex.assign(numberOfPoints, CgalDelaunay::Vertex_handle());
+  for (auto v : impl.triangulation.finite_vertex_handles())
+  {
+    impl.vertex[v->info()] = v;
+  }
+  if (impl.triangulation.number_of_vertices() != numberOfPoints)
+  {
+    throw std::invalid_argument("the Delaunay triangulation needs distinct points");
+  }
+  if (!facetIndex)
+  {
+    return result;
+  }
+  // The finite facets that fit in the box `indexedExtent` (all of them without one), under their
+  // smallest vertex id, each bucket sorted. Each facet is taken from the cell with the smaller
+  // handle.
+  if (indexedExtent)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      // The coordinates are scaled grid positions: allow for their rounding.
+      impl.indexedExtent[axis] = indexedExtent[axis] * (1 + 1e-9);
+    }
+  }
+  BuildFacetIndex(impl, numberOfPoints, threads);
   return result;
 }
 
