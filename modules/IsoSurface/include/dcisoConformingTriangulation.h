@@ -47,7 +47,7 @@ struct SurfaceCubeRecord
 };
 
 /** Written in place by the extractor's slabs, every record whole: not zero-filled first. */
-using SurfaceCubeRecords = std::vector<SurfaceCubeRecord, LargeArrayAllocator<SurfaceCubeRecord>>;
+using SurfaceCubeRecords = LargeArray<SurfaceCubeRecord>;
 
 struct SteinerRefinementOutcome
 {

@@ -51,9 +51,9 @@ struct IsoSurfaceMesh
 {
   /** x, y, z per C-vertex. One vertex per grid edge; ids go by plane z, then the plane's x- and
    * y-edges by (y, x, axis), then its z-edges by (y, x). */
-  std::vector<double, LargeArrayAllocator<double>> points;
+  LargeArray<double> points;
   /** Three vertex ids per triangle, oriented outward in index space. */
-  std::vector<std::uint32_t, LargeArrayAllocator<std::uint32_t>> triangles;
+  LargeArray<std::uint32_t> triangles;
   std::uint64_t surfaceCubes{ 0 };
   std::uint64_t loopsOfFourOrMore{ 0 };
   std::uint64_t tubes{ 0 };

@@ -82,7 +82,7 @@ enum RowState : std::uint8_t
 struct PlaneVertexIds
 {
   // Only the entries of edges with a C-vertex are written and read: no need to initialise.
-  std::array<std::vector<std::uint32_t, LargeArrayAllocator<std::uint32_t>>, 3> ids;
+  std::array<LargeArray<std::uint32_t>, 3> ids;
 };
 
 /** Per-slab counts: in-plane C-vertices of plane p, z-edge C-vertices from p to p + 1, triangles,
