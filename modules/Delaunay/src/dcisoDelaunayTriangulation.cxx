@@ -79,7 +79,11 @@ void BuildFacetIndex(DelaunayTriangulation::Impl & impl, std::size_t numberOfPoi
       }
       // The corners the facets need (three for one facet), sorted by id: each facet's ids are then
       // the other corners, in order.
-      const int unused = (mask & (mask - 1)) == 0 ? __builtin_ctz(mask) : -1;
+      int unused = -1;
+      for (int k = 0; k < 4; ++k)
+      {
+        unused = mask == 1u << k ? k : unused;
+      }
       std::array<Corner, 4> corners;
       int n = 0;
       for (int k = 0; k < 4; ++k)
