@@ -23,11 +23,16 @@ struct FacetSurfaceProblem
    * lie on the face, where the neighbouring cube's surface could take it too. */
   std::vector<std::uint32_t> vertices;
   std::vector<std::uint8_t> faces;
-  /** 1 for a disk, 0 for an annulus. */
+  /** Edges between vertices of the problem that no triangle may use: edges of the surface around
+   * it (a boundary vertex's link must stay one cycle). */
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> forbidden;
+  /** Triangles tried first where they fit (the patch's present facets). */
+  std::vector<std::array<std::uint32_t, 3>> preferred;
+  /** 1 for a disk, 0 for an annulus; for a patch of several loops, its own. */
   int eulerCharacteristic{ 1 };
 };
 
-/** \brief Backtracking search for an oriented surface made of facets of `delaunay` (a
+/** \brief Backtracking search for a connected oriented surface made of facets of `delaunay` (a
  * triangulation, or its conflict zone with a point not yet inserted) with the given boundary and
  * Euler characteristic, on which every vertex of the problem is used and every vertex's link is
  * one cycle (inside) or one path (on the boundary).

@@ -20,6 +20,7 @@ public:
     , m_Used(m_N * m_N, 0)
     , m_Facet(m_N * m_N * m_N, -1)
     , m_TriangleUsed(m_N * m_N * m_N, 0)
+    , m_Touched(m_N, 0)
   {
     for (const auto & [u, v] : problem.boundary)
     {
@@ -31,6 +32,24 @@ public:
       }
       m_Boundary[a * m_N + b] = 1;
       m_Open.emplace_back(a, b);
+      m_Touched[a] = m_Touched[b] = 1;
+    }
+    for (const auto & t : problem.preferred)
+    {
+      const int a = Local(t[0]), b = Local(t[1]), c = Local(t[2]);
+      if (a >= 0 && b >= 0 && c >= 0)
+      {
+        m_Preferred.push_back(TripleIndex(a, b, c));
+      }
+    }
+    std::sort(m_Preferred.begin(), m_Preferred.end());
+    for (const auto & [u, v] : problem.forbidden)
+    {
+      const int a = Local(u), b = Local(v);
+      if (a >= 0 && b >= 0 && !IsBoundary(a, b))
+      {
+        m_Used[a * m_N + b] = m_Used[b * m_N + a] = 1;
+      }
     }
   }
 
@@ -59,7 +78,8 @@ private:
 
   bool IsBoundary(int a, int b) const { return m_Boundary[a * m_N + b] || m_Boundary[b * m_N + a]; }
 
-  /** May a triangle traverse a -> b? Not against a boundary edge, not twice, not on a cube face. */
+  /** May a triangle traverse a -> b? Not against a boundary edge, not twice, not on a forbidden
+   * edge, not on a cube face. */
   bool MayTraverse(int a, int b) const
   {
     if (m_Used[a * m_N + b])
@@ -106,11 +126,36 @@ private:
     for (int w = 0; w < int(m_N); ++w)
     {
       if (w != a && w != b && MayTraverse(b, w) && MayTraverse(w, a) && !m_TriangleUsed[TripleIndex(a, b, w)] &&
-          IsFacet(a, b, w))
+          IsFacet(a, b, w) && !Closed(w))
       {
         out.push_back(w);
       }
     }
+    if (!m_Preferred.empty())
+    {
+      std::stable_partition(
+        out.begin(),
+        out.end(),
+        [&](int w) { return std::binary_search(m_Preferred.begin(), m_Preferred.end(), TripleIndex(a, b, w)); });
+    }
+  }
+
+  /** Is w's fan closed: w has triangles (or lies on the boundary) but no open half-edge? Another
+   * triangle at w would start a second fan. */
+  bool Closed(int w) const
+  {
+    if (!m_Touched[w])
+    {
+      return false;
+    }
+    for (const auto & [x, y] : m_Open)
+    {
+      if (x == w || y == w)
+      {
+        return false;
+      }
+    }
+    return true;
   }
 
   void Use(int a, int b, int c, char value)
@@ -170,6 +215,8 @@ private:
     const std::vector<std::pair<int, int>> open = m_Open;
     for (const int w : best)
     {
+      const char touched = m_Touched[w];
+      m_Touched[w] = 1;
       m_Triangles.push_back({ a, b, w });
       Use(a, b, w, 1);
       UpdateOpen(a, b, w);
@@ -180,19 +227,42 @@ private:
       m_Open = open;
       Use(a, b, w, 0);
       m_Triangles.pop_back();
+      m_Touched[w] = touched;
     }
     return false;
   }
 
-  /** Every vertex used, each link one cycle or one path, and the Euler characteristic asked for. */
+  /** Every vertex used, each link one cycle or one path, one piece, and the Euler characteristic
+   * asked for (the forbidden edges are marked used but are in no triangle). */
   bool Complete() const
   {
-    std::size_t edges = 0;
-    for (std::size_t a = 0; a < m_N; ++a)
+    std::vector<int> piece(m_N);
+    std::iota(piece.begin(), piece.end(), 0);
+    auto root = [&](int x)
     {
-      for (std::size_t b = a + 1; b < m_N; ++b)
+      while (piece[x] != x)
       {
-        edges += (m_Used[a * m_N + b] || m_Used[b * m_N + a]) ? 1 : 0;
+        x = piece[x] = piece[piece[x]];
+      }
+      return x;
+    };
+    std::vector<char> edge(m_N * m_N, 0);
+    std::size_t edges = 0;
+    for (const auto & t : m_Triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = std::min(t[k], t[(k + 1) % 3]), b = std::max(t[k], t[(k + 1) % 3]);
+        edges += edge[a * m_N + b] ? 0 : 1;
+        edge[a * m_N + b] = 1;
+        piece[root(a)] = root(b);
+      }
+    }
+    for (int v = 1; v < int(m_N); ++v)
+    {
+      if (root(v) != root(0))
+      {
+        return false;
       }
     }
     if (long(m_N) - long(edges) + long(m_Triangles.size()) != m_Problem.eulerCharacteristic)
@@ -255,6 +325,8 @@ private:
   std::vector<char> m_Used;         // directed half-edges in a triangle
   std::vector<signed char> m_Facet; // by sorted triple
   std::vector<char> m_TriangleUsed; // by sorted triple
+  std::vector<char> m_Touched;      // on the boundary or in a triangle
+  std::vector<int> m_Preferred;     // sorted triples, sorted
   /** Half-edges that still need a triangle: unused boundary edges, and the twins of interior
    * half-edges used once. */
   std::vector<std::pair<int, int>> m_Open;

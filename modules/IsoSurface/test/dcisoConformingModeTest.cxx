@@ -187,10 +187,47 @@ TEST(FacetSurfaceSearch, SpansASquareOverTheRightPoleOnly)
   // Both poles, but (4, 5) forbidden as if both lay on one cube face: no disk is left.
   both.faces = { 0, 0, 0, 0, 1, 1 };
   EXPECT_FALSE(dciso::FindFacetSurface(both, *dt, triangles));
+  // The same, with (4, 5) forbidden as an edge of the surface around the patch.
+  both.faces.assign(6, 0);
+  both.forbidden = { { 5, 4 } };
+  EXPECT_FALSE(dciso::FindFacetSurface(both, *dt, triangles));
+  // One forbidden spoke rules out the fan around that pole only.
+  auto withPole = problem;
+  withPole.vertices.push_back(4);
+  withPole.faces.push_back(0);
+  withPole.forbidden = { { 0, 4 } };
+  EXPECT_FALSE(dciso::FindFacetSurface(withPole, *dt, triangles));
+  withPole.vertices.back() = 5;
+  EXPECT_TRUE(dciso::FindFacetSurface(withPole, *dt, triangles));
   // An annulus is asked for: none exists on these points.
   auto annulus = problem;
   annulus.vertices.push_back(4);
   annulus.faces.push_back(0);
   annulus.eulerCharacteristic = 0;
   EXPECT_FALSE(dciso::FindFacetSurface(annulus, *dt, triangles));
+}
+
+TEST(FacetSurfaceSearch, GivesOnePieceOnly)
+{
+  // Two facets far apart, each its own boundary: two disks (V - E + F = 6 - 6 + 2 = 2) close both
+  // boundaries, but they are two pieces, not the connected surface of Euler characteristic 2 asked
+  // for (a sphere with two holes has 0; nothing here has 2 and one piece).
+  const std::vector<double> points{ 0, 0, 0, 1, 0, 0, 0, 1, 0, 10, 0, 0, 11, 0, 0, 10, 1, 0, 5, 5, 5 };
+  const auto dt = dciso::DelaunayTriangulation::Build(points.data(), 7);
+  ASSERT_TRUE(dt->IsFacet(0, 1, 2));
+  ASSERT_TRUE(dt->IsFacet(3, 4, 5));
+  dciso::FacetSurfaceProblem problem;
+  problem.boundary = { { 0, 1 }, { 1, 2 }, { 2, 0 }, { 3, 4 }, { 4, 5 }, { 5, 3 } };
+  problem.vertices = { 0, 1, 2, 3, 4, 5 };
+  problem.faces.assign(6, 0);
+  problem.eulerCharacteristic = 2;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  EXPECT_FALSE(dciso::FindFacetSurface(problem, *dt, triangles));
+  // Each boundary alone is the disk of its facet.
+  problem.boundary.resize(3);
+  problem.vertices.resize(3);
+  problem.faces.resize(3);
+  problem.eulerCharacteristic = 1;
+  ASSERT_TRUE(dciso::FindFacetSurface(problem, *dt, triangles));
+  EXPECT_EQ(triangles.size(), 1u);
 }
