@@ -166,6 +166,7 @@ struct SurfaceJob
       if (mode == dciso::TriangulationMode::Conforming)
       {
         j["steiner_points"] = filter->GetNumberOfSteinerPoints();
+        j["merged_patches"] = filter->GetNumberOfMergedPatches();
         j["non_conforming_loops"] = filter->GetNumberOfNonConformingLoops();
         j["conforming_loops"] = filter->GetNumberOfConformingLoops();
       }

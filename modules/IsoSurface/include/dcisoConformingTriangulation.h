@@ -57,6 +57,8 @@ struct SteinerRefinementOutcome
   std::uint64_t residualLoops{ 0 };
   /** Triangles of those loops that are not facets. */
   std::uint64_t nonFacetTriangles{ 0 };
+  /** Patches of several loops triangulated again together, the last resort. */
+  std::uint64_t mergedPatches{ 0 };
   int rounds{ 0 };
 };
 

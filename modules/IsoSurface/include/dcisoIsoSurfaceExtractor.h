@@ -69,9 +69,11 @@ struct IsoSurfaceMesh
   std::uint64_t conformingLoops{ 0 };
   std::uint64_t nonConformingLoops{ 0 };
   /** Steiner points added so that every triangle is a Delaunay facet (appended after the C-vertices),
-   * the loops still not conforming after the refinement, and the rounds it took. */
+   * the loops still not conforming after the refinement, the patches of several loops it
+   * triangulated again together, and the rounds it took. */
   std::uint64_t steinerPoints{ 0 };
   std::uint64_t residualNonConformingLoops{ 0 };
+  std::uint64_t mergedPatches{ 0 };
   int refinementRounds{ 0 };
   /** The share of the final triangles that are Delaunay facets (triangles and facets; the edge
    * counts are left at 0 here, MeasureDelaunayConformity gives them). */

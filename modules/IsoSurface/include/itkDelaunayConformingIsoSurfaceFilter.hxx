@@ -86,6 +86,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
   m_NumberOfConformingLoops = surface.conformingLoops;
   m_NumberOfNonConformingLoops = surface.residualNonConformingLoops;
   m_NumberOfSteinerPoints = surface.steinerPoints;
+  m_NumberOfMergedPatches = surface.mergedPatches;
   m_NumberOfDelaunayFacets = surface.conformity.facets;
   m_DelaunaySeconds = surface.delaunaySeconds;
   m_DelaunayTriangulation = surface.delaunay;
@@ -159,6 +160,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::PrintSelf(std
   os << indent << "NumberOfConformingLoops: " << m_NumberOfConformingLoops << std::endl;
   os << indent << "NumberOfNonConformingLoops: " << m_NumberOfNonConformingLoops << std::endl;
   os << indent << "NumberOfSteinerPoints: " << m_NumberOfSteinerPoints << std::endl;
+  os << indent << "NumberOfMergedPatches: " << m_NumberOfMergedPatches << std::endl;
   os << indent << "NumberOfDelaunayFacets: " << m_NumberOfDelaunayFacets << std::endl;
 }
 } // namespace itk

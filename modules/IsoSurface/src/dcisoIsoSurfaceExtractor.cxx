@@ -362,6 +362,7 @@ private:
       mesh.steinerPoints = refined.steinerPoints;
       mesh.residualNonConformingLoops = refined.residualLoops;
       mesh.refinementRounds = refined.rounds;
+      mesh.mergedPatches = refined.mergedPatches;
       mesh.refinementSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - refinementStart).count();
       mesh.conformity.triangles = mesh.NumberOfTriangles();

@@ -656,6 +656,222 @@ public:
     return false;
   }
 
+  /** The last resort for a loop left with triangles that are not facets: the patch of it and the
+   * loops around it, grown one loop at a time across its boundary edges (across a triangle that is
+   * not a facet first), is triangulated again with facets: on the patch's own vertices, else
+   * without its inner Steiner points (a removal destroys no facet elsewhere). The new patch has the
+   * same boundary and Euler characteristic and is one piece, so the surface keeps its topology; it
+   * uses no edge of the surface around it. Nothing is inserted, so no other loop changes. The
+   * patch's triangles go to the first loop of the region, the others are left empty. */
+  bool MergeWithNeighbours(std::size_t i, std::size_t maximumVertices, std::size_t nodeLimit)
+  {
+    std::vector<std::uint32_t> region{ Absorber(std::uint32_t(i)) };
+    for (;;)
+    {
+      FacetSurfaceProblem problem;
+      std::vector<std::uint32_t> next;
+      std::vector<std::uint32_t> inner;
+      if (!PatchProblem(region, problem, inner, next) || problem.vertices.size() > maximumVertices)
+      {
+        return false;
+      }
+      std::vector<Triangle> found;
+      bool ok = FindFacetSurface(problem, m_Delaunay, found, nodeLimit);
+      if (!ok && !inner.empty())
+      {
+        FacetSurfaceProblem without = problem;
+        without.vertices.erase(std::remove_if(without.vertices.begin(),
+                                              without.vertices.end(),
+                                              [&](std::uint32_t v)
+                                              { return std::find(inner.begin(), inner.end(), v) != inner.end(); }),
+                               without.vertices.end());
+        without.faces.resize(without.vertices.size());
+        for (const std::uint32_t v : inner)
+        {
+          m_Delaunay.Remove(v);
+        }
+        ok = FindFacetSurface(without, m_Delaunay, found, nodeLimit);
+        if (ok)
+        {
+          m_Removed.insert(m_Removed.end(), inner.begin(), inner.end());
+        }
+        else
+        {
+          PutBack(region, inner, problem.boundary[0].first);
+        }
+      }
+      if (ok)
+      {
+        Loop(region[0]).triangles = found;
+        for (const std::uint32_t j : region)
+        {
+          settled[j] = 1;
+        }
+        for (std::size_t k = 1; k < region.size(); ++k)
+        {
+          Loop(region[k]).triangles.clear();
+          m_AbsorbedInto[region[k]] = region[0];
+        }
+        return true;
+      }
+      if (next.empty())
+      {
+        return false;
+      }
+      region.push_back(next[0]);
+    }
+  }
+
+  /** The surface problem of the patch made of the region's loops: its boundary (false if it is not
+   * simple), its vertices, its Euler characteristic, and the edges of the surface around it. Also
+   * the patch's Steiner points off its boundary, and the loops across its boundary edges, those
+   * across a triangle that is not a facet first. */
+  bool PatchProblem(const std::vector<std::uint32_t> & region,
+                    FacetSurfaceProblem & problem,
+                    std::vector<std::uint32_t> & inner,
+                    std::vector<std::uint32_t> & next) const
+  {
+    std::vector<Triangle> patch;
+    for (const std::uint32_t j : region)
+    {
+      ForTriangles(j, [&](const Triangle & t) { patch.push_back(t); });
+    }
+    std::set<std::pair<std::uint32_t, std::uint32_t>> halfEdges, defectEdges;
+    // The Delaunay neighbours of the triangles that are not facets: some of them stand in the way.
+    std::set<std::uint32_t> near;
+    for (const auto & t : patch)
+    {
+      const bool facet = m_Delaunay.IsFacet(t[0], t[1], t[2]);
+      for (int k = 0; k < 3; ++k)
+      {
+        halfEdges.emplace(t[k], t[(k + 1) % 3]);
+        if (!facet)
+        {
+          defectEdges.emplace(t[(k + 1) % 3], t[k]);
+          for (const std::uint32_t w : m_Delaunay.Neighbours(t[k]))
+          {
+            near.insert(w);
+          }
+        }
+      }
+    }
+    std::set<std::uint32_t> starts;
+    for (const auto & [u, v] : halfEdges)
+    {
+      if (halfEdges.count({ v, u }) == 0)
+      {
+        problem.boundary.emplace_back(u, v);
+        if (!starts.insert(u).second)
+        {
+          return false;
+        }
+      }
+    }
+    for (const auto & t : patch)
+    {
+      problem.vertices.insert(problem.vertices.end(), t.begin(), t.end());
+      if (m_Delaunay.IsFacet(t[0], t[1], t[2]))
+      {
+        problem.preferred.push_back(t);
+      }
+    }
+    std::sort(problem.vertices.begin(), problem.vertices.end());
+    problem.vertices.erase(std::unique(problem.vertices.begin(), problem.vertices.end()), problem.vertices.end());
+    problem.faces.assign(problem.vertices.size(), 0);
+    const std::size_t edges = (halfEdges.size() + problem.boundary.size()) / 2;
+    problem.eulerCharacteristic = int(long(problem.vertices.size()) - long(edges) + long(patch.size()));
+    for (const std::uint32_t v : problem.vertices)
+    {
+      if (v >= m_SurfaceVertices && starts.count(v) == 0)
+      {
+        inner.push_back(v);
+      }
+    }
+    std::vector<std::uint32_t> urgent, other;
+    for (const std::uint32_t v : starts)
+    {
+      ForLoopsOfVertex(v,
+                       [&](std::uint32_t j)
+                       {
+                         j = Absorber(j);
+                         if (std::find(region.begin(), region.end(), j) != region.end())
+                         {
+                           return;
+                         }
+                         bool across = false, inTheWay = false, defect = false;
+                         ForTriangles(j,
+                                      [&](const Triangle & t)
+                                      {
+                                        for (int k = 0; k < 3; ++k)
+                                        {
+                                          const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+                                          problem.forbidden.emplace_back(a, b);
+                                          across = across || halfEdges.count({ b, a }) != 0;
+                                          defect = defect || defectEdges.count({ a, b }) != 0;
+                                          inTheWay =
+                                            inTheWay ||
+                                            (near.count(a) != 0 &&
+                                             !std::binary_search(problem.vertices.begin(), problem.vertices.end(), a));
+                                        }
+                                      });
+                         auto & list = defect || (across && inTheWay) ? urgent : other;
+                         if (across && std::find(list.begin(), list.end(), j) == list.end())
+                         {
+                           list.push_back(j);
+                         }
+                       });
+    }
+    std::sort(urgent.begin(), urgent.end());
+    std::sort(other.begin(), other.end());
+    next = urgent;
+    for (const std::uint32_t j : other)
+    {
+      if (std::find(next.begin(), next.end(), j) == next.end())
+      {
+        next.push_back(j);
+      }
+    }
+    return true;
+  }
+
+  /** Inserts the removed points again (under new ids) and renames them in the region's loops: the
+   * same points give the same triangulation. */
+  void PutBack(const std::vector<std::uint32_t> & region,
+               const std::vector<std::uint32_t> & removed,
+               std::uint32_t near)
+  {
+    std::map<std::uint32_t, std::uint32_t> renamed;
+    for (const std::uint32_t old : removed)
+    {
+      renamed[old] = AddPoint(Position(old), near);
+      inserted.pop_back();
+      m_Removed.push_back(old);
+    }
+    for (const std::uint32_t j : region)
+    {
+      LoopState & loop = Loop(j);
+      for (auto & t : loop.triangles)
+      {
+        for (auto & v : t)
+        {
+          const auto it = renamed.find(v);
+          v = it == renamed.end() ? v : it->second;
+        }
+      }
+      Register(j);
+    }
+  }
+
+  /** The loop that holds loop j's triangles since a merge (j itself if none). */
+  std::uint32_t Absorber(std::uint32_t j) const
+  {
+    for (auto found = m_AbsorbedInto.find(j); found != m_AbsorbedInto.end(); found = m_AbsorbedInto.find(j))
+    {
+      j = found->second;
+    }
+    return j;
+  }
+
   /** Drops the removed points from `points`, renumbers the rest (and the triangulation). */
   void Compact(TTriangleVector & triangles)
   {
@@ -954,6 +1170,7 @@ private:
   LargeArray<std::uint32_t> m_CubesOfVertex;
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_LoopsOfSteinerPoint;
   std::unordered_map<std::uint32_t, LoopState> m_Held;
+  std::unordered_map<std::uint32_t, std::uint32_t> m_AbsorbedInto;
   std::vector<std::uint32_t> m_Removed;
 };
 } // namespace
@@ -1114,7 +1331,8 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
     }
   }
   // The loops around the last round's points, checked once more; every other loop's state is
-  // known.
+  // known. A loop still not made of facets is triangulated again with its neighbours (which inserts
+  // nothing, so it changes no loop outside the patch); then the loops left are counted.
   markAroundInserted();
   for (std::size_t i = 0; i < numberOfLoops; ++i)
   {
@@ -1122,6 +1340,13 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
     {
       r.settled[i] = r.AllFacets(i);
     }
+    if (!r.settled[i] && r.MergeWithNeighbours(i, 64, 200000))
+    {
+      ++outcome.mergedPatches;
+    }
+  }
+  for (std::size_t i = 0; i < numberOfLoops; ++i)
+  {
     if (!r.settled[i])
     {
       ++outcome.residualLoops;

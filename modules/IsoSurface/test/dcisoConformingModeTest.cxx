@@ -231,3 +231,29 @@ TEST(FacetSurfaceSearch, GivesOnePieceOnly)
   ASSERT_TRUE(dciso::FindFacetSurface(problem, *dt, triangles));
   EXPECT_EQ(triangles.size(), 1u);
 }
+
+TEST(ConformingMode, MergesNeighbouringLoopsWhereOneLoopHasNoSurfaceOfFacets)
+{
+  // Two 48^3 noise volumes (what `dciso phantom noise --size 48,48,48 --seed S` writes) where, after
+  // the Steiner refinement, one thin tube under (6,26) or (26,6) still had triangles that are not
+  // facets: the last resort triangulates it again together with the loops around it.
+  for (const auto & [seed, pair] : { std::pair<std::uint64_t, ConnectednessPair>{ 5, ConnectednessPair::Pair6_26 },
+                                     { 4, ConnectednessPair::Pair26_6 } })
+  {
+    SCOPED_TRACE("seed " + std::to_string(seed) + " pair " + dciso::ToString(pair));
+    auto noise = itk::NoiseImageSource<ImageType>::New();
+    noise->SetSeed(seed);
+    noise->SetMinimum(0);
+    noise->SetMaximum(1000);
+    const CorpusEntry entry{ "noise", dciso::RenderPhantom(noise.GetPointer(), { 48, 48, 48 }), 500.0 };
+    const Surface hull = Extract(entry, pair, TriangulationMode::Hull);
+    const Surface conforming = Extract(entry, pair, TriangulationMode::Conforming);
+    EXPECT_GT(conforming.filter->GetNumberOfMergedPatches(), 0u);
+    EXPECT_EQ(conforming.filter->GetNumberOfNonConformingLoops(), 0u);
+    const auto measured = dciso::MeasureDelaunayConformity(conforming.arrays.points, conforming.arrays.triangles);
+    EXPECT_EQ(measured.facets, measured.triangles);
+    EXPECT_TRUE(conforming.report.IsClosedOrientedManifold()) << conforming.report.Summary();
+    EXPECT_EQ(conforming.report.eulerCharacteristic, hull.report.eulerCharacteristic);
+    EXPECT_EQ(conforming.report.numberOfReferencedPoints, conforming.report.numberOfPoints);
+  }
+}
