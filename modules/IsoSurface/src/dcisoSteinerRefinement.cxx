@@ -932,7 +932,7 @@ private:
     }
     if (!loop.Local())
     {
-      // A disk's triangles run along its cycle (they may not be up to date after a split).
+      // A disk's triangles run along its cycle.
       const auto & cycle = loop.cycles[0];
       for (std::size_t j = 0; j < cycle.size(); ++j)
       {
@@ -1259,7 +1259,9 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
     {
       changed[i] = 1;
     }
-    // The split point goes into the cycle of every loop that has the edge (both cubes).
+    // The split point goes into the cycle of every loop that has the edge (both cubes), and into
+    // the triangle on that edge: a disk whose repair fails later keeps triangles that match its
+    // cycle and its neighbour's, so the surface stays a closed manifold.
     for (const auto & [key, s] : split)
     {
       std::vector<std::uint32_t> around;
@@ -1281,10 +1283,7 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
             {
               continue;
             }
-            if (loop.Local())
-            {
-              SplitTriangleAtEdge(loop, u, v, s);
-            }
+            SplitTriangleAtEdge(loop, u, v, s);
             const std::uint8_t face = faces[j] & faces[next];
             cycle.insert(cycle.begin() + static_cast<std::ptrdiff_t>(j + 1), s);
             faces.insert(faces.begin() + static_cast<std::ptrdiff_t>(j + 1), face);
