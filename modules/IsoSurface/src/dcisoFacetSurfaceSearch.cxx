@@ -57,7 +57,20 @@ public:
 
   bool Run(std::vector<std::array<std::uint32_t, 3>> & triangles)
   {
-    if (!m_Valid || !Extend())
+    if (!m_Valid)
+    {
+      return false;
+    }
+    // With preferred triangles: a limited discrepancy search first, which leaves the preferred
+    // order at no more than 0, 1, 2, ... choices (a failed search leaves the state as it was).
+    bool found = false;
+    for (int d = 0; !m_Preferred.empty() && !found && d <= 16 && m_NodesLeft > 0; ++d)
+    {
+      m_Discrepancies = d;
+      found = Extend();
+    }
+    m_Discrepancies = -1;
+    if (!found && !Extend())
     {
       return false;
     }
@@ -213,8 +226,14 @@ private:
     }
     const auto [a, b] = bestEdge;
     const std::vector<std::pair<int, int>> open = m_Open;
-    for (const int w : best)
+    for (std::size_t k = 0; k < best.size(); ++k)
     {
+      const int w = best[k];
+      if (k > 0 && m_Discrepancies == 0)
+      {
+        return false;
+      }
+      m_Discrepancies -= (k > 0 && m_Discrepancies > 0) ? 1 : 0;
       const char touched = m_Touched[w];
       m_Touched[w] = 1;
       m_Triangles.push_back({ a, b, w });
@@ -228,6 +247,7 @@ private:
       Use(a, b, w, 0);
       m_Triangles.pop_back();
       m_Touched[w] = touched;
+      m_Discrepancies += (k > 0 && m_Discrepancies >= 0) ? 1 : 0;
     }
     return false;
   }
@@ -327,6 +347,7 @@ private:
   std::vector<char> m_TriangleUsed; // by sorted triple
   std::vector<char> m_Touched;      // on the boundary or in a triangle
   std::vector<int> m_Preferred;     // sorted triples, sorted
+  int m_Discrepancies{ -1 };        // choices left that leave the preferred order (-1: no limit)
   /** Half-edges that still need a triangle: unused boundary edges, and the twins of interior
    * half-edges used once. */
   std::vector<std::pair<int, int>> m_Open;
