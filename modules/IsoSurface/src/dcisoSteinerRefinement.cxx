@@ -549,8 +549,10 @@ public:
         withPoints.vertices.insert(withPoints.vertices.end(), ids.begin(), ids.end());
         withPoints.faces.resize(withPoints.vertices.size(), 0);
         std::size_t nodes = 0;
+        // A stack of rings has a larger search than one or two points.
+        const std::size_t perTry = points.size() > 8 ? 20000 : 2000;
         const bool surface =
-          budget > 0 && FindFacetSurface(withPoints, facets, found, std::min<std::size_t>(budget, 2000), &nodes);
+          budget > 0 && FindFacetSurface(withPoints, facets, found, std::min(budget, perTry), &nodes);
         budget -= std::min(budget, nodes);
         surfaces += surface ? 1 : 0;
         if (onTrial && !surface)
@@ -598,6 +600,19 @@ public:
     for (const auto & ring : loop.tube ? TubeRings(loop) : std::vector<std::vector<Point>>{})
     {
       if (attempt(ring))
+      {
+        return true;
+      }
+    }
+    // A tube whose end cycle hugs a corner (C-vertices hundredths of a voxel from it) has no facet
+    // from that cycle's edges to points along the diagonal: the neighbouring cubes' C-vertices
+    // around the corner are in every sphere through them. Points beside the corner's edges are
+    // reachable, so the cycle is grown about its corner, ring after ring. These stacks get a
+    // budget of their own.
+    budget = 40000;
+    for (const auto & stack : loop.tube ? CornerRings(loop) : std::vector<std::vector<Point>>{})
+    {
+      if (attempt(stack))
       {
         return true;
       }
@@ -1050,6 +1065,87 @@ private:
       }
     }
     return rings;
+  }
+
+  /** Stacks of rings growing from the cube corner each cycle of a tube surrounds (the corner
+   * nearest its centroid): copies of the cycle scaled about that corner by g, g^2, ... (g = 2 or
+   * 1.5; each vertex until it is 0.45 from the corner), pushed into the cube along the corner's
+   * diagonal by a fifth of their distance to it. One stack per cycle, then both. */
+  std::vector<std::vector<Point>> CornerRings(const LoopState & loop) const
+  {
+    std::array<std::vector<std::vector<Point>>, 2> stacks; // per cycle, per growth factor
+    const std::array<double, 2> growth{ 2.0, 1.5 };
+    for (int c = 0; c < 2; ++c)
+    {
+      Point centroid{ 0, 0, 0 };
+      for (const std::uint32_t v : loop.cycles[c])
+      {
+        const Point q = Position(v);
+        for (int a = 0; a < 3; ++a)
+        {
+          centroid[a] += q[a] / double(loop.cycles[c].size());
+        }
+      }
+      Point corner, inward;
+      for (int a = 0; a < 3; ++a)
+      {
+        corner[a] = loop.origin[a] + (centroid[a] - loop.origin[a] < 0.5 ? 0 : 1);
+        inward[a] = (corner[a] == loop.origin[a] ? 1 : -1) / std::sqrt(3.0);
+      }
+      for (const double g : growth)
+      {
+        std::vector<Point> stack;
+        double smallest = 1e300;
+        for (const std::uint32_t v : loop.cycles[c])
+        {
+          const Point q = Position(v);
+          smallest = std::min(smallest, std::hypot(q[0] - corner[0], q[1] - corner[1], q[2] - corner[2]));
+        }
+        for (double scale = g; scale * smallest < 0.45; scale *= g)
+        {
+          for (const std::uint32_t v : loop.cycles[c])
+          {
+            const Point q = Position(v);
+            const double d = std::hypot(q[0] - corner[0], q[1] - corner[1], q[2] - corner[2]);
+            if (scale * d / g >= 0.45)
+            {
+              continue; // reached the cap in an earlier ring
+            }
+            const double k = std::min(scale, 0.45 / d);
+            Point p;
+            for (int a = 0; a < 3; ++a)
+            {
+              p[a] = corner[a] + k * (q[a] - corner[a]) + 0.2 * k * d * inward[a];
+            }
+            if (InsideCube(loop, p))
+            {
+              stack.push_back(p);
+            }
+          }
+        }
+        stacks[c].push_back(std::move(stack));
+      }
+    }
+    std::vector<std::vector<Point>> out;
+    for (std::size_t k = 0; k < growth.size(); ++k)
+    {
+      const auto & a = stacks[0][k];
+      const auto & b = stacks[1][k];
+      for (const auto & one : { a, b })
+      {
+        if (!one.empty())
+        {
+          out.push_back(one);
+        }
+      }
+      if (!a.empty() && !b.empty())
+      {
+        std::vector<Point> both = a;
+        both.insert(both.end(), b.begin(), b.end());
+        out.push_back(both);
+      }
+    }
+    return out;
   }
 
   static bool InsideCube(const LoopState & loop, const Point & p)

@@ -232,6 +232,26 @@ TEST(FacetSurfaceSearch, GivesOnePieceOnly)
   EXPECT_EQ(triangles.size(), 1u);
 }
 
+TEST(ConformingMode, GrowsAThinTubeFromTheCornerItsCycleHugs)
+{
+  // Noise 48^3, seed 6, (6,26): a tube whose end cycle has C-vertices 0.008 voxel from its corner.
+  // No Steiner point along the diagonal makes a facet with that cycle's edges; the stacks grown
+  // about the corner do.
+  auto noise = itk::NoiseImageSource<ImageType>::New();
+  noise->SetSeed(6);
+  noise->SetMinimum(0);
+  noise->SetMaximum(1000);
+  const CorpusEntry entry{ "noise", dciso::RenderPhantom(noise.GetPointer(), { 48, 48, 48 }), 500.0 };
+  const Surface hull = Extract(entry, ConnectednessPair::Pair6_26, TriangulationMode::Hull);
+  const Surface conforming = Extract(entry, ConnectednessPair::Pair6_26, TriangulationMode::Conforming);
+  EXPECT_EQ(conforming.filter->GetNumberOfNonConformingLoops(), 0u);
+  const auto measured = dciso::MeasureDelaunayConformity(conforming.arrays.points, conforming.arrays.triangles);
+  EXPECT_EQ(measured.facets, measured.triangles);
+  EXPECT_TRUE(conforming.report.IsClosedOrientedManifold()) << conforming.report.Summary();
+  EXPECT_EQ(conforming.report.eulerCharacteristic, hull.report.eulerCharacteristic);
+  EXPECT_EQ(conforming.report.numberOfReferencedPoints, conforming.report.numberOfPoints);
+}
+
 TEST(ConformingMode, MergesNeighbouringLoopsWhereOneLoopHasNoSurfaceOfFacets)
 {
   // Two 48^3 noise volumes (what `dciso phantom noise --size 48,48,48 --seed S` writes) where, after
