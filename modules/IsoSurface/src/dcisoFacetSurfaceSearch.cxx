@@ -8,6 +8,29 @@ namespace dciso
 {
 namespace
 {
+/** Union-find over 0 .. n-1. */
+class Pieces
+{
+public:
+  explicit Pieces(std::size_t n)
+    : m_Parent(n)
+  {
+    std::iota(m_Parent.begin(), m_Parent.end(), 0);
+  }
+  int Root(int x)
+  {
+    while (m_Parent[x] != x)
+    {
+      x = m_Parent[x] = m_Parent[m_Parent[x]];
+    }
+    return x;
+  }
+  void Join(int a, int b) { m_Parent[Root(a)] = Root(b); }
+
+private:
+  std::vector<int> m_Parent;
+};
+
 class Search
 {
 public:
@@ -256,16 +279,7 @@ private:
    * asked for (the forbidden edges are marked used but are in no triangle). */
   bool Complete() const
   {
-    std::vector<int> piece(m_N);
-    std::iota(piece.begin(), piece.end(), 0);
-    auto root = [&](int x)
-    {
-      while (piece[x] != x)
-      {
-        x = piece[x] = piece[piece[x]];
-      }
-      return x;
-    };
+    Pieces pieces(m_N);
     std::vector<char> edge(m_N * m_N, 0);
     std::size_t edges = 0;
     for (const auto & t : m_Triangles)
@@ -275,12 +289,12 @@ private:
         const int a = std::min(t[k], t[(k + 1) % 3]), b = std::max(t[k], t[(k + 1) % 3]);
         edges += edge[a * m_N + b] ? 0 : 1;
         edge[a * m_N + b] = 1;
-        piece[root(a)] = root(b);
+        pieces.Join(a, b);
       }
     }
     for (int v = 1; v < int(m_N); ++v)
     {
-      if (root(v) != root(0))
+      if (pieces.Root(v) != pieces.Root(0))
       {
         return false;
       }
@@ -307,26 +321,17 @@ private:
       {
         return false;
       }
-      std::vector<int> parent(m_N);
-      std::iota(parent.begin(), parent.end(), 0);
-      auto find = [&](int x)
-      {
-        while (parent[x] != x)
-        {
-          x = parent[x] = parent[parent[x]];
-        }
-        return x;
-      };
+      Pieces parts(m_N);
       std::vector<char> inLink(m_N, 0);
       for (const auto & e : link)
       {
-        parent[find(e[0])] = find(e[1]);
+        parts.Join(e[0], e[1]);
         inLink[e[0]] = inLink[e[1]] = 1;
       }
       int components = 0;
       for (int x = 0; x < int(m_N); ++x)
       {
-        components += (inLink[x] && find(x) == x) ? 1 : 0;
+        components += (inLink[x] && parts.Root(x) == x) ? 1 : 0;
       }
       if (components != 1)
       {

@@ -232,48 +232,43 @@ TEST(FacetSurfaceSearch, GivesOnePieceOnly)
   EXPECT_EQ(triangles.size(), 1u);
 }
 
-TEST(ConformingMode, GrowsAThinTubeFromTheCornerItsCycleHugs)
+/** Noise 48^3 (what `dciso phantom noise --size 48,48,48 --seed S` writes) in conforming mode:
+ * every triangle a Delaunay facet (on an independent triangulation), no loop left, and hull mode's
+ * closed oriented manifold and Euler characteristic. */
+Surface ExpectConformingNoise48(std::uint64_t seed, ConnectednessPair pair)
 {
-  // Noise 48^3, seed 6, (6,26): a tube whose end cycle has C-vertices 0.008 voxel from its corner.
-  // No Steiner point along the diagonal makes a facet with that cycle's edges; the stacks grown
-  // about the corner do.
   auto noise = itk::NoiseImageSource<ImageType>::New();
-  noise->SetSeed(6);
+  noise->SetSeed(seed);
   noise->SetMinimum(0);
   noise->SetMaximum(1000);
   const CorpusEntry entry{ "noise", dciso::RenderPhantom(noise.GetPointer(), { 48, 48, 48 }), 500.0 };
-  const Surface hull = Extract(entry, ConnectednessPair::Pair6_26, TriangulationMode::Hull);
-  const Surface conforming = Extract(entry, ConnectednessPair::Pair6_26, TriangulationMode::Conforming);
+  const Surface hull = Extract(entry, pair, TriangulationMode::Hull);
+  Surface conforming = Extract(entry, pair, TriangulationMode::Conforming);
   EXPECT_EQ(conforming.filter->GetNumberOfNonConformingLoops(), 0u);
   const auto measured = dciso::MeasureDelaunayConformity(conforming.arrays.points, conforming.arrays.triangles);
   EXPECT_EQ(measured.facets, measured.triangles);
   EXPECT_TRUE(conforming.report.IsClosedOrientedManifold()) << conforming.report.Summary();
   EXPECT_EQ(conforming.report.eulerCharacteristic, hull.report.eulerCharacteristic);
   EXPECT_EQ(conforming.report.numberOfReferencedPoints, conforming.report.numberOfPoints);
+  return conforming;
+}
+
+TEST(ConformingMode, GrowsAThinTubeFromTheCornerItsCycleHugs)
+{
+  // Seed 6, (6,26): a tube whose end cycle has C-vertices 0.008 voxel from its corner. No Steiner
+  // point along the diagonal makes a facet with that cycle's edges; the stacks grown about the
+  // corner do.
+  ExpectConformingNoise48(6, ConnectednessPair::Pair6_26);
 }
 
 TEST(ConformingMode, MergesNeighbouringLoopsWhereOneLoopHasNoSurfaceOfFacets)
 {
-  // Two 48^3 noise volumes (what `dciso phantom noise --size 48,48,48 --seed S` writes) where, after
-  // the Steiner refinement, one thin tube under (6,26) or (26,6) still had triangles that are not
-  // facets: the last resort triangulates it again together with the loops around it.
+  // After the Steiner refinement, one thin tube under (6,26) or (26,6) still had triangles that
+  // are not facets: the last resort triangulates it again together with the loops around it.
   for (const auto & [seed, pair] : { std::pair<std::uint64_t, ConnectednessPair>{ 5, ConnectednessPair::Pair6_26 },
                                      { 4, ConnectednessPair::Pair26_6 } })
   {
     SCOPED_TRACE("seed " + std::to_string(seed) + " pair " + dciso::ToString(pair));
-    auto noise = itk::NoiseImageSource<ImageType>::New();
-    noise->SetSeed(seed);
-    noise->SetMinimum(0);
-    noise->SetMaximum(1000);
-    const CorpusEntry entry{ "noise", dciso::RenderPhantom(noise.GetPointer(), { 48, 48, 48 }), 500.0 };
-    const Surface hull = Extract(entry, pair, TriangulationMode::Hull);
-    const Surface conforming = Extract(entry, pair, TriangulationMode::Conforming);
-    EXPECT_GT(conforming.filter->GetNumberOfMergedPatches(), 0u);
-    EXPECT_EQ(conforming.filter->GetNumberOfNonConformingLoops(), 0u);
-    const auto measured = dciso::MeasureDelaunayConformity(conforming.arrays.points, conforming.arrays.triangles);
-    EXPECT_EQ(measured.facets, measured.triangles);
-    EXPECT_TRUE(conforming.report.IsClosedOrientedManifold()) << conforming.report.Summary();
-    EXPECT_EQ(conforming.report.eulerCharacteristic, hull.report.eulerCharacteristic);
-    EXPECT_EQ(conforming.report.numberOfReferencedPoints, conforming.report.numberOfPoints);
+    EXPECT_GT(ExpectConformingNoise48(seed, pair).filter->GetNumberOfMergedPatches(), 0u);
   }
 }
