@@ -674,10 +674,11 @@ public:
   /** The last resort for a loop left with triangles that are not facets: the patch of it and the
    * loops around it, grown one loop at a time across its boundary edges (across a triangle that is
    * not a facet first), is triangulated again with facets: on the patch's own vertices, else
-   * without its inner Steiner points (a removal destroys no facet elsewhere). The new patch has the
-   * same boundary and Euler characteristic and is one piece, so the surface keeps its topology; it
-   * uses no edge of the surface around it. Nothing is inserted, so no other loop changes. The
-   * patch's triangles go to the first loop of the region, the others are left empty. */
+   * without its inner Steiner points (a removal destroys no facet elsewhere), and while the patch
+   * has at most 3 loops, with new points in the first loop's cube, the loops they break joining the
+   * patch. The new patch has the same boundary and Euler characteristic and is one piece, so the
+   * surface keeps its topology; it uses no edge of the surface around it. No loop outside the patch
+   * changes. The patch's triangles go to the first loop of the region, the others are left empty. */
   bool MergeWithNeighbours(std::size_t i, std::size_t maximumVertices, std::size_t nodeLimit)
   {
     std::vector<std::uint32_t> region{ Absorber(std::uint32_t(i)) };
@@ -715,9 +716,14 @@ public:
           PutBack(region, inner, problem.boundary[0].first);
         }
       }
+      if (!ok && region.size() <= 3 && region[0] == i)
+      {
+        ok = MergeWithPoints(region, found, nodeLimit / 10, maximumVertices);
+      }
       if (ok)
       {
         Loop(region[0]).triangles = found;
+        Register(region[0]);
         for (const std::uint32_t j : region)
         {
           settled[j] = 1;
@@ -735,6 +741,84 @@ public:
       }
       region.push_back(next[0]);
     }
+  }
+
+  /** New points inside the cube of the region's first loop: the first 40 places a repair tries one
+   * point at, then for a tube its rings and corner stacks. The loops outside the region that a set
+   * of points breaks join the region (at most 8 loops in all), and the search looks for the surface
+   * over the grown patch and the points; else the points are taken back. On success `region` is
+   * the grown one and the points stay. */
+  bool MergeWithPoints(std::vector<std::uint32_t> & region,
+                       std::vector<Triangle> & found,
+                       std::size_t nodeLimit,
+                       std::size_t maximumVertices)
+  {
+    const LoopState loop = Loop(region[0]);
+    std::vector<std::vector<Point>> sets;
+    const std::vector<Point> single = Candidates(loop);
+    for (std::size_t k = 0; k < std::min<std::size_t>(single.size(), 40); ++k)
+    {
+      sets.push_back({ single[k] });
+    }
+    if (loop.tube)
+    {
+      for (auto & ring : TubeRings(loop))
+      {
+        sets.push_back(std::move(ring));
+      }
+      for (auto & stack : CornerRings(loop))
+      {
+        sets.push_back(std::move(stack));
+      }
+    }
+    const std::uint32_t near = loop.cycles[0][0];
+    for (const auto & points : sets)
+    {
+      std::vector<std::uint32_t> ids;
+      for (const Point & p : points)
+      {
+        try
+        {
+          ids.push_back(AddPoint(p, near));
+        }
+        catch (const std::invalid_argument &)
+        {
+          break; // on a vertex already
+        }
+      }
+      std::vector<std::uint32_t> grown = region;
+      for (std::size_t k = 0; ids.size() == points.size() && k < ids.size(); ++k)
+      {
+        ForLoopsAround(ids[k],
+                       [&](std::uint32_t j)
+                       {
+                         j = Absorber(j);
+                         if (std::find(grown.begin(), grown.end(), j) == grown.end() && !AllFacets(std::size_t(j)))
+                         {
+                           grown.push_back(j);
+                         }
+                       });
+      }
+      FacetSurfaceProblem problem;
+      std::vector<std::uint32_t> inner, next;
+      if (ids.size() == points.size() && grown.size() <= 8 && PatchProblem(grown, problem, inner, next) &&
+          problem.vertices.size() + ids.size() <= maximumVertices)
+      {
+        problem.vertices.insert(problem.vertices.end(), ids.begin(), ids.end());
+        problem.faces.resize(problem.vertices.size(), 0);
+        if (FindFacetSurface(problem, m_Delaunay, found, nodeLimit))
+        {
+          region = grown;
+          return true;
+        }
+      }
+      while (!ids.empty())
+      {
+        DropLast();
+        ids.pop_back();
+      }
+    }
+    return false;
   }
 
   /** The surface problem of the patch made of the region's loops: its boundary (false if it is not
@@ -1426,8 +1510,8 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
     }
   }
   // The loops around the last round's points, checked once more; every other loop's state is
-  // known. A loop still not made of facets is triangulated again with its neighbours (which inserts
-  // nothing, so it changes no loop outside the patch); then the loops left are counted.
+  // known. A loop still not made of facets is triangulated again with its neighbours (a merge
+  // changes no loop outside its patch); then the loops left are counted.
   markAroundInserted();
   for (std::size_t i = 0; i < numberOfLoops; ++i)
   {

@@ -272,3 +272,11 @@ TEST(ConformingMode, MergesNeighbouringLoopsWhereOneLoopHasNoSurfaceOfFacets)
     EXPECT_GT(ExpectConformingNoise48(seed, pair).filter->GetNumberOfMergedPatches(), 0u);
   }
 }
+
+TEST(ConformingMode, MergesWithNewPointsWhereTheLoopsAroundHaveNoSurfaceOfFacetsEither)
+{
+  // Seed 7, (6,26): two tubes left after the rounds. For one, no patch of 1 to 8 loops around it
+  // has a surface of facets on its vertices without the tube's 6 Steiner points (the searches are
+  // exhaustive there). New points in its cube, with the loops they break in the patch, give one.
+  EXPECT_GT(ExpectConformingNoise48(7, ConnectednessPair::Pair6_26).filter->GetNumberOfMergedPatches(), 0u);
+}
