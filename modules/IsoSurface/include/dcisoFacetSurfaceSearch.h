@@ -37,9 +37,11 @@ struct FacetSurfaceProblem
  * Euler characteristic, on which every vertex of the problem is used and every vertex's link is
  * one cycle (inside) or one path (on the boundary).
  *
- * The search closes the front of unmatched half-edges, most constrained first. It gives up after
- * `nodeLimit` partial surfaces (returns false); `nodesUsed` tells how many it made. Deterministic: the first surface in
- * the order of `vertices`. */
+ * The search closes the front of unmatched half-edges, most constrained first, and never uses a
+ * forbidden edge. With preferred triangles, it tries them first at each half-edge, in a limited
+ * discrepancy search (surfaces that leave that order at 0, 1, ..., 16 choices) before the plain
+ * one. It gives up after `nodeLimit` partial surfaces in all (returns false); `nodesUsed` tells how
+ * many it made. Deterministic: the first surface in the order of `vertices` (preferred first). */
 bool FindFacetSurface(const FacetSurfaceProblem & problem,
                       const FacetQuery & delaunay,
                       std::vector<std::array<std::uint32_t, 3>> & triangles,

@@ -838,13 +838,15 @@ public:
     std::set<std::pair<std::uint32_t, std::uint32_t>> halfEdges, defectEdges;
     // The Delaunay neighbours of the triangles that are not facets: some of them stand in the way.
     std::set<std::uint32_t> near;
-    for (const auto & t : patch)
+    std::vector<char> facet(patch.size());
+    for (std::size_t n = 0; n < patch.size(); ++n)
     {
-      const bool facet = m_Delaunay.IsFacet(t[0], t[1], t[2]);
+      const Triangle & t = patch[n];
+      facet[n] = m_Delaunay.IsFacet(t[0], t[1], t[2]) ? 1 : 0;
       for (int k = 0; k < 3; ++k)
       {
         halfEdges.emplace(t[k], t[(k + 1) % 3]);
-        if (!facet)
+        if (!facet[n])
         {
           defectEdges.emplace(t[(k + 1) % 3], t[k]);
           for (const std::uint32_t w : m_Delaunay.Neighbours(t[k]))
@@ -866,12 +868,12 @@ public:
         }
       }
     }
-    for (const auto & t : patch)
+    for (std::size_t n = 0; n < patch.size(); ++n)
     {
-      problem.vertices.insert(problem.vertices.end(), t.begin(), t.end());
-      if (m_Delaunay.IsFacet(t[0], t[1], t[2]))
+      problem.vertices.insert(problem.vertices.end(), patch[n].begin(), patch[n].end());
+      if (facet[n])
       {
-        problem.preferred.push_back(t);
+        problem.preferred.push_back(patch[n]);
       }
     }
     std::sort(problem.vertices.begin(), problem.vertices.end());
@@ -1065,18 +1067,7 @@ private:
    * inside the cube. */
   std::vector<std::vector<Point>> TubeRings(const LoopState & loop) const
   {
-    std::array<Point, 2> centre{};
-    for (int c = 0; c < 2; ++c)
-    {
-      for (const std::uint32_t v : loop.cycles[c])
-      {
-        const Point q = Position(v);
-        for (int a = 0; a < 3; ++a)
-        {
-          centre[c][a] += q[a] / double(loop.cycles[c].size());
-        }
-      }
-    }
+    const std::array<Point, 2> centre{ Centroid(loop.cycles[0]), Centroid(loop.cycles[1]) };
     auto ring = [&](int c, double t, double factor)
     {
       std::vector<Point> points;
@@ -1161,30 +1152,22 @@ private:
     const std::array<double, 2> growth{ 2.0, 1.5 };
     for (int c = 0; c < 2; ++c)
     {
-      Point centroid{ 0, 0, 0 };
-      for (const std::uint32_t v : loop.cycles[c])
-      {
-        const Point q = Position(v);
-        for (int a = 0; a < 3; ++a)
-        {
-          centroid[a] += q[a] / double(loop.cycles[c].size());
-        }
-      }
+      const Point centroid = Centroid(loop.cycles[c]);
       Point corner, inward;
       for (int a = 0; a < 3; ++a)
       {
         corner[a] = loop.origin[a] + (centroid[a] - loop.origin[a] < 0.5 ? 0 : 1);
         inward[a] = (corner[a] == loop.origin[a] ? 1 : -1) / std::sqrt(3.0);
       }
+      double smallest = 1e300;
+      for (const std::uint32_t v : loop.cycles[c])
+      {
+        const Point q = Position(v);
+        smallest = std::min(smallest, std::hypot(q[0] - corner[0], q[1] - corner[1], q[2] - corner[2]));
+      }
       for (const double g : growth)
       {
         std::vector<Point> stack;
-        double smallest = 1e300;
-        for (const std::uint32_t v : loop.cycles[c])
-        {
-          const Point q = Position(v);
-          smallest = std::min(smallest, std::hypot(q[0] - corner[0], q[1] - corner[1], q[2] - corner[2]));
-        }
         for (double scale = g; scale * smallest < 0.45; scale *= g)
         {
           for (const std::uint32_t v : loop.cycles[c])
@@ -1232,6 +1215,21 @@ private:
     return out;
   }
 
+  /** The mean of the points' positions. */
+  Point Centroid(const std::vector<std::uint32_t> & ids) const
+  {
+    Point c{ 0, 0, 0 };
+    for (const std::uint32_t v : ids)
+    {
+      const Point q = Position(v);
+      for (int a = 0; a < 3; ++a)
+      {
+        c[a] += q[a] / double(ids.size());
+      }
+    }
+    return c;
+  }
+
   static bool InsideCube(const LoopState & loop, const Point & p)
   {
     bool in = true;
@@ -1253,15 +1251,7 @@ private:
     {
       boundary.insert(boundary.end(), cycle.begin(), cycle.end());
     }
-    Point c{ 0, 0, 0 };
-    for (const std::uint32_t v : boundary)
-    {
-      const Point q = Position(v);
-      for (int a = 0; a < 3; ++a)
-      {
-        c[a] += q[a] / double(boundary.size());
-      }
-    }
+    const Point c = Centroid(boundary);
     std::vector<Point> list{ c };
     auto along = [&](const Point & from, const Point & to, double t) {
       return Point{ from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1]), from[2] + t * (to[2] - from[2]) };
