@@ -117,7 +117,6 @@ void SplitTriangleAtEdge(LoopState & loop, std::uint32_t u, std::uint32_t v, std
   throw std::logic_error("a boundary edge of a loop is in none of its triangles");
 }
 
-/** The refinement's state: the loops, the points, and which loops use which vertex. */
 /** The refinement's state: the loops, the points, and which loops use which vertex.
  *
  * Loops are numbered cube after cube (a tube is one loop). Only the loops the refinement touches
@@ -289,6 +288,33 @@ public:
     m_Points.insert(m_Points.end(), p.begin(), p.end());
     inserted.push_back(id);
     return id;
+  }
+
+  /** Adds the points in turn; stops at one that is a vertex already (fewer ids than points). */
+  std::vector<std::uint32_t> AddPoints(const std::vector<Point> & points, std::uint32_t near)
+  {
+    std::vector<std::uint32_t> ids;
+    for (const Point & p : points)
+    {
+      try
+      {
+        ids.push_back(AddPoint(p, near));
+      }
+      catch (const std::invalid_argument &)
+      {
+        break; // on a vertex already
+      }
+    }
+    return ids;
+  }
+
+  /** Takes back the points `ids`, which were added last, and empties it. */
+  void DropLast(std::vector<std::uint32_t> & ids)
+  {
+    for (; !ids.empty(); ids.pop_back())
+    {
+      DropLast();
+    }
   }
 
   /** Takes back the point added last (a rejected candidate). */
@@ -523,17 +549,7 @@ public:
       }
       else
       {
-        for (const Point & p : points)
-        {
-          try
-          {
-            ids.push_back(AddPoint(p, near));
-          }
-          catch (const std::invalid_argument &)
-          {
-            break; // on a vertex already
-          }
-        }
+        ids = AddPoints(points, near);
       }
       // On its conflict zone, the point is not in the triangulation until a surface is found.
       const bool onTrial = zone.has_value();
@@ -581,10 +597,9 @@ public:
           }
         }
       }
-      while (!kept && !ids.empty())
+      if (!kept)
       {
-        DropLast();
-        ids.pop_back();
+        DropLast(ids);
       }
       return kept;
     };
@@ -774,18 +789,7 @@ public:
     const std::uint32_t near = loop.cycles[0][0];
     for (const auto & points : sets)
     {
-      std::vector<std::uint32_t> ids;
-      for (const Point & p : points)
-      {
-        try
-        {
-          ids.push_back(AddPoint(p, near));
-        }
-        catch (const std::invalid_argument &)
-        {
-          break; // on a vertex already
-        }
-      }
+      std::vector<std::uint32_t> ids = AddPoints(points, near);
       std::vector<std::uint32_t> grown = region;
       for (std::size_t k = 0; ids.size() == points.size() && k < ids.size(); ++k)
       {
@@ -812,11 +816,7 @@ public:
           return true;
         }
       }
-      while (!ids.empty())
-      {
-        DropLast();
-        ids.pop_back();
-      }
+      DropLast(ids);
     }
     return false;
   }
