@@ -6,6 +6,7 @@ dciso_add_module(NAME DcisoIsoSurface
     src/dcisoConformingTriangulation.cxx
     src/dcisoSteinerRefinement.cxx
     src/dcisoFacetSurfaceSearch.cxx
+    src/dcisoSubdividedPatch.cxx
     src/itkDelaunayConformingIsoSurfaceFilter.cxx
   DEPENDS DcisoCommon DcisoDelaunay ${ITK_LIBRARIES}
   PRIVATE_DEPENDS CGAL::CGAL)
@@ -17,6 +18,9 @@ target_link_libraries(dciso-print-cube-table PRIVATE DcisoIsoSurface dciso_warni
 dciso_add_test(NAME DcisoIsoSurfaceTableTests
   SOURCES test/dcisoCubeConfigurationTableTest.cxx
   DEPENDS DcisoIsoSurface DcisoDigitalTopology DcisoMeshAnalysis CGAL::CGAL)
+dciso_add_test(NAME DcisoSubdividedPatchTests
+  SOURCES test/dcisoSubdividedPatchTest.cxx
+  DEPENDS DcisoIsoSurface)
 if(TARGET DcisoSyntheticDatasets)
 dciso_add_test(NAME DcisoIsoSurfaceFilterTests
   SOURCES test/itkDelaunayConformingIsoSurfaceFilterTest.cxx test/dcisoIsoSurfaceTestSupport.cxx

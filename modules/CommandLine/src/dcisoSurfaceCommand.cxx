@@ -167,6 +167,7 @@ struct SurfaceJob
       {
         j["steiner_points"] = filter->GetNumberOfSteinerPoints();
         j["merged_patches"] = filter->GetNumberOfMergedPatches();
+        j["subdivided_patches"] = filter->GetNumberOfSubdividedPatches();
         j["non_conforming_loops"] = filter->GetNumberOfNonConformingLoops();
         j["conforming_loops"] = filter->GetNumberOfConformingLoops();
       }

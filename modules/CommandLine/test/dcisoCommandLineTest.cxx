@@ -131,6 +131,7 @@ TEST(CommandLine, SurfaceWritesAMeshAndAReport)
   EXPECT_DOUBLE_EQ(report["delaunay_facet_share"].get<double>(), 1.0);
   EXPECT_EQ(report["non_conforming_loops"], 0);
   EXPECT_EQ(report["merged_patches"], 0); // the last resort is for thin noise tubes, not a torus
+  EXPECT_EQ(report["subdivided_patches"], 0);
   // More work units than cores: the same surface, and nothing on stderr (TBB warns when asked for
   // more threads than it may run).
   const Result many = RunDciso("surface " + P("t.nrrd") + " --level 100 --connectivity 18,6 --threads 64 --quiet -o " +

@@ -59,6 +59,8 @@ struct SteinerRefinementOutcome
   std::uint64_t nonFacetTriangles{ 0 };
   /** Patches of several loops triangulated again together, the last resort. */
   std::uint64_t mergedPatches{ 0 };
+  /** Patches subdivided until every piece is a facet, the resort after the merge. */
+  std::uint64_t subdividedPatches{ 0 };
   int rounds{ 0 };
 };
 
@@ -75,6 +77,9 @@ struct SteinerRefinementOutcome
  *    loop, one that breaks others is kept all the same; they are repaired in turn). A repair that
  *    finds nothing puts the loop back as it was and, if no point made a surface at all, asks for
  *    its least reachable C-edges to be split in the next round.
+ * After the rounds, a loop still not made of facets is triangulated again together with the loops
+ * around it (the merge), and if that fails, its triangles are subdivided, with the loops the new
+ * points break, until every piece is a facet (SubdividedPatch; the surface keeps its shape).
  * Steiner points are added to `delaunay` and appended to `points` (index coordinates; the
  * triangulation holds them times `spacing`); points taken out again are dropped and the ids
  * compacted, in the triangulation too. Rounds stop when nothing is left to fix, or after

@@ -74,6 +74,7 @@ struct IsoSurfaceMesh
   std::uint64_t steinerPoints{ 0 };
   std::uint64_t residualNonConformingLoops{ 0 };
   std::uint64_t mergedPatches{ 0 };
+  std::uint64_t subdividedPatches{ 0 };
   int refinementRounds{ 0 };
   /** The share of the final triangles that are Delaunay facets (triangles and facets; the edge
    * counts are left at 0 here, MeasureDelaunayConformity gives them). */

@@ -91,13 +91,15 @@ public:
   itkGetConstMacro(NumberOfTriangulationFailures, SizeValueType);
   /** Conforming mode: loops of 4 or more (and tubes) triangulated with Delaunay facets directly;
    * Steiner points added where no such triangulation existed; patches of several neighbouring
-   * loops triangulated again together where one loop alone had no surface of facets (the last
-   * resort); loops still not conforming after the refinement (0 unless refinement gave up); and
-   * how many output triangles are Delaunay facets (equal to the number of cells when the surface
-   * conforms). */
+   * loops triangulated again together where one loop alone had no surface of facets (a last
+   * resort); patches subdivided, with points on their own triangles, where no merge found one
+   * (the resort after it); loops still not conforming after the refinement (0 unless refinement
+   * gave up); and how many output triangles are Delaunay facets (equal to the number of cells
+   * when the surface conforms). */
   itkGetConstMacro(NumberOfConformingLoops, SizeValueType);
   itkGetConstMacro(NumberOfSteinerPoints, SizeValueType);
   itkGetConstMacro(NumberOfMergedPatches, SizeValueType);
+  itkGetConstMacro(NumberOfSubdividedPatches, SizeValueType);
   itkGetConstMacro(NumberOfNonConformingLoops, SizeValueType);
   itkGetConstMacro(NumberOfDelaunayFacets, SizeValueType);
   itkGetConstMacro(DelaunaySeconds, double);
@@ -130,6 +132,7 @@ private:
   SizeValueType m_NumberOfNonConformingLoops{ 0 };
   SizeValueType m_NumberOfSteinerPoints{ 0 };
   SizeValueType m_NumberOfMergedPatches{ 0 };
+  SizeValueType m_NumberOfSubdividedPatches{ 0 };
   SizeValueType m_NumberOfDelaunayFacets{ 0 };
   double m_DelaunaySeconds{ 0.0 };
   std::shared_ptr<const dciso::DelaunayTriangulation> m_DelaunayTriangulation;

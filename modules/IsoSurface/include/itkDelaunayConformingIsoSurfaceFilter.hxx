@@ -87,6 +87,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
   m_NumberOfNonConformingLoops = surface.residualNonConformingLoops;
   m_NumberOfSteinerPoints = surface.steinerPoints;
   m_NumberOfMergedPatches = surface.mergedPatches;
+  m_NumberOfSubdividedPatches = surface.subdividedPatches;
   m_NumberOfDelaunayFacets = surface.conformity.facets;
   m_DelaunaySeconds = surface.delaunaySeconds;
   m_DelaunayTriangulation = surface.delaunay;
@@ -161,6 +162,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::PrintSelf(std
   os << indent << "NumberOfNonConformingLoops: " << m_NumberOfNonConformingLoops << std::endl;
   os << indent << "NumberOfSteinerPoints: " << m_NumberOfSteinerPoints << std::endl;
   os << indent << "NumberOfMergedPatches: " << m_NumberOfMergedPatches << std::endl;
+  os << indent << "NumberOfSubdividedPatches: " << m_NumberOfSubdividedPatches << std::endl;
   os << indent << "NumberOfDelaunayFacets: " << m_NumberOfDelaunayFacets << std::endl;
 }
 } // namespace itk

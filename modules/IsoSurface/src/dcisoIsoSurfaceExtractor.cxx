@@ -363,6 +363,7 @@ private:
       mesh.residualNonConformingLoops = refined.residualLoops;
       mesh.refinementRounds = refined.rounds;
       mesh.mergedPatches = refined.mergedPatches;
+      mesh.subdividedPatches = refined.subdividedPatches;
       mesh.refinementSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - refinementStart).count();
       mesh.conformity.triangles = mesh.NumberOfTriangles();

@@ -280,3 +280,13 @@ TEST(ConformingMode, MergesWithNewPointsWhereTheLoopsAroundHaveNoSurfaceOfFacets
   // exhaustive there). New points in its cube, with the loops they break in the patch, give one.
   EXPECT_GT(ExpectConformingNoise48(7, ConnectednessPair::Pair6_26).filter->GetNumberOfMergedPatches(), 0u);
 }
+
+TEST(ConformingMode, SubdividesATubeThatNoMergeCanTriangulateWithFacets)
+{
+  // Seed 22, (26,6): two thin tubes along a cube diagonal are left after the merges (their patches
+  // outgrow 64 vertices). Subdividing their triangles, with the loops the new points break, makes
+  // every piece a facet.
+  const Surface conforming = ExpectConformingNoise48(22, ConnectednessPair::Pair26_6);
+  EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
+  EXPECT_GT(conforming.filter->GetNumberOfMergedPatches(), 0u);
+}
