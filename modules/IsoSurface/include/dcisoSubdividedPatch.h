@@ -39,6 +39,9 @@ public:
   const Triangle & operator[](std::size_t k) const { return m_Triangles[k]; }
   std::uint32_t Owner(std::size_t k) const { return m_Owner[k]; }
 
+  /** The triangles with vertex v. */
+  const std::vector<std::uint32_t> & Around(std::uint32_t v) const;
+
   /** The triangle with half-edge a -> b, or -1. */
   long Find(std::uint32_t a, std::uint32_t b) const;
 
@@ -71,6 +74,7 @@ private:
   /** Which added triangle each triangle is a piece of. */
   std::vector<std::uint32_t> m_Facet;
   std::unordered_map<std::uint64_t, std::uint32_t> m_HalfEdges;
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_Around;
   std::vector<std::size_t> m_Changed;
 };
 } // namespace dciso

@@ -9,6 +9,7 @@
 #include <map>
 #include <numeric>
 #include <optional>
+#include <queue>
 #include <set>
 #include <unordered_map>
 #include <stdexcept>
@@ -833,14 +834,17 @@ public:
   {
     SubdividedPatch patch([&](std::uint32_t v) { return Physical(v); });
     std::map<std::uint32_t, LoopState> saved;
-    // Per piece: its circumradius if it is not a facet, else -1.
+    // Per piece: its circumradius if it is not a facet, else -1; and the pieces that are not
+    // facets, largest first (lowest index among equals; entries whose piece changed are skipped).
     std::vector<double> defect;
+    std::priority_queue<std::pair<double, long>> queue;
     auto check = [&](std::size_t k)
     {
       double radius = -1;
       if (!m_Delaunay.IsFacet(patch[k][0], patch[k][1], patch[k][2]))
       {
         SubdividedPatch::Circumcentre(Physical(patch[k][0]), Physical(patch[k][1]), Physical(patch[k][2]), radius);
+        queue.emplace(radius, -long(k));
       }
       defect[k] = radius;
     };
@@ -892,12 +896,15 @@ public:
     checkChanged();
     for (;;)
     {
-      const auto worst = std::max_element(defect.begin(), defect.end());
-      if (worst == defect.end() || *worst < 0)
+      while (!queue.empty() && defect[std::size_t(-queue.top().second)] != queue.top().first)
+      {
+        queue.pop();
+      }
+      if (queue.empty())
       {
         break;
       }
-      const std::size_t k = std::size_t(worst - defect.begin());
+      const std::size_t k = std::size_t(-queue.top().second);
       const Triangle t = patch[k];
       int edge = -1;
       const Point at = SubdivisionPoint(t, firstAdded, edge);
@@ -929,11 +936,14 @@ public:
       std::vector<std::uint32_t> around = m_Delaunay.Neighbours(id);
       std::sort(around.begin(), around.end());
       auto near = [&](std::uint32_t v) { return std::binary_search(around.begin(), around.end(), v); };
-      for (std::size_t n = 0; n < patch.Size(); ++n)
+      for (const std::uint32_t v : around)
       {
-        if (defect[n] < 0 && near(patch[n][0]) && near(patch[n][1]) && near(patch[n][2]))
+        for (const std::uint32_t n : patch.Around(v))
         {
-          check(n);
+          if (defect[n] < 0 && near(patch[n][0]) && near(patch[n][1]) && near(patch[n][2]))
+          {
+            check(n);
+          }
         }
       }
       ForLoopsAround(id,

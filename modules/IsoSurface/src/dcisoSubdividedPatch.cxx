@@ -1,5 +1,6 @@
 #include "dcisoSubdividedPatch.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -79,12 +80,20 @@ long SubdividedPatch::Find(std::uint32_t a, std::uint32_t b) const
   return found == m_HalfEdges.end() ? -1 : long(found->second);
 }
 
+const std::vector<std::uint32_t> & SubdividedPatch::Around(std::uint32_t v) const
+{
+  static const std::vector<std::uint32_t> none;
+  const auto found = m_Around.find(v);
+  return found == m_Around.end() ? none : found->second;
+}
+
 void SubdividedPatch::Set(std::size_t k, const Triangle & t)
 {
   m_Triangles[k] = t;
   for (int e = 0; e < 3; ++e)
   {
     m_HalfEdges[Key(t[e], t[(e + 1) % 3])] = std::uint32_t(k);
+    m_Around[t[e]].push_back(std::uint32_t(k));
   }
   m_Changed.push_back(k);
 }
@@ -95,6 +104,8 @@ void SubdividedPatch::Unset(std::size_t k)
   for (int e = 0; e < 3; ++e)
   {
     m_HalfEdges.erase(Key(t[e], t[(e + 1) % 3]));
+    auto & around = m_Around[t[e]];
+    around.erase(std::find(around.begin(), around.end(), std::uint32_t(k)));
   }
 }
 
