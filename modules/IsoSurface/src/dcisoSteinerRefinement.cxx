@@ -890,7 +890,6 @@ public:
       return patch.Find(b, a) >= 0;
     };
     std::vector<std::uint32_t> added;
-    const std::uint32_t firstAdded = std::uint32_t(m_Points.size() / 3);
     bool ok = true;
     pull(std::uint32_t(i));
     checkChanged();
@@ -907,7 +906,7 @@ public:
       const std::size_t k = std::size_t(-queue.top().second);
       const Triangle t = patch[k];
       int edge = -1;
-      const Point at = SubdivisionPoint(t, firstAdded, edge);
+      const Point at = SubdivisionPoint(t, edge);
       std::uint32_t id = 0;
       ok = added.size() < maximumPoints && (edge < 0 || pullAcross(t[edge], t[(edge + 1) % 3]));
       try
@@ -984,11 +983,9 @@ public:
   /** Where a subdivision puts its next point for piece t (index coordinates); `edge` is the edge
    * split (t[edge] to t[edge + 1]), or -1 for a point inside t. The longest edge of t that is not
    * a Delaunay edge; else t's circumcentre if it lies inside t and in no edge's diametral ball
-   * (else a sliver); else the edge whose ball it is in, or t's longest edge. An edge from a vertex
-   * the patch had to a new one is split at a power of two from the old vertex (Ruppert's
-   * concentric shells: the points around a vertex with small angles lie on common spheres), any
-   * other at its midpoint. */
-  Point SubdivisionPoint(const Triangle & t, std::uint32_t firstAdded, int & edge) const
+   * (else a sliver); else the edge whose ball it is in, or t's longest edge. Edges are split at
+   * their midpoints. */
+  Point SubdivisionPoint(const Triangle & t, int & edge) const
   {
     auto length = [&](int e)
     {
@@ -1027,15 +1024,7 @@ public:
       }
     }
     const Point p = Position(t[edge]), q = Position(t[(edge + 1) % 3]);
-    const bool oldP = t[edge] < firstAdded, oldQ = t[(edge + 1) % 3] < firstAdded;
-    double f = 0.5;
-    if (oldP != oldQ)
-    {
-      const double l = length(edge);
-      const double d = std::exp2(std::round(std::log2(0.5 * l)));
-      f = oldP ? d / l : 1 - d / l;
-    }
-    return { p[0] + f * (q[0] - p[0]), p[1] + f * (q[1] - p[1]), p[2] + f * (q[2] - p[2]) };
+    return { 0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2]) };
   }
 
   /** Vertex v in physical coordinates, as the triangulation holds it. */
