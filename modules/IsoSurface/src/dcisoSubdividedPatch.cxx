@@ -187,9 +187,13 @@ void SubdividedPatch::Legalize(std::uint32_t x, std::uint32_t y, std::uint32_t p
   {
     return;
   }
-  // The quadrilateral x, d, y, p must be convex: both new triangles face the old one's way.
+  // The quadrilateral x, d, y, p must be convex: both new triangles face the old one's way, each
+  // with an area of at least a millionth of the old one's (not three points on a line, which
+  // rounding can make look convex).
   const Point normal = Cross(Minus(py, px), Minus(pp, px));
-  if (Dot(Cross(Minus(pd, px), Minus(pp, px)), normal) <= 0 || Dot(Cross(Minus(py, pd), Minus(pp, pd)), normal) <= 0)
+  const double least = 1e-6 * Dot(normal, normal);
+  if (!(Dot(Cross(Minus(pd, px), Minus(pp, px)), normal) > least) ||
+      !(Dot(Cross(Minus(py, pd), Minus(pp, pd)), normal) > least))
   {
     return;
   }
