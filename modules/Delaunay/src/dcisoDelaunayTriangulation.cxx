@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <numeric>
 #include <array>
 #include <stdexcept>
 #include <utility>
@@ -531,33 +532,54 @@ DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delau
                                              std::size_t numberOfTriangles)
 {
   DelaunayConformity c;
-  // Each edge with a flag: is it a side of a triangle that is a facet (then it is a Delaunay edge,
-  // with no question to CGAL)?
-  std::vector<std::array<std::uint32_t, 3>> edges;
-  edges.reserve(3 * numberOfTriangles);
-  for (std::size_t t = 0; t < 3 * numberOfTriangles; t += 3)
+  c.triangles = numberOfTriangles;
+  // The facet questions in parallel (queries are thread-safe).
+  std::vector<char> facet(numberOfTriangles, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, numberOfTriangles, 4096),
+                    [&](const tbb::blocked_range<std::size_t> & range)
+                    {
+                      for (std::size_t t = range.begin(); t < range.end(); ++t)
+                      {
+                        facet[t] = delaunay.IsFacet(triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]);
+                      }
+                    });
+  c.facets = std::size_t(std::count(facet.begin(), facet.end(), char(1)));
+  // Each edge {a, b} (a < b) listed at a, with a flag: is it a side of a facet (then it is a
+  // Delaunay edge, with no question to CGAL)? A counting sort by a, then small sorts.
+  std::uint32_t numberOfVertices = 0;
+  for (std::size_t i = 0; i < 3 * numberOfTriangles; ++i)
   {
-    ++c.triangles;
-    const bool facet = delaunay.IsFacet(triangles[t], triangles[t + 1], triangles[t + 2]);
-    c.facets += facet;
-    for (int k = 0; k < 3; ++k)
+    numberOfVertices = std::max(numberOfVertices, triangles[i] + 1);
+  }
+  std::vector<std::size_t> offsets(std::size_t(numberOfVertices) + 1, 0);
+  for (std::size_t i = 0; i < 3 * numberOfTriangles; ++i)
+  {
+    ++offsets[std::size_t(std::min(triangles[i], triangles[i - i % 3 + (i + 1) % 3])) + 1];
+  }
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  std::vector<std::array<std::uint32_t, 2>> edges(3 * numberOfTriangles); // (b, 0 if in a facet)
+  {
+    std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t i = 0; i < 3 * numberOfTriangles; ++i)
     {
-      const std::uint32_t a = triangles[t + k], b = triangles[t + (k + 1) % 3];
-      // Flag 0 sorts first: the first copy of an edge says whether any of its triangles is a facet.
-      edges.push_back({ std::min(a, b), std::max(a, b), facet ? 0u : 1u });
+      const std::uint32_t a = triangles[i], b = triangles[i - i % 3 + (i + 1) % 3];
+      edges[fill[std::min(a, b)]++] = { std::max(a, b), facet[i / 3] ? 0u : 1u };
     }
   }
-  std::sort(edges.begin(), edges.end());
-  std::array<std::uint32_t, 2> previous{ UINT32_MAX, UINT32_MAX };
-  for (const auto & [a, b, notInFacet] : edges)
+  for (std::uint32_t a = 0; a < numberOfVertices; ++a)
   {
-    if (a == previous[0] && b == previous[1])
+    const auto begin = edges.begin() + std::ptrdiff_t(offsets[a]), end = edges.begin() + std::ptrdiff_t(offsets[a + 1]);
+    // Flag 0 sorts first: the first copy of an edge says whether any of its triangles is a facet.
+    std::sort(begin, end);
+    for (auto it = begin; it != end; ++it)
     {
-      continue;
+      if (it != begin && (*it)[0] == (*(it - 1))[0])
+      {
+        continue;
+      }
+      ++c.edges;
+      c.delaunayEdges += ((*it)[1] == 0 || delaunay.IsEdge(a, (*it)[0])) ? 1 : 0;
     }
-    previous = { a, b };
-    ++c.edges;
-    c.delaunayEdges += (notInFacet == 0 || delaunay.IsEdge(a, b)) ? 1 : 0;
   }
   return c;
 }

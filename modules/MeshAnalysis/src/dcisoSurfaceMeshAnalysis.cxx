@@ -98,45 +98,7 @@ SurfaceMeshReport AnalyzeSurfaceMesh(const std::vector<double> & points, const s
     }
   }
 
-  // Edges: each directed half-edge as (min, max, direction bit).
-  std::vector<std::uint64_t> halfEdges;
-  halfEdges.reserve(3 * nTriangles);
-  for (std::size_t t = 0; t < nTriangles; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const std::uint64_t a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
-      const std::uint64_t lo = std::min(a, b), hi = std::max(a, b);
-      halfEdges.push_back((lo << 33) | (hi << 1) | (a < b ? 0u : 1u));
-    }
-  }
-  std::sort(halfEdges.begin(), halfEdges.end());
-  for (std::size_t i = 0; i < halfEdges.size();)
-  {
-    std::size_t j = i;
-    while (j < halfEdges.size() && (halfEdges[j] >> 1) == (halfEdges[i] >> 1))
-    {
-      ++j;
-    }
-    const std::size_t count = j - i;
-    ++report.numberOfEdges;
-    if (count == 1)
-    {
-      ++report.boundaryEdges;
-    }
-    else if (count > 2)
-    {
-      ++report.nonManifoldEdges;
-    }
-    else if ((halfEdges[i] & 1u) == (halfEdges[i + 1] & 1u))
-    {
-      ++report.misorientedEdges;
-    }
-    i = j;
-  }
-
-  // Vertex fans: the link of v is the set of directed edges (b -> c) of its triangles (v, b, c);
-  // a manifold vertex has them forming exactly one cycle.
+  // Per vertex v, its triangles (v, b, c) as link edges b -> c (a counting sort by vertex).
   std::vector<std::uint32_t> offsets(nPoints + 1, 0);
   for (const std::uint32_t id : triangles)
   {
@@ -155,6 +117,51 @@ SurfaceMeshReport AnalyzeSurfaceMesh(const std::vector<double> & points, const s
       }
     }
   }
+  // Every triangle on an edge {v, w} (v <= w) has v, so v's link edges give them all: (v, w, c)
+  // has the half-edge v -> w, (v, b, w) the half-edge w -> v (a loop v -> v is counted once).
+  std::vector<std::array<std::uint32_t, 2>> around; // (w, 0 for v -> w or 1 for w -> v)
+  for (std::size_t v = 0; v < nPoints; ++v)
+  {
+    around.clear();
+    for (std::uint32_t k = offsets[v]; k < offsets[v + 1]; ++k)
+    {
+      const auto [b, c] = link[k];
+      if (b >= v)
+      {
+        around.push_back({ b, 0u });
+      }
+      if (c > v)
+      {
+        around.push_back({ c, 1u });
+      }
+    }
+    std::sort(around.begin(), around.end());
+    for (std::size_t i = 0; i < around.size();)
+    {
+      std::size_t j = i, forward = 0;
+      for (; j < around.size() && around[j][0] == around[i][0]; ++j)
+      {
+        forward += around[j][1] == 0 ? 1 : 0;
+      }
+      const std::size_t count = j - i;
+      ++report.numberOfEdges;
+      if (count == 1)
+      {
+        ++report.boundaryEdges;
+      }
+      else if (count > 2)
+      {
+        ++report.nonManifoldEdges;
+      }
+      else if (forward != 1)
+      {
+        ++report.misorientedEdges;
+      }
+      i = j;
+    }
+  }
+
+  // Vertex fans: a manifold vertex has its link edges forming exactly one cycle.
   for (std::size_t v = 0; v < nPoints; ++v)
   {
     const std::uint32_t begin = offsets[v], end = offsets[v + 1];
@@ -163,46 +170,47 @@ SurfaceMeshReport AnalyzeSurfaceMesh(const std::vector<double> & points, const s
       continue;
     }
     ++report.numberOfReferencedPoints;
-    auto fan = std::vector<std::array<std::uint32_t, 2>>(link.begin() + begin, link.begin() + end);
-    std::sort(fan.begin(), fan.end());
+    const auto fan = link.begin() + begin, fanEnd = link.begin() + end;
+    std::sort(fan, fanEnd);
     bool ok = true;
-    for (std::size_t i = 1; i < fan.size() && ok; ++i)
+    for (auto it = fan + 1; it < fanEnd && ok; ++it)
     {
-      ok = fan[i][0] != fan[i - 1][0]; // each link vertex starts one link edge
+      ok = (*it)[0] != (*(it - 1))[0]; // each link vertex starts one link edge
     }
     if (ok)
     {
       // Walk the cycle from the first link edge; it must visit every link edge.
+      const std::size_t size = end - begin;
       std::size_t steps = 0;
-      std::uint32_t current = fan[0][0];
+      std::uint32_t current = (*fan)[0];
       do
       {
-        const auto it = std::lower_bound(fan.begin(), fan.end(), std::array<std::uint32_t, 2>{ current, 0u });
-        if (it == fan.end() || (*it)[0] != current)
+        const auto it = std::lower_bound(fan, fanEnd, std::array<std::uint32_t, 2>{ current, 0u });
+        if (it == fanEnd || (*it)[0] != current)
         {
           ok = false;
           break;
         }
         current = (*it)[1];
         ++steps;
-      } while (current != fan[0][0] && steps <= fan.size());
-      ok = ok && steps == fan.size();
+      } while (current != (*fan)[0] && steps <= size);
+      ok = ok && steps == size;
     }
     report.nonManifoldVertices += ok ? 0 : 1;
   }
   report.eulerCharacteristic = static_cast<long long>(report.numberOfReferencedPoints) -
                                static_cast<long long>(report.numberOfEdges) + static_cast<long long>(nTriangles);
 
-  // Duplicate points.
-  std::vector<std::uint32_t> order(nPoints);
-  std::iota(order.begin(), order.end(), 0u);
-  auto key = [&](std::uint32_t i) {
-    return std::array<double, 3>{ points[3 * i], points[3 * i + 1], points[3 * i + 2] };
-  };
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
-  for (std::size_t i = 1; i < order.size(); ++i)
+  // Duplicate points: equal coordinates next to each other once sorted.
+  std::vector<std::pair<std::array<double, 3>, std::uint32_t>> sorted(nPoints);
+  for (std::size_t i = 0; i < nPoints; ++i)
   {
-    report.duplicatePoints += key(order[i]) == key(order[i - 1]) ? 1 : 0;
+    sorted[i] = { { points[3 * i], points[3 * i + 1], points[3 * i + 2] }, std::uint32_t(i) };
+  }
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+  {
+    report.duplicatePoints += sorted[i].first == sorted[i - 1].first ? 1 : 0;
   }
 
   // Connected components of the triangles.

@@ -64,7 +64,25 @@ TEST(SurfaceMeshAnalysis, DetectsEveryDefect)
 
   auto degenerate = t;
   degenerate.insert(degenerate.end(), { 0, 1, 1 });
-  EXPECT_EQ(dciso::AnalyzeSurfaceMesh(p, degenerate).degenerateTriangles, 1u);
+  const auto d = dciso::AnalyzeSurfaceMesh(p, degenerate);
+  EXPECT_EQ(d.degenerateTriangles, 1u);
+  // Edge 0-1 now has four triangles; the loop 1-1 has one.
+  EXPECT_EQ(d.numberOfEdges, 19u);
+  EXPECT_EQ(d.nonManifoldEdges, 1u);
+  EXPECT_EQ(d.boundaryEdges, 1u);
+
+  // A fin on edge 0-1: three triangles there, two new boundary edges.
+  auto fin = t;
+  auto pf = p;
+  pf.insert(pf.end(), { 0.5, -1.0, 0.0 });
+  fin.insert(fin.end(), { 0, 1, 8 });
+  const auto e = dciso::AnalyzeSurfaceMesh(pf, fin);
+  EXPECT_EQ(dciso::AnalyzeSurfaceMesh(p, t).numberOfEdges, 18u);
+  EXPECT_EQ(e.numberOfEdges, 20u);
+  EXPECT_EQ(e.nonManifoldEdges, 1u);
+  EXPECT_EQ(e.boundaryEdges, 2u);
+  EXPECT_EQ(e.misorientedEdges, 0u);
+  EXPECT_EQ(e.eulerCharacteristic, 9 - 20 + 13);
 }
 
 TEST(SurfaceMeshAnalysis, WindingNumberIsOneInsideAndZeroOutside)
