@@ -157,6 +157,26 @@ TEST(CommandLine, SurfaceWritesAMeshAndAReport)
   EXPECT_TRUE(fs::exists(P("lab.stl")));
 }
 
+TEST(CommandLine, ConformsWhereAMergeReachesAWholeComponentOfTheSurface)
+{
+  // Integer values 0..4 (level 2, exact ties) on voxels of 0.7 x 1 x 1.6 mm, under (18,6): a merge
+  // grew to a closed component of the surface, with no boundary, and the CLI crashed there. Such
+  // a component is now left to the subdivision.
+  ASSERT_EQ(RunDciso("phantom noise --size 24,24,24 --seed 4 --spacing 0.7,1,1.6 --pixel-type uchar --range 0,5 -o " +
+                     P("q.nrrd"))
+              .exitCode,
+            0);
+  const Result r = RunDciso("surface " + P("q.nrrd") + " --level 2 --connectivity 18,6 --quiet -o " + P("q.vtp") +
+                            " --report " + P("q-report.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto report = nlohmann::json::parse(Slurp(P("q-report.json")));
+  EXPECT_TRUE(report["closed_oriented_manifold"].get<bool>());
+  EXPECT_EQ(report["euler_characteristic"], report["euler_characteristic_digital"]);
+  EXPECT_EQ(report["delaunay_facets"], report["triangles"]);
+  EXPECT_EQ(report["non_conforming_loops"], 0);
+  EXPECT_GT(report["subdivided_patches"].get<int>(), 0);
+}
+
 TEST(CommandLine, UsageErrorsExitTwoAndNameTheArgument)
 {
   ExpectRefused("frobnicate", 2, "unknown command 'frobnicate'");

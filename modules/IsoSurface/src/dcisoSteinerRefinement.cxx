@@ -1035,9 +1035,9 @@ public:
   }
 
   /** The surface problem of the patch made of the region's loops: its boundary (false if it is not
-   * simple), its vertices, its Euler characteristic, and the edges of the surface around it. Also
-   * the patch's Steiner points off its boundary, and the loops across its boundary edges, those
-   * across a triangle that is not a facet first. */
+   * simple, or if there is none: a closed component is left to the subdivision), its vertices, its Euler
+   * characteristic, and the edges of the surface around it. Also the patch's Steiner points off its boundary, and the
+   * loops across its boundary edges, those across a triangle that is not a facet first. */
   bool PatchProblem(const std::vector<std::uint32_t> & region,
                     FacetSurfaceProblem & problem,
                     std::vector<std::uint32_t> & inner,
@@ -1080,6 +1080,10 @@ public:
           return false;
         }
       }
+    }
+    if (problem.boundary.empty())
+    {
+      return false; // the region is a whole component of the surface, with nothing around it
     }
     for (std::size_t n = 0; n < patch.size(); ++n)
     {
