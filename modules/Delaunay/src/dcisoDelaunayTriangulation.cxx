@@ -362,6 +362,9 @@ std::vector<std::uint32_t> DelaunayTriangulation::Neighbours(std::uint32_t id) c
   {
     ids.push_back(v->info());
   }
+  // In id order: CGAL's order follows its cells' memory, which a parallel build leaves to the
+  // thread schedule, and the refinement must not depend on it.
+  std::sort(ids.begin(), ids.end());
   return ids;
 }
 
