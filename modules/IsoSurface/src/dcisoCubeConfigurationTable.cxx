@@ -1,5 +1,7 @@
 #include "dcisoCubeConfigurationTable.h"
 
+#include "dcisoVector3.h"
+
 #include <bitset>
 #include <sstream>
 #include <stdexcept>
@@ -53,21 +55,6 @@ Vec EdgeMidpoint(int e)
   Vec p = CornerPoint(edge.corner0);
   p[edge.axis] = 0.5;
   return p;
-}
-
-Vec Sub(const Vec & a, const Vec & b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-
-Vec Cross(const Vec & a, const Vec & b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-
-double Dot(const Vec & a, const Vec & b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
 bool IsInner(unsigned configuration, int corner)
@@ -144,7 +131,7 @@ CubeConfiguration GenerateConfiguration(unsigned configuration, ConnectednessPai
         const Vec m1 = EdgeMidpoint(e1);
         const Vec m2 = EdgeMidpoint(e2);
         // Seen from outside, left of the direction m1 -> m2 is normal x (m2 - m1).
-        const bool referenceOnLeft = Dot(Cross(normal, Sub(m2, m1)), Sub(CornerPoint(reference), m1)) > 0;
+        const bool referenceOnLeft = Dot(Cross(normal, Subtract(m2, m1)), Subtract(CornerPoint(reference), m1)) > 0;
         // Outer side on the left.
         if (referenceOnLeft == IsInner(configuration, reference))
         {

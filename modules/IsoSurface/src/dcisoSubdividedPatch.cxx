@@ -1,34 +1,18 @@
 #include "dcisoSubdividedPatch.h"
 
+#include "dcisoVector3.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace dciso
 {
-namespace
-{
 using Point = SubdividedPatch::Point;
-
-Point Minus(const Point & a, const Point & b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-
-Point Cross(const Point & a, const Point & b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-
-double Dot(const Point & a, const Point & b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-} // namespace
 
 Point SubdividedPatch::Circumcentre(const Point & a, const Point & b, const Point & c, double & radius)
 {
-  const Point u = Minus(b, a), v = Minus(c, a);
+  const Point u = Subtract(b, a), v = Subtract(c, a);
   const Point n = Cross(u, v);
   const double nn = Dot(n, n);
   const double uu = Dot(u, u), vv = Dot(v, v);
@@ -40,7 +24,7 @@ Point SubdividedPatch::Circumcentre(const Point & a, const Point & b, const Poin
     return a;
   }
   const Point centre{ a[0] + offset[0] / (2 * nn), a[1] + offset[1] / (2 * nn), a[2] + offset[2] / (2 * nn) };
-  const Point r = Minus(centre, a);
+  const Point r = Subtract(centre, a);
   radius = std::sqrt(Dot(r, r));
   return centre;
 }
@@ -50,14 +34,14 @@ bool SubdividedPatch::InnerCircumcentre(const Point & a, const Point & b, const 
   double radius = 0;
   centre = Circumcentre(a, b, c, radius);
   const Point corners[3] = { a, b, c };
-  const Point normal = Cross(Minus(b, a), Minus(c, a));
+  const Point normal = Cross(Subtract(b, a), Subtract(c, a));
   bool inside = Dot(normal, normal) > 0;
   for (int e = 0; e < 3; ++e)
   {
     const Point & p = corners[e];
     const Point & q = corners[(e + 1) % 3];
     // Twice the area of (p, q, centre) against the triangle's, along its normal.
-    inside = inside && Dot(Cross(Minus(q, p), Minus(centre, p)), normal) > 1e-3 * Dot(normal, normal);
+    inside = inside && Dot(Cross(Subtract(q, p), Subtract(centre, p)), normal) > 1e-3 * Dot(normal, normal);
   }
   return inside;
 }
@@ -182,7 +166,7 @@ void SubdividedPatch::Legalize(std::uint32_t x, std::uint32_t y, std::uint32_t p
   const Point px = m_Position(x), py = m_Position(y), pp = m_Position(p), pd = m_Position(d);
   double radius = 0;
   const Point centre = Circumcentre(px, py, pp, radius);
-  const Point r = Minus(pd, centre);
+  const Point r = Subtract(pd, centre);
   if (!(Dot(r, r) < radius * radius * (1 - 1e-9)))
   {
     return;
@@ -190,10 +174,10 @@ void SubdividedPatch::Legalize(std::uint32_t x, std::uint32_t y, std::uint32_t p
   // The quadrilateral x, d, y, p must be convex: both new triangles face the old one's way, each
   // with an area of at least a millionth of the old one's (not three points on a line, which
   // rounding can make look convex).
-  const Point normal = Cross(Minus(py, px), Minus(pp, px));
+  const Point normal = Cross(Subtract(py, px), Subtract(pp, px));
   const double least = 1e-6 * Dot(normal, normal);
-  if (!(Dot(Cross(Minus(pd, px), Minus(pp, px)), normal) > least) ||
-      !(Dot(Cross(Minus(py, pd), Minus(pp, pd)), normal) > least))
+  if (!(Dot(Cross(Subtract(pd, px), Subtract(pp, px)), normal) > least) ||
+      !(Dot(Cross(Subtract(py, pd), Subtract(pp, pd)), normal) > least))
   {
     return;
   }

@@ -1,4 +1,5 @@
 #include "dcisoSubdividedPatch.h"
+#include "dcisoVector3.h"
 
 #include <gtest/gtest.h>
 
@@ -9,19 +10,11 @@
 
 namespace
 {
+using dciso::Cross;
 using dciso::SubdividedPatch;
+using dciso::Subtract;
 using Point = SubdividedPatch::Point;
 using Triangle = SubdividedPatch::Triangle;
-
-Point Minus(const Point & a, const Point & b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-
-Point Cross(const Point & a, const Point & b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
 
 double Norm(const Point & a)
 {
@@ -45,7 +38,7 @@ struct Surface
     for (std::size_t k = 0; k < patch.Size(); ++k)
     {
       const Triangle & t = patch[k];
-      area += 0.5 * Norm(Cross(Minus(points[t[1]], points[t[0]]), Minus(points[t[2]], points[t[0]])));
+      area += 0.5 * Norm(Cross(Subtract(points[t[1]], points[t[0]]), Subtract(points[t[2]], points[t[0]])));
     }
     return area;
   }
@@ -147,7 +140,7 @@ TEST(SubdividedPatch, SplitsKeepAClosedOrientedSurfaceWithItsAreaAndVolume)
   {
     const Triangle & t = s.patch[k];
     EXPECT_EQ(s.patch.Owner(k), 7u);
-    const Point normal = Cross(Minus(s.points[t[1]], s.points[t[0]]), Minus(s.points[t[2]], s.points[t[0]]));
+    const Point normal = Cross(Subtract(s.points[t[1]], s.points[t[0]]), Subtract(s.points[t[2]], s.points[t[0]]));
     const Point centroid{ s.points[t[0]][0] + s.points[t[1]][0] + s.points[t[2]][0],
                           s.points[t[0]][1] + s.points[t[1]][1] + s.points[t[2]][1],
                           s.points[t[0]][2] + s.points[t[1]][2] + s.points[t[2]][2] };
@@ -179,7 +172,7 @@ TEST(SubdividedPatch, KeepsThePiecesOfOneTriangleDelaunayAndNeverFlipsAnEdgeBetw
       {
         const Point & u = s.points[t[e]];
         const Point & v = s.points[t[(e + 1) % 3]];
-        inside = inside && Cross(Minus(v, u), Minus(p, u))[2] > 1e-3;
+        inside = inside && Cross(Subtract(v, u), Subtract(p, u))[2] > 1e-3;
       }
       if (inside)
       {
@@ -208,7 +201,7 @@ TEST(SubdividedPatch, KeepsThePiecesOfOneTriangleDelaunayAndNeverFlipsAnEdgeBetw
     {
       if (v != t[0] && v != t[1] && v != t[2])
       {
-        EXPECT_GE(Norm(Minus(s.points[v], centre)), radius * (1 - 1e-9)) << "piece " << k << ", point " << v;
+        EXPECT_GE(Norm(Subtract(s.points[v], centre)), radius * (1 - 1e-9)) << "piece " << k << ", point " << v;
       }
     }
   }
