@@ -63,7 +63,8 @@ public:
    * 0, 1, ... in order (removed ones map to any value). Not thread-safe. */
   void Renumber(const std::vector<std::uint32_t> & newId);
 
-  /** The vertices joined to vertex `id` by an edge. An insertion only destroys facets whose three
+  /** The vertices joined to vertex `id` by an edge, in id order (so that what is built on them
+   * does not depend on CGAL's cell order). An insertion only destroys facets whose three
    * vertices all become neighbours of the new vertex. */
   std::vector<std::uint32_t> Neighbours(std::uint32_t id) const;
 

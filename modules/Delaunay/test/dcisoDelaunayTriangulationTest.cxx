@@ -70,9 +70,9 @@ TEST(DelaunayTriangulation, ParallelInsertionBuildsTheSameTriangulation)
   EXPECT_EQ(sequential->NumberOfFiniteCells(), parallel->NumberOfFiniteCells());
   for (std::uint32_t v = 0; v < n; v += 997)
   {
-    auto a = sequential->Neighbours(v), b = parallel->Neighbours(v);
-    std::sort(a.begin(), a.end());
-    std::sort(b.begin(), b.end());
+    // The same neighbours in the same (id) order, whatever order the cells were built in.
+    const auto a = sequential->Neighbours(v), b = parallel->Neighbours(v);
+    ASSERT_TRUE(std::is_sorted(a.begin(), a.end())) << "vertex " << v;
     ASSERT_EQ(a, b) << "vertex " << v;
   }
 }

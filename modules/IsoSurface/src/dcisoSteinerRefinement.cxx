@@ -931,9 +931,8 @@ public:
         patch.SplitTriangle(k, id);
       }
       checkChanged();
-      // The facets the point destroyed were between its neighbours.
-      std::vector<std::uint32_t> around = m_Delaunay.Neighbours(id);
-      std::sort(around.begin(), around.end());
+      // The facets the point destroyed were between its neighbours (in id order).
+      const std::vector<std::uint32_t> around = m_Delaunay.Neighbours(id);
       auto near = [&](std::uint32_t v) { return std::binary_search(around.begin(), around.end(), v); };
       for (const std::uint32_t v : around)
       {
@@ -1035,9 +1034,10 @@ public:
   }
 
   /** The surface problem of the patch made of the region's loops: its boundary (false if it is not
-   * simple, or if there is none: a closed component is left to the subdivision), its vertices, its Euler
-   * characteristic, and the edges of the surface around it. Also the patch's Steiner points off its boundary, and the
-   * loops across its boundary edges, those across a triangle that is not a facet first. */
+   * simple, or if there is none: a closed component is left to the subdivision), its vertices,
+   * its Euler characteristic, and the edges of the surface around it. Also the patch's Steiner
+   * points off its boundary, and the loops across its boundary edges, those across a triangle
+   * that is not a facet first. */
   bool PatchProblem(const std::vector<std::uint32_t> & region,
                     FacetSurfaceProblem & problem,
                     std::vector<std::uint32_t> & inner,
