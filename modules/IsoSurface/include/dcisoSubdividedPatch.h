@@ -10,7 +10,7 @@
 namespace dciso
 {
 /** \brief A patch of an oriented triangle surface, subdivided without changing its shape: the
- * conforming refinement's last resort (docs/design-conforming.md, step 8).
+ * conforming refinement's last resort (docs/design-conforming.md, step 7).
  *
  * Each triangle added with Add is a facet of the piecewise linear surface the patch keeps. A point
  * goes on an edge (SplitEdge: both triangles on it are split) or inside a triangle
