@@ -282,7 +282,8 @@ public:
   /** Adds a Steiner point; `near` is a vertex close to it (where the point location starts). */
   std::uint32_t AddPoint(const Point & p, std::uint32_t near)
   {
-    const std::uint32_t id = m_Delaunay.Insert(p[0] * m_Spacing[0], p[1] * m_Spacing[1], p[2] * m_Spacing[2], near);
+    const Point q = ToPhysical(p);
+    const std::uint32_t id = m_Delaunay.Insert(q[0], q[1], q[2], near);
     if (id != m_Points.size() / 3)
     {
       throw std::logic_error("Steiner point ids out of step");
@@ -541,8 +542,8 @@ public:
       std::vector<std::uint32_t> ids;
       if (points.size() == 1 && m_Delaunay.Dimension() == 3)
       {
-        const Point & p = points[0];
-        zone.emplace(m_Delaunay.Conflicts(p[0] * m_Spacing[0], p[1] * m_Spacing[1], p[2] * m_Spacing[2], near));
+        const Point q = ToPhysical(points[0]);
+        zone.emplace(m_Delaunay.Conflicts(q[0], q[1], q[2], near));
         if (zone->OnVertex())
         {
           return false;
@@ -1027,11 +1028,10 @@ public:
   }
 
   /** Vertex v in physical coordinates, as the triangulation holds it. */
-  Point Physical(std::uint32_t v) const
-  {
-    const Point p = Position(v);
-    return { p[0] * m_Spacing[0], p[1] * m_Spacing[1], p[2] * m_Spacing[2] };
-  }
+  Point Physical(std::uint32_t v) const { return ToPhysical(Position(v)); }
+
+  /** A point in index coordinates times the spacing: where the triangulation puts it. */
+  Point ToPhysical(const Point & p) const { return { p[0] * m_Spacing[0], p[1] * m_Spacing[1], p[2] * m_Spacing[2] }; }
 
   /** The surface problem of the patch made of the region's loops: its boundary (false if it is not
    * simple, or if there is none: a closed component is left to the subdivision), its vertices,
