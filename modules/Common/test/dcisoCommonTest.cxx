@@ -1,5 +1,6 @@
 #include "dcisoAtomicOutput.h"
 #include "dcisoConnectednessPair.h"
+#include "dcisoIndexToPhysical.h"
 #include "dcisoLargeArrayAllocator.h"
 #include "dcisoResourceChecks.h"
 
@@ -119,4 +120,44 @@ TEST(LargeArrayAllocator, LargeArraysSitOnHugePageBoundariesAndKeepTheirValues)
   EXPECT_THROW(dciso::AllocateLargeArray(std::size_t(-1)), std::bad_alloc);
   dciso::LargeArrayAllocator<std::uint64_t> allocator;
   EXPECT_THROW(static_cast<void>(allocator.allocate(std::size_t(-1) / 4)), std::bad_array_new_length);
+}
+
+TEST(IndexToPhysical, IsOriginPlusDirectionTimesSpacingAndExactForTheIdentity)
+{
+  // The identity direction with a zero origin gives exactly index * spacing (the surfaces of
+  // axis-aligned images do not change when the map became the full one).
+  const auto scaled = dciso::IndexToPhysical::FromSpacing({ 0.7, 1.0, 1.6 });
+  const std::array<double, 3> i{ 3.5, -0.5, 7.0009765625 };
+  const auto p = scaled.Apply(i);
+  EXPECT_EQ(p[0], 3.5 * 0.7);
+  EXPECT_EQ(p[1], -0.5);
+  EXPECT_EQ(p[2], 7.0009765625 * 1.6);
+  EXPECT_FALSE(scaled.Flips());
+  // A rotation about z by 90 degrees with a flip of z, spacing and a far origin.
+  const dciso::IndexToPhysical m(
+    { -118.7, -132.2, 22.8 }, { 0.5, 2.0, 3.0 }, { { { 0, -1, 0 }, { 1, 0, 0 }, { 0, 0, -1 } } });
+  EXPECT_TRUE(m.Flips());
+  const auto q = m.Apply({ 1, 2, 3 });
+  EXPECT_DOUBLE_EQ(q[0], -118.7 - 4.0);
+  EXPECT_DOUBLE_EQ(q[1], -132.2 + 0.5);
+  EXPECT_DOUBLE_EQ(q[2], 22.8 - 9.0);
+  const auto back = m.Inverse(q);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_NEAR(back[k], double(k + 1), 1e-12);
+  }
+  // The bounding box of one voxel cube, along each physical axis.
+  const auto extent = m.CubeExtent();
+  EXPECT_DOUBLE_EQ(extent[0], 2.0);
+  EXPECT_DOUBLE_EQ(extent[1], 0.5);
+  EXPECT_DOUBLE_EQ(extent[2], 3.0);
+  // The pointer form and the array form are the same function.
+  double out[3];
+  const double in[3] = { 1, 2, 3 };
+  m.Apply(in, out);
+  EXPECT_EQ(out[0], q[0]);
+  EXPECT_EQ(out[1], q[1]);
+  EXPECT_EQ(out[2], q[2]);
+  EXPECT_THROW(dciso::IndexToPhysical({ 0, 0, 0 }, { 1, 0, 1 }, { { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } }),
+               std::invalid_argument);
 }
