@@ -186,14 +186,11 @@ int main(int argc, char * argv[])
       dciso::IsoSurfaceParameters p;
       p.level = phantom.level;
       p.pair = pair;
-      p.spacing = spacing;
+      p.geometry = dciso::IndexToPhysical::FromSpacing(spacing);
       const auto hull = dciso::ExtractIsoSurface<float>(
         phantom.image->GetBufferPointer(), { size[0], size[1], size[2] }, p, nullptr, nullptr);
-      std::vector<double> scaled(hull.points.begin(), hull.points.end());
-      for (std::size_t i = 0; i < scaled.size(); ++i)
-      {
-        scaled[i] *= spacing[i % 3];
-      }
+      // The extractor's points are physical: the doubles it writes.
+      const std::vector<double> scaled(hull.points.begin(), hull.points.end());
       const std::vector<std::uint32_t> hullTriangles(hull.triangles.begin(), hull.triangles.end());
       const auto hullConformity = dciso::MeasureDelaunayConformity(scaled, hullTriangles);
       p.mode = dciso::TriangulationMode::Conforming;
@@ -208,11 +205,7 @@ int main(int argc, char * argv[])
                                 conformingReport.IsClosedOrientedManifold();
       // The share printed is measured again on an independent triangulation of the output points;
       // it must agree with the extractor's own count, and be 100 %.
-      std::vector<double> conformingScaled(conforming.points.begin(), conforming.points.end());
-      for (std::size_t i = 0; i < conformingScaled.size(); ++i)
-      {
-        conformingScaled[i] *= spacing[i % 3];
-      }
+      const std::vector<double> conformingScaled(conforming.points.begin(), conforming.points.end());
       const auto measured = dciso::MeasureDelaunayConformity(
         conformingScaled, std::vector<std::uint32_t>(conforming.triangles.begin(), conforming.triangles.end()));
       const bool allFacets = measured.facets == measured.triangles && measured.facets == conforming.conformity.facets;

@@ -69,6 +69,8 @@ public:
   std::vector<std::uint32_t> Neighbours(std::uint32_t id) const;
 
   std::size_t NumberOfVertices() const;
+  /** The coordinates of vertex `id`, as the triangulation holds them (the doubles it was given). */
+  std::array<double, 3> VertexPoint(std::uint32_t id) const;
   /** CGAL's count: a walk over all cells. */
   std::size_t NumberOfFiniteCells() const;
   /** 3 once four points are not coplanar; less before. */

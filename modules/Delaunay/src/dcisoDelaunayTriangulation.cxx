@@ -12,6 +12,7 @@
 #include <numeric>
 #include <array>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace dciso
@@ -371,6 +372,16 @@ std::vector<std::uint32_t> DelaunayTriangulation::Neighbours(std::uint32_t id) c
 std::size_t DelaunayTriangulation::NumberOfVertices() const
 {
   return m_Impl->triangulation.number_of_vertices();
+}
+
+std::array<double, 3> DelaunayTriangulation::VertexPoint(std::uint32_t id) const
+{
+  if (id >= m_Impl->vertex.size() || m_Impl->vertex[id] == CgalDelaunay::Vertex_handle())
+  {
+    throw std::out_of_range("no Delaunay vertex has id " + std::to_string(id));
+  }
+  const auto & p = m_Impl->vertex[id]->point();
+  return { p.x(), p.y(), p.z() };
 }
 
 std::size_t DelaunayTriangulation::NumberOfFiniteCells() const

@@ -3,6 +3,7 @@
 
 #include "dcisoCubeConfigurationTable.h"
 #include "dcisoDelaunayTriangulation.h"
+#include "dcisoIndexToPhysical.h"
 #include "dcisoLoopTriangulation.h"
 #include "dcisoLargeArrayAllocator.h"
 
@@ -81,14 +82,13 @@ struct SteinerRefinementOutcome
  * around it (the merge), and if that fails, its triangles are subdivided, with the loops the new
  * points break, until every piece is a facet (SubdividedPatch; the surface keeps its shape).
  * Steiner points are added to `delaunay` and appended to `points` (index coordinates; the
- * triangulation holds them times `spacing`); points taken out again are dropped and the ids
- * compacted, in the triangulation too. Rounds stop when nothing is left to fix, or after
- * `maximumRounds`. `triangles` is rebuilt, loop after loop in cube order, so the result is
- * deterministic. */
+ * triangulation holds geometry.Apply of them, the doubles the output will hold); points taken out again are dropped and
+ * the ids compacted, in the triangulation too. Rounds stop when nothing is left to fix, or after `maximumRounds`.
+ * `triangles` is rebuilt, loop after loop in cube order, so the result is deterministic. */
 template<typename TPointVector, typename TTriangleVector>
 SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & table,
                                                  const SurfaceCubeRecords & cubes,
-                                                 const std::array<double, 3> & spacing,
+                                                 const IndexToPhysical & geometry,
                                                  DelaunayTriangulation & delaunay,
                                                  TPointVector & points,
                                                  TTriangleVector & triangles,

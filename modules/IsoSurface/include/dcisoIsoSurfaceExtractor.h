@@ -3,6 +3,7 @@
 
 #include "dcisoConnectednessPair.h"
 #include "dcisoDelaunayTriangulation.h"
+#include "dcisoIndexToPhysical.h"
 #include "dcisoLargeArrayAllocator.h"
 
 #include <array>
@@ -42,17 +43,23 @@ struct IsoSurfaceParameters
   /** When true, inner voxels are those with value == Label, and C-vertices sit at edge midpoints. */
   bool selectLabel{ false };
   double label{ 1.0 };
-  /** Voxel spacing: the Delaunay triangulation is built on index * spacing (conforming mode). */
-  std::array<double, 3> spacing{ 1.0, 1.0, 1.0 };
+  /** Index to physical coordinates (origin, spacing, direction). The output points are
+   * geometry.Apply(index point), and every Delaunay computation of the conforming mode (the
+   * triangulation, the facet tests, the Steiner points) runs on those very doubles. The
+   * combinatorics (C-vertices, C-edges, C-loops) and the hull rule's exact predicates stay in index
+   * space: they are affine invariant. */
+  IndexToPhysical geometry;
 };
 
-/** A triangle surface in continuous index coordinates (voxel centres at integers). */
+/** A triangle surface in physical coordinates: IsoSurfaceParameters::geometry applied to the
+ * continuous index coordinates of its vertices (voxel centres at integers). */
 struct IsoSurfaceMesh
 {
-  /** x, y, z per C-vertex. One vertex per grid edge; ids go by plane z, then the plane's x- and
-   * y-edges by (y, x, axis), then its z-edges by (y, x). */
+  /** x, y, z per vertex, physical. One C-vertex per grid edge; ids go by plane z, then the plane's
+   * x- and y-edges by (y, x, axis), then its z-edges by (y, x); Steiner points follow. */
   LargeArray<double> points;
-  /** Three vertex ids per triangle, oriented outward in index space. */
+  /** Three vertex ids per triangle, oriented outward in index space (reverse them when
+   * geometry.Flips()). */
   LargeArray<std::uint32_t> triangles;
   std::uint64_t surfaceCubes{ 0 };
   std::uint64_t loopsOfFourOrMore{ 0 };
@@ -63,7 +70,8 @@ struct IsoSurfaceMesh
   std::uint64_t triangulationFailures{ 0 };
 
   // Conforming mode only.
-  /** The Delaunay triangulation of the C-vertices (index * spacing), for the next stages. */
+  /** The Delaunay triangulation of the output points (vertex i is points[3i..3i+2], the same
+   * doubles), for the next stages. */
   std::shared_ptr<DelaunayTriangulation> delaunay;
   /** Loops of 4 or more (and tubes) triangulated with Delaunay facets, and those that could not be. */
   std::uint64_t conformingLoops{ 0 };

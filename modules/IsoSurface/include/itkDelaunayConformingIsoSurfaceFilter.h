@@ -103,8 +103,8 @@ public:
   itkGetConstMacro(NumberOfNonConformingLoops, SizeValueType);
   itkGetConstMacro(NumberOfDelaunayFacets, SizeValueType);
   itkGetConstMacro(DelaunaySeconds, double);
-  /** Conforming mode: the Delaunay triangulation of the output points (index * spacing
-   * coordinates; point i is output point i), for the volume and skeleton stages. */
+  /** Conforming mode: the Delaunay triangulation of the output points, in physical coordinates:
+   * its vertex i is output point i, the same doubles. The volume and skeleton stages take it. */
   std::shared_ptr<const dciso::DelaunayTriangulation> GetDelaunayTriangulation() const
   {
     return m_DelaunayTriangulation;

@@ -46,7 +46,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
     itkExceptionMacro(<< "the whole image must be buffered");
   }
 
-  // Index -> physical: p = origin + D * diag(spacing) * index.
+  // Index -> physical: p = origin + D * diag(spacing) * index, computed once by dciso::IndexToPhysical.
   std::array<std::array<double, 3>, 3> direction;
   for (unsigned i = 0; i < 3; ++i)
   {
@@ -56,6 +56,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
     }
   }
   dciso::IsoSurfaceMesh surface;
+  bool flipped = false;
   try
   {
     dciso::CheckDirectionIsOrthogonal(direction);
@@ -65,10 +66,14 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
     parameters.mode = m_TriangulationMode;
     parameters.selectLabel = m_SelectLabel;
     parameters.label = m_Label;
+    std::array<double, 3> spacing, origin;
     for (unsigned i = 0; i < 3; ++i)
     {
-      parameters.spacing[i] = input->GetSpacing()[i];
+      spacing[i] = input->GetSpacing()[i];
+      origin[i] = input->GetOrigin()[i];
     }
+    parameters.geometry = dciso::IndexToPhysical(origin, spacing, direction);
+    flipped = parameters.geometry.Flips();
     const auto size = region.GetSize();
     const std::array<std::size_t, 3> dimensions{ size[0], size[1], size[2] };
     this->GetMultiThreader()->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
@@ -97,18 +102,6 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
                     << surface.refinementRounds << " refinement rounds");
   }
 
-  const auto & spacing = input->GetSpacing();
-  const auto & origin = input->GetOrigin();
-  std::array<std::array<double, 3>, 3> m;
-  for (unsigned i = 0; i < 3; ++i)
-  {
-    for (unsigned j = 0; j < 3; ++j)
-    {
-      m[i][j] = direction[i][j] * spacing[j];
-    }
-  }
-  const bool flipped = dciso::Determinant(direction) < 0;
-
   using PointType = typename OutputMeshType::PointType;
   using CellType = typename OutputMeshType::CellType;
   using TriangleType = TriangleCell<CellType>;
@@ -119,11 +112,12 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
   points->Reserve(numberOfPoints);
   for (std::size_t v = 0; v < numberOfPoints; ++v)
   {
+    // Already physical: the very doubles the Delaunay triangulation holds.
     const double * q = &surface.points[3 * v];
     PointType p;
     for (unsigned i = 0; i < 3; ++i)
     {
-      p[i] = origin[i] + m[i][0] * q[0] + m[i][1] * q[1] + m[i][2] * q[2];
+      p[i] = q[i];
     }
     points->SetElement(v, p);
   }

@@ -226,6 +226,7 @@ public:
       }
       Conform(mesh, cubes, chunkCubes, statistics, threader);
     }
+    ToPhysical(mesh, threader);
     for (const SlabStatistics & st : statistics)
     {
       mesh.surfaceCubes += st.surfaceCubes;
@@ -241,6 +242,9 @@ public:
 
 private:
   static constexpr std::size_t SlabsPerChunk = 8;
+  /** Points converted to physical coordinates per parallel task: large enough that a task costs
+   * more than its scheduling. */
+  static constexpr std::size_t PointsPerTask = 1 << 16;
 
   /** Per-chunk work space, reused across the chunks a run processes (fresh pages cost more than the scan). */
   struct WorkSpace
@@ -296,14 +300,25 @@ private:
   {
     const auto start = std::chrono::steady_clock::now();
     const std::size_t n = mesh.NumberOfPoints();
-    LargeArray<double> scaled(3 * n);
-    for (std::size_t i = 0; i < 3 * n; ++i)
-    {
-      scaled[i] = mesh.points[i] * m_Parameters.spacing[i % 3];
-    }
+    // The triangulation is built on the coordinates that will be written (ToPhysical at the end
+    // of Run gives the same doubles).
+    LargeArray<double> physical(3 * n);
+    const IndexToPhysical & geometry = m_Parameters.geometry;
+    ForEach(threader,
+            (n + PointsPerTask - 1) / PointsPerTask,
+            [&](std::size_t task)
+            {
+              for (std::size_t v = task * PointsPerTask; v < std::min(n, (task + 1) * PointsPerTask); ++v)
+              {
+                geometry.Apply(&mesh.points[3 * v], &physical[3 * v]);
+              }
+            });
     const unsigned threads = threader ? std::max(1u, unsigned(threader->GetNumberOfWorkUnits())) : 1u;
-    // Every query of the facet programme is a triangle of one grid cube: only such facets are indexed.
-    mesh.delaunay = DelaunayTriangulation::Build(scaled.data(), n, true, threads, m_Parameters.spacing.data());
+    // Every query of the facet programme is a triangle of one grid cube: only the facets that fit
+    // in a cube's physical bounding box are indexed.
+    const auto extent = geometry.CubeExtent();
+    mesh.delaunay = DelaunayTriangulation::Build(physical.data(), n, true, threads, extent.data());
+    physical = {};
     mesh.triangulationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const DelaunayTriangulation & delaunay = *mesh.delaunay;
     ForEach(threader,
@@ -358,7 +373,7 @@ private:
       // Steiner refinement, sequential and in output order: deterministic.
       const auto refinementStart = std::chrono::steady_clock::now();
       const SteinerRefinementOutcome refined =
-        RefineWithSteinerPoints(m_Table, cubes, m_Parameters.spacing, *mesh.delaunay, mesh.points, mesh.triangles);
+        RefineWithSteinerPoints(m_Table, cubes, m_Parameters.geometry, *mesh.delaunay, mesh.points, mesh.triangles);
       mesh.steinerPoints = refined.steinerPoints;
       mesh.residualNonConformingLoops = refined.residualLoops;
       mesh.refinementRounds = refined.rounds;
@@ -370,6 +385,22 @@ private:
       mesh.conformity.facets = mesh.NumberOfTriangles() - refined.nonFacetTriangles;
     }
     mesh.delaunaySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  /** The points, index coordinates until now, become physical: the doubles the triangulation holds. */
+  void ToPhysical(IsoSurfaceMesh & mesh, itk::MultiThreaderBase * threader) const
+  {
+    const std::size_t n = mesh.NumberOfPoints();
+    ForEach(threader,
+            (n + PointsPerTask - 1) / PointsPerTask,
+            [&](std::size_t task)
+            {
+              for (std::size_t v = task * PointsPerTask; v < std::min(n, (task + 1) * PointsPerTask); ++v)
+              {
+                const std::array<double, 3> index{ mesh.points[3 * v], mesh.points[3 * v + 1], mesh.points[3 * v + 2] };
+                m_Parameters.geometry.Apply(index.data(), &mesh.points[3 * v]);
+              }
+            });
   }
 
   Index PlaneOffset(Index x, Index y) const { return (x + 1) + m_PX * (y + 1); }

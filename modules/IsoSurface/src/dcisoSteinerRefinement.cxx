@@ -130,13 +130,13 @@ public:
   Refinement(const CubeConfigurationTable & table,
              const SurfaceCubeRecords & cubes,
              const TTriangleVector & triangles,
-             const std::array<double, 3> & spacing,
+             const IndexToPhysical & geometry,
              DelaunayTriangulation & delaunay,
              TPointVector & points)
     : m_Table(table)
     , m_Cubes(cubes)
     , m_Triangles(triangles)
-    , m_Spacing(spacing)
+    , m_Geometry(geometry)
     , m_Delaunay(delaunay)
     , m_Points(points)
     , m_SurfaceVertices(points.size() / 3)
@@ -1020,7 +1020,7 @@ public:
       }
       if (edge < 0)
       {
-        return { centre[0] / m_Spacing[0], centre[1] / m_Spacing[1], centre[2] / m_Spacing[2] };
+        return m_Geometry.Inverse(centre);
       }
     }
     const Point p = Position(t[edge]), q = Position(t[(edge + 1) % 3]);
@@ -1030,8 +1030,9 @@ public:
   /** Vertex v in physical coordinates, as the triangulation holds it. */
   Point Physical(std::uint32_t v) const { return ToPhysical(Position(v)); }
 
-  /** A point in index coordinates times the spacing: where the triangulation puts it. */
-  Point ToPhysical(const Point & p) const { return { p[0] * m_Spacing[0], p[1] * m_Spacing[1], p[2] * m_Spacing[2] }; }
+  /** A point in index coordinates where the triangulation puts it, and the output will: the one
+   * index-to-physical function. */
+  Point ToPhysical(const Point & p) const { return m_Geometry.Apply(p); }
 
   /** The surface problem of the patch made of the region's loops: its boundary (false if it is not
    * simple, or if there is none: a closed component is left to the subdivision), its vertices,
@@ -1547,7 +1548,7 @@ private:
   const CubeConfigurationTable & m_Table;
   const SurfaceCubeRecords & m_Cubes;
   const TTriangleVector & m_Triangles;
-  const std::array<double, 3> m_Spacing;
+  const IndexToPhysical m_Geometry;
   DelaunayTriangulation & m_Delaunay;
   TPointVector & m_Points;
   const std::size_t m_SurfaceVertices;
@@ -1565,14 +1566,14 @@ private:
 template<typename TPointVector, typename TTriangleVector>
 SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & table,
                                                  const SurfaceCubeRecords & cubes,
-                                                 const std::array<double, 3> & spacing,
+                                                 const IndexToPhysical & geometry,
                                                  DelaunayTriangulation & delaunay,
                                                  TPointVector & points,
                                                  TTriangleVector & triangles,
                                                  int maximumRounds)
 {
   const std::size_t surfaceVertices = points.size() / 3;
-  Refinement<TPointVector, TTriangleVector> r(table, cubes, triangles, spacing, delaunay, points);
+  Refinement<TPointVector, TTriangleVector> r(table, cubes, triangles, geometry, delaunay, points);
   const std::size_t numberOfLoops = r.NumberOfLoops();
   // The first round checks the loops of the cubes that are not made of facets; the others are
   // settled. From then on, the loops around new points are checked again: an insertion only
@@ -1753,7 +1754,7 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
 
 template SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable &,
                                                           const SurfaceCubeRecords &,
-                                                          const std::array<double, 3> &,
+                                                          const IndexToPhysical &,
                                                           DelaunayTriangulation &,
                                                           decltype(IsoSurfaceMesh::points) &,
                                                           decltype(IsoSurfaceMesh::triangles) &,

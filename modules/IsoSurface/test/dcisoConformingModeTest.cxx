@@ -56,6 +56,47 @@ TEST(ConformingMode, HandsItsDelaunayTriangulationOn)
   EXPECT_FALSE(hull.filter->GetDelaunayTriangulation());
 }
 
+TEST(ConformingMode, HandsOnATriangulationOfTheVeryDoublesItWrites)
+{
+  // An oblique, flipped direction and an origin far from 0 (scanner coordinates): the handed-on
+  // triangulation is in physical coordinates, its vertex i is output point i bit for bit, Steiner
+  // points included, and every output triangle is one of its facets.
+  const auto & entry = *std::find_if(Corpus().begin(), Corpus().end(), [](const auto & e) { return e.name == "bone"; });
+  auto image = ImageType::New();
+  image->Graft(entry.image);
+  ImageType::DirectionType d;
+  const double c = std::cos(0.4), s = std::sin(0.4);
+  const double rows[3][3] = { { c, -s, 0 }, { s, c, 0 }, { 0, 0, -1 } };
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      d[i][j] = rows[i][j];
+  image->SetDirection(d);
+  const double origin[3] = { -118.7, -132.2, 22.8 };
+  image->SetOrigin(origin);
+  const CorpusEntry oblique{ "oblique bone", image, entry.level };
+  for (const auto pair : dciso::AllConnectednessPairs)
+  {
+    SCOPED_TRACE(dciso::ToString(pair));
+    const Surface surface = Extract(oblique, pair, TriangulationMode::Conforming);
+    const auto delaunay = surface.filter->GetDelaunayTriangulation();
+    ASSERT_TRUE(delaunay);
+    const auto & p = surface.arrays.points;
+    ASSERT_EQ(delaunay->NumberOfVertices(), p.size() / 3);
+    std::size_t different = 0;
+    for (std::uint32_t v = 0; v < p.size() / 3; ++v)
+    {
+      const auto q = delaunay->VertexPoint(v);
+      different += q[0] != p[3 * v] || q[1] != p[3 * v + 1] || q[2] != p[3 * v + 2];
+    }
+    EXPECT_EQ(different, 0u);
+    const auto & t = surface.arrays.triangles;
+    EXPECT_EQ(dciso::MeasureDelaunayConformity(*delaunay, t).facets, t.size() / 3);
+    // Physical: the points lie around the far origin, not around the index box.
+    EXPECT_LT(p[0], -80.0);
+    EXPECT_GT(surface.report.volume, 0.0) << "a flipped direction must keep the triangles outward";
+  }
+}
+
 TEST(ConformingMode, HullModeIsNotAlwaysConformingWhichIsWhyThisModeExists)
 {
   // DESIGN.md's measurement: on a grey ellipsoid, (6,18) hull triangles are often not Delaunay.
