@@ -1,6 +1,7 @@
 #include "dcisoMeshBridge.h"
 
 #include "dcisoAtomicOutput.h"
+#include "dcisoMeshFormats.h"
 
 #include <itkPolygonCell.h>
 #include <itkTetrahedronCell.h>
@@ -11,10 +12,6 @@
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdList.h>
-#include <vtkOBJReader.h>
-#include <vtkOBJWriter.h>
-#include <vtkPLYReader.h>
-#include <vtkPLYWriter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -82,84 +79,6 @@ void AddPointData(const OutputMesh * mesh, const std::string & name, vtkDataSet 
 std::runtime_error WriteError(const std::string & path, const std::string & why)
 {
   return std::runtime_error("cannot write mesh '" + path + "': " + why);
-}
-
-void WriteOff(vtkPolyData * poly, const std::string & path)
-{
-  std::ofstream out(path);
-  out << std::setprecision(17) << "OFF\n" << poly->GetNumberOfPoints() << " " << poly->GetNumberOfPolys() << " 0\n";
-  for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    poly->GetPoint(i, p);
-    out << p[0] << " " << p[1] << " " << p[2] << "\n";
-  }
-  auto ids = vtkSmartPointer<vtkIdList>::New();
-  auto polys = poly->GetPolys();
-  polys->InitTraversal();
-  while (polys->GetNextCell(ids))
-  {
-    out << ids->GetNumberOfIds();
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    {
-      out << " " << ids->GetId(k);
-    }
-    out << "\n";
-  }
-  out.close();
-  if (!out)
-  {
-    throw WriteError(path, "the file could not be written");
-  }
-}
-
-vtkSmartPointer<vtkPolyData> ReadOff(const std::string & path)
-{
-  std::ifstream in(path);
-  std::string header;
-  in >> header;
-  if (header != "OFF")
-  {
-    throw std::runtime_error("cannot read mesh '" + path + "': not an OFF file");
-  }
-  long long nv = 0, nf = 0, ne = 0;
-  in >> nv >> nf >> ne;
-  if (!in || nv < 0 || nf < 0)
-  {
-    throw std::runtime_error("cannot read mesh '" + path + "': bad OFF header");
-  }
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  for (long long i = 0; i < nv; ++i)
-  {
-    double p[3];
-    in >> p[0] >> p[1] >> p[2];
-    points->InsertNextPoint(p);
-  }
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  for (long long f = 0; f < nf; ++f)
-  {
-    int n = 0;
-    in >> n;
-    std::vector<vtkIdType> ids(std::max(n, 0));
-    for (auto & id : ids)
-    {
-      in >> id;
-      if (id < 0 || id >= nv)
-      {
-        throw std::runtime_error("cannot read mesh '" + path + "': a face refers to a missing vertex");
-      }
-    }
-    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-  }
-  if (!in)
-  {
-    throw std::runtime_error("cannot read mesh '" + path + "': truncated OFF file");
-  }
-  auto poly = vtkSmartPointer<vtkPolyData>::New();
-  poly->SetPoints(points);
-  poly->SetPolys(polys);
-  return poly;
 }
 
 template<typename TReader>
@@ -333,18 +252,11 @@ void WriteMesh(const OutputMesh * mesh, const std::string & path, const std::str
     }
     else if (ext == ".obj")
     {
-      auto writer = vtkSmartPointer<vtkOBJWriter>::New();
-      writer->SetInputData(poly);
-      writer->SetFileName(file);
-      ok = writer->Write();
+      formats::WriteObj(poly, file);
     }
     else if (ext == ".ply")
     {
-      auto writer = vtkSmartPointer<vtkPLYWriter>::New();
-      writer->SetInputData(poly);
-      writer->SetFileName(file);
-      writer->SetFileTypeToBinary();
-      ok = writer->Write();
+      formats::WritePly(poly, file);
     }
     else if (ext == ".stl")
     {
@@ -356,7 +268,7 @@ void WriteMesh(const OutputMesh * mesh, const std::string & path, const std::str
     }
     else
     {
-      WriteOff(poly, file);
+      formats::WriteOff(poly, file);
     }
   }
   if (ok != 1)
@@ -376,7 +288,7 @@ OutputMesh::Pointer ReadMesh(const std::string & path)
   vtkSmartPointer<vtkPolyData> poly;
   if (ext == ".off")
   {
-    poly = ReadOff(path);
+    poly = formats::ReadOff(path);
   }
   else if (ext == ".vtu")
   {
@@ -402,14 +314,18 @@ OutputMesh::Pointer ReadMesh(const std::string & path)
     else if (ext == ".vtk")
       data = ReadWith<vtkPolyDataReader>(path);
     else if (ext == ".obj")
-      data = ReadWith<vtkOBJReader>(path);
+      data = formats::ReadObj(path);
     else if (ext == ".ply")
-      data = ReadWith<vtkPLYReader>(path);
+      data = formats::ReadPly(path);
     else if (ext == ".stl")
       data = ReadWith<vtkSTLReader>(path);
     else
       throw std::runtime_error("cannot read mesh '" + path + "': unknown mesh format '" + ext + "'");
     poly = vtkPolyData::SafeDownCast(data);
+  }
+  if (poly == nullptr || poly->GetNumberOfPoints() == 0)
+  {
+    throw std::runtime_error("cannot read mesh '" + path + "': no points were read");
   }
   return FromPolyData(poly);
 }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -109,4 +110,72 @@ TEST(MeshBridge, FailedWritesLeaveNoFile)
   EXPECT_THROW(dciso::WriteMesh(mesh, (dir / "missing" / "a.vtp").string()), std::runtime_error);
   EXPECT_THROW(dciso::ReadMesh((dir / "none.vtp").string()), std::runtime_error);
   EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(MeshBridge, DoubleFormatsKeepEveryBitOfTheCoordinates)
+{
+  // The Delaunay triangulation is built on the doubles the filter writes; rounding them (to float,
+  // or to too few decimal digits) can move a point across a sphere and break a facet. Every
+  // format that can hold doubles must give back the same bits, in the same order.
+  const auto mesh = Octahedron();
+  const fs::path dir = fs::temp_directory_path() / "dciso-bridge-precision";
+  fs::create_directories(dir);
+  for (const char * ext : { ".vtp", ".vtu", ".vtk", ".ply", ".obj", ".off" })
+  {
+    SCOPED_TRACE(ext);
+    const std::string path = (dir / (std::string("octahedron") + ext)).string();
+    dciso::WriteMesh(mesh, path);
+    const auto back = dciso::ReadMesh(path);
+    ASSERT_EQ(back->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+    ASSERT_EQ(back->GetNumberOfCells(), mesh->GetNumberOfCells());
+    for (OutputMesh::PointIdentifier i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        EXPECT_EQ(back->GetPoint(i)[k], mesh->GetPoint(i)[k]) << "point " << i << " axis " << k;
+      }
+    }
+  }
+  fs::remove_all(dir);
+}
+
+TEST(MeshBridge, ReadsAsciiAndBigEndianPlyFromOtherWriters)
+{
+  const fs::path dir = fs::temp_directory_path() / "dciso-bridge-ply";
+  fs::create_directories(dir);
+  const std::string ascii = (dir / "a.ply").string();
+  {
+    std::ofstream out(ascii);
+    out << "ply\nformat ascii 1.0\ncomment from another tool\nelement vertex 3\nproperty float x\n"
+           "property float y\nproperty float z\nproperty uchar red\nelement face 1\n"
+           "property list uchar uint vertex_index\nend_header\n0.5 0 0 255\n0 1 0 0\n0 0 2.25 7\n3 0 1 2\n";
+  }
+  const auto a = dciso::ReadMesh(ascii);
+  ASSERT_EQ(a->GetNumberOfPoints(), 3u);
+  EXPECT_EQ(a->GetPoint(2)[2], 2.25);
+  EXPECT_EQ(a->GetNumberOfCells(), 1u);
+  const std::string big = (dir / "b.ply").string();
+  {
+    std::ofstream out(big, std::ios::binary);
+    out << "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+           "property double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    auto put = [&](const void * p, int n)
+    {
+      const auto * b = static_cast<const unsigned char *>(p);
+      for (int i = n - 1; i >= 0; --i)
+        out.put(static_cast<char>(b[i]));
+    };
+    const double v[9] = { 0.1, 0, 0, 0, 1.0 / 3, 0, 0, 0, 2.0 / 7 };
+    for (double x : v)
+      put(&x, 8);
+    const unsigned char three = 3;
+    out.put(static_cast<char>(three));
+    for (std::int32_t id : { 0, 1, 2 })
+      put(&id, 4);
+  }
+  const auto b = dciso::ReadMesh(big);
+  ASSERT_EQ(b->GetNumberOfPoints(), 3u);
+  EXPECT_EQ(b->GetPoint(1)[1], 1.0 / 3);
+  EXPECT_EQ(b->GetPoint(2)[2], 2.0 / 7);
+  fs::remove_all(dir);
 }
