@@ -8,3 +8,9 @@ if(DCISO_BUILD_TESTING)
   add_test(NAME validation.conformity.small COMMAND dciso-validate-conformity --scale 0.5)
   set_tests_properties(validation.conformity.small PROPERTIES LABELS validation TIMEOUT 900)
 endif()
+
+# The independent check of a written surface: CGAL's or VTK's reader, a fresh CGAL triangulation,
+# is_facet on every triangle. It links none of the toolkit's modules.
+add_executable(dciso-check-written-mesh dcisoCheckWrittenMesh.cxx)
+target_link_libraries(dciso-check-written-mesh PRIVATE CGAL::CGAL ${VTK_LIBRARIES} dciso_warnings)
+vtk_module_autoinit(TARGETS dciso-check-written-mesh MODULES ${VTK_LIBRARIES})

@@ -12,3 +12,15 @@ if(TARGET DcisoCommandLineTests)
   target_compile_definitions(DcisoCommandLineTests PRIVATE DCISO_EXECUTABLE="$<TARGET_FILE:dciso>")
   add_dependencies(DcisoCommandLineTests dciso)
 endif()
+
+# The written file, checked from the outside: `dciso surface` under every direction matrix, each
+# output read back and triangulated again by dciso-check-written-mesh (CGAL and VTK only).
+if(TARGET DcisoSyntheticDatasets)
+  dciso_add_test(NAME DcisoWrittenConformityTests SOURCES test/dcisoWrittenConformityTest.cxx
+    DEPENDS nlohmann_json::nlohmann_json DcisoImageIO DcisoSyntheticDatasets)
+  if(TARGET DcisoWrittenConformityTests)
+    target_compile_definitions(DcisoWrittenConformityTests PRIVATE DCISO_EXECUTABLE="$<TARGET_FILE:dciso>"
+                                                                   DCISO_CHECKER="$<TARGET_FILE:dciso-check-written-mesh>")
+    add_dependencies(DcisoWrittenConformityTests dciso dciso-check-written-mesh)
+  endif()
+endif()

@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <chrono>
 #include <iostream>
 
@@ -37,6 +39,95 @@ Arguments MakeArguments()
                      { "--threads", "N", "work units (default: all cores)" },
                      { "--quiet", "", "no progress bar" } },
                    { "IMAGE" });
+}
+
+/** The Delaunay conformity of the file as written, and what it was measured on. */
+struct WrittenConformity
+{
+  dciso::DelaunayConformity conformity;
+  std::string measuredOn;
+};
+
+/** Does the triangulation hold, as its vertex i, exactly the doubles of point i? */
+bool HoldsThePoints(const dciso::DelaunayTriangulation & delaunay, const std::vector<double> & points)
+{
+  const std::size_t n = points.size() / 3;
+  if (delaunay.NumberOfVertices() != n)
+  {
+    return false;
+  }
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    const auto p = delaunay.VertexPoint(static_cast<std::uint32_t>(v));
+    if (p[0] != points[3 * v] || p[1] != points[3 * v + 1] || p[2] != points[3 * v + 2])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/** STL stores float coordinates and no shared vertices: its readers merge equal points. The
+ * share of facets among the triangles as a reader gets them back (a triangle whose corners merged
+ * is no facet). */
+dciso::DelaunayConformity ConformityAfterRoundingToFloat(const std::vector<double> & points,
+                                                         const std::vector<std::uint32_t> & triangles)
+{
+  std::map<std::array<float, 3>, std::uint32_t> unique;
+  std::vector<double> rounded;
+  std::vector<std::uint32_t> id(points.size() / 3);
+  for (std::size_t v = 0; v < id.size(); ++v)
+  {
+    const std::array<float, 3> key{ float(points[3 * v]), float(points[3 * v + 1]), float(points[3 * v + 2]) };
+    const auto [it, added] = unique.emplace(key, static_cast<std::uint32_t>(rounded.size() / 3));
+    if (added)
+    {
+      // One push_back per coordinate: GCC 12.2 at -O2 loses the rounding to float when the three
+      // converted values go through insert(end, { ... }) (seen here: x and y kept their doubles).
+      for (const float c : key)
+      {
+        rounded.push_back(static_cast<double>(c));
+      }
+    }
+    id[v] = it->second;
+  }
+  std::vector<std::uint32_t> kept;
+  std::size_t collapsed = 0;
+  for (std::size_t t = 0; t < triangles.size(); t += 3)
+  {
+    const std::uint32_t a = id[triangles[t]], b = id[triangles[t + 1]], c = id[triangles[t + 2]];
+    if (a == b || b == c || a == c)
+    {
+      ++collapsed;
+      continue;
+    }
+    kept.insert(kept.end(), { a, b, c });
+  }
+  dciso::DelaunayConformity conformity = dciso::MeasureDelaunayConformity(rounded, kept);
+  conformity.triangles += collapsed;
+  return conformity;
+}
+
+/** The report measures the file the user gets: the written coordinates, after the rounding of the
+ * output format. Where the format keeps doubles, the conforming mode's own triangulation holds
+ * those very doubles (checked here, point by point); else a fresh triangulation is built. */
+WrittenConformity MeasureWrittenConformity(const dciso::DelaunayTriangulation * delaunay,
+                                           const std::vector<double> & points,
+                                           const std::vector<std::uint32_t> & triangles,
+                                           const std::string & extension)
+{
+  if (extension == ".stl")
+  {
+    return { ConformityAfterRoundingToFloat(points, triangles),
+             "written coordinates rounded to float (.stl stores float), a fresh Delaunay triangulation" };
+  }
+  if (delaunay != nullptr && HoldsThePoints(*delaunay, points))
+  {
+    return { dciso::MeasureDelaunayConformity(*delaunay, triangles),
+             "written coordinates, double (the filter's Delaunay triangulation holds exactly these points)" };
+  }
+  return { dciso::MeasureDelaunayConformity(points, triangles),
+           "written coordinates, double, a fresh Delaunay triangulation" };
 }
 
 double Seconds(std::chrono::steady_clock::time_point since)
@@ -116,12 +207,16 @@ struct SurfaceJob
     }
     const auto size = image->GetLargestPossibleRegion().GetSize();
     const long long digital = dciso::DigitalEulerCharacteristic(inner, { size[0], size[1], size[2] }, pair);
-    // Delaunay conformity: the conforming mode's own triangulation, or (hull mode) a new one.
-    const dciso::DelaunayConformity conformity =
-      mode == dciso::TriangulationMode::Conforming
-        ? dciso::MeasureDelaunayConformity(*filter->GetDelaunayTriangulation(), triangles)
-        : dciso::MeasureDelaunayConformity(points, triangles);
+    const auto [conformity, measuredOn] = MeasureWrittenConformity(
+      filter->GetDelaunayTriangulation().get(), points, triangles, dciso::LowerCaseExtension(output));
     const double analysisSeconds = Seconds(start);
+    if (dciso::LowerCaseExtension(output) == ".stl" && conformity.facets < conformity.triangles)
+    {
+      std::cerr << "dciso surface: warning: .stl stores float coordinates; after that rounding "
+                << conformity.triangles - conformity.facets << " of " << conformity.triangles
+                << " triangles are no longer Delaunay facets (" << 100.0 * conformity.FacetShare()
+                << " % are). Write .vtp, .ply, .obj or .off to keep the doubles\n";
+    }
 
     start = std::chrono::steady_clock::now();
     dciso::WriteMesh(mesh, output);
@@ -161,6 +256,7 @@ struct SurfaceJob
       j["triangulation_failures"] = filter->GetNumberOfTriangulationFailures();
       j["delaunay_facets"] = conformity.facets;
       j["delaunay_facet_share"] = conformity.FacetShare();
+      j["delaunay_measured_on"] = measuredOn;
       j["delaunay_edges"] = conformity.delaunayEdges;
       j["delaunay_edge_share"] = conformity.EdgeShare();
       if (mode == dciso::TriangulationMode::Conforming)

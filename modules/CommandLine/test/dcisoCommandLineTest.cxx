@@ -1,5 +1,6 @@
 // Runs the dciso executable as a user would, and checks exit codes, messages and outputs.
 #include "dcisoImageIO.h"
+#include "dcisoProcessTestSupport.h"
 
 #include <itkImageFileWriter.h>
 #include <itkVectorImage.h>
@@ -20,46 +21,13 @@ namespace fs = std::filesystem;
 
 namespace
 {
-struct Result
-{
-  int exitCode{ -1 };
-  std::string out;
-  std::string err;
-};
-
-fs::path Scratch()
-{
-  // One folder per test: ctest runs the tests of this file in parallel processes.
-  static const fs::path dir = []
-  {
-    const fs::path d =
-      fs::temp_directory_path() / "dciso-cli-test" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-std::string Slurp(const fs::path & path)
-{
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using dciso::test::Result;
+using dciso::test::Scratch;
+using dciso::test::Slurp;
 
 Result RunDciso(const std::string & arguments)
 {
-  const fs::path out = Scratch() / "stdout.txt", err = Scratch() / "stderr.txt";
-  const std::string command =
-    std::string(DCISO_EXECUTABLE) + " " + arguments + " > " + out.string() + " 2> " + err.string() + " < /dev/null";
-  const int status = std::system(command.c_str());
-  Result r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = Slurp(out);
-  r.err = Slurp(err);
-  return r;
+  return dciso::test::Run(DCISO_EXECUTABLE, arguments);
 }
 
 /** A bad input: non-zero exit, a message holding `fragment`, no crash, and `output` not written. */

@@ -1,0 +1,377 @@
+// The file a user gets is what counts: every written triangle must be a Delaunay facet of the
+// written points, under any direction matrix a NIfTI or NRRD header can hold.
+//
+// Each input is rendered once, with the identity direction; only its header changes (the same
+// voxels under a flip, an axis permutation or an oblique rotation, with an origin far from 0), as
+// when a reader gives a clinical image its orientation. `dciso surface` writes the surface, and
+// `dciso-check-written-mesh` (CGAL's and VTK's readers and a fresh CGAL triangulation; none of the
+// toolkit's code) checks every written triangle with is_facet. Area, volume and Euler
+// characteristic must equal those of the identity run, and the surface must stay outward.
+#include "dcisoProcessTestSupport.h"
+#include "itkImplicitShapeImageSource.h"
+
+#include <itkImageFileWriter.h>
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace
+{
+namespace fs = std::filesystem;
+using dciso::test::Result;
+using dciso::test::Scratch;
+using dciso::test::Slurp;
+using Matrix = std::array<std::array<double, 3>, 3>;
+
+Result RunDciso(const std::string & arguments)
+{
+  return dciso::test::Run(DCISO_EXECUTABLE, arguments);
+}
+
+/** What the independent checker says of a written file. */
+struct Checked
+{
+  double triangles{ 0 }, facets{ 0 }, area{ 0 }, volume{ 0 }, euler{ 0 }, oriented{ 0 }, edgeManifold{ 0 };
+  std::string pointType;
+};
+
+Checked Check(const std::string & file)
+{
+  const Result r = dciso::test::Run(DCISO_CHECKER, file);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  std::istringstream words(r.out);
+  std::map<std::string, std::string> fields;
+  std::string key, value;
+  while (words >> key >> value)
+  {
+    fields[key] = value;
+  }
+  Checked c;
+  c.triangles = std::stod(fields.at("triangles"));
+  c.facets = std::stod(fields.at("facets"));
+  c.area = std::stod(fields.at("area"));
+  c.volume = std::stod(fields.at("volume"));
+  c.euler = std::stod(fields.at("euler"));
+  c.oriented = std::stod(fields.at("oriented"));
+  c.edgeManifold = std::stod(fields.at("edge_manifold"));
+  c.pointType = fields.at("point_type");
+  return c;
+}
+
+struct Direction
+{
+  std::string name;
+  Matrix matrix;
+};
+
+/** A rotation of `degrees` about `axis` (Rodrigues). */
+Matrix Rotation(double degrees, std::array<double, 3> axis)
+{
+  const double n = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  for (double & a : axis)
+  {
+    a /= n;
+  }
+  const double c = std::cos(degrees * M_PI / 180), s = std::sin(degrees * M_PI / 180);
+  const auto [x, y, z] = axis;
+  return { { { c + x * x * (1 - c), x * y * (1 - c) - z * s, x * z * (1 - c) + y * s },
+             { y * x * (1 - c) + z * s, c + y * y * (1 - c), y * z * (1 - c) - x * s },
+             { z * x * (1 - c) - y * s, z * y * (1 - c) + x * s, c + z * z * (1 - c) } } };
+}
+
+const std::vector<Direction> & Directions()
+{
+  static const std::vector<Direction> directions{
+    { "identity", { { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } } },
+    { "flipX", { { { -1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } } },
+    { "flipY", { { { 1, 0, 0 }, { 0, -1, 0 }, { 0, 0, 1 } } } },
+    { "flipZ", { { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, -1 } } } },
+    { "LPStoRAS", { { { -1, 0, 0 }, { 0, -1, 0 }, { 0, 0, 1 } } } },
+    // Signed axis permutations, as NIfTI readers give for sagittal and coronal acquisitions.
+    { "permutationA", { { { 0, 0, -1 }, { 1, 0, 0 }, { 0, -1, 0 } } } },
+    { "permutationB", { { { 0, 1, 0 }, { 0, 0, 1 }, { -1, 0, 0 } } } },
+    { "oblique", Rotation(23, { 1, 2, 3 }) },
+  };
+  return directions;
+}
+
+/** The origin of every run but the identity one: far from 0, as in scanner coordinates. */
+constexpr std::array<double, 3> FarOrigin{ -118.7, -132.2, 22.8 };
+
+/** Grey data in general position: the surface under any direction is the identity run's, to
+ * rounding. */
+constexpr double GeneralPositionTolerance = 1e-9;
+/** Binary, label and integer data put C-vertices on exactly cospherical sets, whose Delaunay
+ * triangulation CGAL chooses by the lexicographic order of the written coordinates (and by their
+ * rounding, with an origin far from 0). A flip or a permutation changes that order, so a loop may
+ * take the other of two triangulations made of facets: the same loops, the same topology, but
+ * another area and volume. Measured: at most 3.6e-3 relative over these inputs (docs/conformity.md).
+ * Breaking the ties in index order instead was tried: then 500 of the written triangles are not
+ * facets of a fresh CGAL triangulation, which is the user's check, and the areas still differ. */
+constexpr double ExactTiesTolerance = 1e-2;
+
+/** One input: an image (identity direction), how it is written, the selections of the surface
+ * (a level, or each label of a label map), and how far area and volume may move with the header. */
+struct Input
+{
+  std::string name;
+  std::function<itk::ImageBase<3>::Pointer()> make;
+  std::vector<std::string> selections;
+  double tolerance;
+};
+
+using FloatImage = itk::Image<float, 3>;
+using ByteImage = itk::Image<unsigned char, 3>;
+using ShortImage = itk::Image<short, 3>;
+
+FloatImage::Pointer GreyEllipsoid(std::array<unsigned, 3> size, std::array<double, 3> spacing)
+{
+  auto s = itk::EllipsoidImageSource<FloatImage>::New();
+  s->SetSemiAxes({ 7.5, 5.5, 4.5 });
+  s->SetCenter({ 9.7, 10.3, 9.4 }); // off-centre: no symmetry of the grid hides a tie
+  return dciso::RenderPhantom(s.GetPointer(), size, spacing);
+}
+
+const std::vector<Input> & Inputs()
+{
+  static const std::vector<Input> inputs{
+    { "binaryEllipsoid",
+      []
+      {
+        auto s = itk::EllipsoidImageSource<ByteImage>::New();
+        s->SetSemiAxes({ 7.5, 5.5, 4.5 });
+        s->SetRendering(dciso::PhantomRendering::Binary);
+        return itk::ImageBase<3>::Pointer(dciso::RenderPhantom(s.GetPointer(), { 20, 20, 16 }, { 1, 1, 1.25 }));
+      },
+      { "--level 1" },
+      ExactTiesTolerance },
+    { "labelMap",
+      []
+      {
+        // Three labels, nested shells of a grey ellipsoid: label 2 is a hollow shell.
+        const auto grey = GreyEllipsoid({ 20, 20, 16 }, { 1, 1, 1.25 });
+        auto labels = ByteImage::New();
+        labels->CopyInformation(grey);
+        labels->SetRegions(grey->GetLargestPossibleRegion());
+        labels->Allocate();
+        for (std::size_t i = 0; i < grey->GetBufferedRegion().GetNumberOfPixels(); ++i)
+        {
+          const float v = grey->GetBufferPointer()[i];
+          labels->GetBufferPointer()[i] = v >= 140 ? 3 : v >= 100 ? 2 : v >= 60 ? 1 : 0;
+        }
+        return itk::ImageBase<3>::Pointer(labels);
+      },
+      { "--label 1", "--label 2", "--label 3" },
+      ExactTiesTolerance },
+    { "integerTies",
+      []
+      {
+        // Integer grey values 0..5 at level 2: many C-vertices at t = eps and cospherical sets.
+        auto noise = itk::NoiseImageSource<FloatImage>::New();
+        noise->SetMinimum(0);
+        noise->SetMaximum(6);
+        noise->SetBlurSigma(1.0);
+        const auto values = dciso::RenderPhantom(noise.GetPointer(), { 14, 14, 12 }, { 1, 1, 1 });
+        auto image = ShortImage::New();
+        image->CopyInformation(values);
+        image->SetRegions(values->GetLargestPossibleRegion());
+        image->Allocate();
+        for (std::size_t i = 0; i < values->GetBufferedRegion().GetNumberOfPixels(); ++i)
+        {
+          image->GetBufferPointer()[i] = static_cast<short>(std::lround(2.5 * values->GetBufferPointer()[i] - 5));
+        }
+        return itk::ImageBase<3>::Pointer(image);
+      },
+      { "--level 2" },
+      ExactTiesTolerance },
+    { "noisyBone",
+      []
+      {
+        auto bone = itk::TrabecularBoneImageSource<FloatImage>::New();
+        dciso::TrabecularParameters p;
+        p.containerRadius = 10;
+        p.period = 7;
+        bone->SetTrabecularParameters(p);
+        bone->SetBlurSigma(0.7);
+        bone->SetNoiseSigma(2.0);
+        return itk::ImageBase<3>::Pointer(dciso::RenderPhantom(bone.GetPointer(), { 24, 24, 20 }, { 1, 1, 1 }));
+      },
+      { "--level 100" },
+      GeneralPositionTolerance },
+    { "greyEllipsoid",
+      [] {
+        return itk::ImageBase<3>::Pointer(GreyEllipsoid({ 20, 20, 16 }, { 1, 1, 1.25 }));
+      },
+      { "--level 100" },
+      GeneralPositionTolerance },
+  };
+  return inputs;
+}
+
+/** Writes the input's voxels under `direction` (and the far origin unless it is the identity). */
+std::string WriteInput(const Input & input, const Direction & direction)
+{
+  auto image = input.make();
+  itk::ImageBase<3>::DirectionType d;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      d[i][j] = direction.matrix[i][j];
+    }
+  }
+  image->SetDirection(d);
+  if (direction.name != "identity")
+  {
+    image->SetOrigin(FarOrigin.data());
+  }
+  const std::string path = (Scratch() / (input.name + "-" + direction.name + ".nrrd")).string();
+  // The writer is templated on the image type: dispatch on the three pixel types used here.
+  if (auto * f = dynamic_cast<FloatImage *>(image.GetPointer()))
+  {
+    itk::WriteImage(FloatImage::Pointer(f), path);
+  }
+  else if (auto * b = dynamic_cast<ByteImage *>(image.GetPointer()))
+  {
+    itk::WriteImage(ByteImage::Pointer(b), path);
+  }
+  else if (auto * s = dynamic_cast<ShortImage *>(image.GetPointer()))
+  {
+    itk::WriteImage(ShortImage::Pointer(s), path);
+  }
+  return path;
+}
+
+struct Surface
+{
+  Checked checked;
+  nlohmann::json report;
+};
+
+Surface Extract(const std::string & image,
+                const std::string & selection,
+                const std::string & pair,
+                const std::string & out)
+{
+  const std::string report = out + ".json";
+  const Result r = RunDciso("surface " + image + " " + selection + " --connectivity " + pair + " --quiet -o " + out +
+                            " --report " + report);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  Surface s;
+  if (r.exitCode == 0)
+  {
+    s.checked = Check(out);
+    s.report = nlohmann::json::parse(Slurp(report));
+  }
+  return s;
+}
+
+double RelativeDifference(double a, double b)
+{
+  return std::abs(a - b) / std::max(std::abs(a), std::abs(b));
+}
+
+class WrittenConformity : public ::testing::TestWithParam<std::tuple<std::string, std::string>>
+{
+};
+
+TEST_P(WrittenConformity, EveryWrittenTriangleIsAFacetOfAFreshTriangulation)
+{
+  const auto & [inputName, directionName] = GetParam();
+  const Input & input =
+    *std::find_if(Inputs().begin(), Inputs().end(), [&, &name = inputName](const Input & i) { return i.name == name; });
+  const Direction & direction =
+    *std::find_if(Directions().begin(),
+                  Directions().end(),
+                  [&, &name = directionName](const Direction & d) { return d.name == name; });
+  const std::string identityImage = WriteInput(input, Directions()[0]);
+  const std::string image = WriteInput(input, direction);
+  // The text and binary formats that can hold doubles get the same check on the oblique and the
+  // LPS-to-RAS runs.
+  std::vector<std::string> formats{ ".vtp" };
+  if (direction.name == "oblique" || direction.name == "LPStoRAS")
+  {
+    formats.insert(formats.end(), { ".ply", ".obj", ".off" });
+  }
+  for (const std::string & selection : input.selections)
+  {
+    for (const char * pair : { "6,18", "6,26", "18,6", "26,6" })
+    {
+      SCOPED_TRACE(input.name + " " + selection + " " + direction.name + " (" + pair + ")");
+      std::string tag = selection + "-" + pair;
+      std::replace(tag.begin(), tag.end(), ' ', '_');
+      std::replace(tag.begin(), tag.end(), ',', '_');
+      const Surface reference =
+        Extract(identityImage, selection, pair, (Scratch() / ("identity" + tag + ".vtp")).string());
+      for (const std::string & format : formats)
+      {
+        SCOPED_TRACE(format);
+        const Surface s = Extract(image, selection, pair, (Scratch() / (direction.name + tag + format)).string());
+        const Checked & c = s.checked;
+        ASSERT_GT(c.triangles, 0);
+        EXPECT_EQ(c.pointType, "double");
+        EXPECT_EQ(c.facets, c.triangles) << c.triangles - c.facets << " written triangles are not Delaunay facets";
+        // The report says what the file holds.
+        EXPECT_DOUBLE_EQ(s.report["delaunay_facet_share"].get<double>(), c.facets / c.triangles);
+        EXPECT_NE(s.report["delaunay_measured_on"].get<std::string>().find("written coordinates"), std::string::npos);
+        // The same surface as in index space: area, volume and topology of the identity run, outward.
+        EXPECT_EQ(c.triangles, reference.checked.triangles);
+        EXPECT_EQ(c.euler, reference.checked.euler);
+        EXPECT_EQ(c.euler, s.report["euler_characteristic_digital"].get<double>());
+        EXPECT_LT(RelativeDifference(c.area, reference.checked.area), input.tolerance)
+          << c.area << " " << reference.checked.area;
+        EXPECT_LT(RelativeDifference(c.volume, reference.checked.volume), input.tolerance)
+          << c.volume << " " << reference.checked.volume;
+        EXPECT_GT(c.volume, 0) << "the triangles point inward";
+        EXPECT_EQ(c.oriented, 1);
+        EXPECT_EQ(c.edgeManifold, 1);
+      }
+    }
+  }
+}
+
+std::vector<std::tuple<std::string, std::string>> AllCases()
+{
+  std::vector<std::tuple<std::string, std::string>> cases;
+  for (const Input & input : Inputs())
+  {
+    for (const Direction & direction : Directions())
+    {
+      cases.emplace_back(input.name, direction.name);
+    }
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(DirectionsAndInputs,
+                         WrittenConformity,
+                         ::testing::ValuesIn(AllCases()),
+                         [](const auto & info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param); });
+
+TEST(WrittenConformityOfStl, TheReportMeasuresTheFloatCoordinatesThatStlStores)
+{
+  // .stl is float by definition: the report measures the share after that rounding, and it
+  // agrees with what an independent reader of the file finds.
+  const Input & input = Inputs()[0];
+  const std::string image = WriteInput(input, Directions().back());
+  const std::string out = (Scratch() / "oblique.stl").string();
+  const Result r = RunDciso("surface " + image + " --level 1 --quiet -o " + out + " --report " + out + ".json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto report = nlohmann::json::parse(Slurp(out + ".json"));
+  const Checked c = Check(out);
+  EXPECT_EQ(c.pointType, "float");
+  EXPECT_NE(report["delaunay_measured_on"].get<std::string>().find("float"), std::string::npos);
+  EXPECT_DOUBLE_EQ(report["delaunay_facet_share"].get<double>(), c.facets / c.triangles);
+  if (c.facets < c.triangles)
+  {
+    EXPECT_NE(r.err.find(".stl stores float"), std::string::npos) << r.err;
+  }
+}
+} // namespace
