@@ -1,5 +1,7 @@
 #include "dcisoSurfaceMeshAnalysis.h"
 
+#include "dcisoDisjointSets.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,28 +12,6 @@
 
 namespace dciso
 {
-namespace
-{
-struct DisjointSets
-{
-  std::vector<std::uint32_t> parent;
-  explicit DisjointSets(std::size_t n)
-    : parent(n)
-  {
-    std::iota(parent.begin(), parent.end(), 0u);
-  }
-  std::uint32_t Find(std::uint32_t a)
-  {
-    while (parent[a] != a)
-    {
-      parent[a] = parent[parent[a]];
-      a = parent[a];
-    }
-    return a;
-  }
-  void Join(std::uint32_t a, std::uint32_t b) { parent[Find(a)] = Find(b); }
-};
-} // namespace
 
 std::string SurfaceMeshReport::Summary() const
 {
