@@ -8,6 +8,7 @@
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
@@ -21,7 +22,12 @@ namespace dciso
 {
 using DelaunayKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using DelaunayVertexBase = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, DelaunayKernel>;
-using DelaunayCellBase = CGAL::Delaunay_triangulation_cell_base_3<DelaunayKernel>;
+// Cells carry an id (ExportCells numbers them), so that the stages after the surface can hold
+// them in flat arrays.
+using DelaunayCellBase =
+  CGAL::Triangulation_cell_base_with_info_3<std::uint32_t,
+                                            DelaunayKernel,
+                                            CGAL::Delaunay_triangulation_cell_base_3<DelaunayKernel>>;
 // Parallel_tag: the triangulation is built by TBB threads when a lock grid is given, and used
 // sequentially otherwise (the Steiner refinement inserts one point at a time).
 using DelaunayDataStructure =
