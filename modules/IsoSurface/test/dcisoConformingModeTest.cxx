@@ -62,18 +62,9 @@ TEST(ConformingMode, HandsOnATriangulationOfTheVeryDoublesItWrites)
   // triangulation is in physical coordinates, its vertex i is output point i bit for bit, Steiner
   // points included, and every output triangle is one of its facets.
   const auto & entry = *std::find_if(Corpus().begin(), Corpus().end(), [](const auto & e) { return e.name == "bone"; });
-  auto image = ImageType::New();
-  image->Graft(entry.image);
-  ImageType::DirectionType d;
   const double c = std::cos(0.4), s = std::sin(0.4);
   const double rows[3][3] = { { c, -s, 0 }, { s, c, 0 }, { 0, 0, -1 } };
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      d[i][j] = rows[i][j];
-  image->SetDirection(d);
-  const double origin[3] = { -118.7, -132.2, 22.8 };
-  image->SetOrigin(origin);
-  const CorpusEntry oblique{ "oblique bone", image, entry.level };
+  const CorpusEntry oblique = Reoriented(entry, "oblique, flipped", rows);
   for (const auto pair : dciso::AllConnectednessPairs)
   {
     SCOPED_TRACE(dciso::ToString(pair));

@@ -86,6 +86,26 @@ const std::vector<CorpusEntry> & Corpus()
   return corpus;
 }
 
+/** The same voxels under another header: `rows` as the direction and an origin far from 0, as in
+ * scanner coordinates. */
+inline CorpusEntry Reoriented(const CorpusEntry & entry, const std::string & name, const double (&rows)[3][3])
+{
+  auto image = ImageType::New();
+  image->Graft(entry.image);
+  ImageType::DirectionType d;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      d[i][j] = rows[i][j];
+    }
+  }
+  image->SetDirection(d);
+  const double origin[3] = { -118.7, -132.2, 22.8 };
+  image->SetOrigin(origin);
+  return { entry.name + ", " + name, image, entry.level };
+}
+
 struct Surface
 {
   dciso::test::MeshArrays arrays;

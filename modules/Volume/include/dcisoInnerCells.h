@@ -1,0 +1,55 @@
+#ifndef dcisoInnerCells_h
+#define dcisoInnerCells_h
+
+#include "dcisoDelaunayCells.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace dciso
+{
+/** Raised when a surface triangle is not a Delaunay facet: the inner cells are then not defined
+ * (a flood fill would leak through the triangle). The message names the count. */
+class SurfaceNotConformingError : public std::runtime_error
+{
+public:
+  SurfaceNotConformingError(std::size_t nonFacets, std::size_t triangles);
+  std::size_t NonFacets() const { return m_NonFacets; }
+
+private:
+  std::size_t m_NonFacets;
+};
+
+/** \brief The Delaunay cells of a conforming surface, split into inner and outer ones.
+ *
+ * Section 4 of Attali & Lachaud: once every surface triangle is a facet, the cells reached from
+ * the infinite cell without crossing a surface facet are outer, the others inner. The inner
+ * cells partition the solid the surface bounds. */
+struct InnerCells
+{
+  DelaunayCells cells;
+  /** 1 for an inner cell, by cell id. */
+  LargeArray<std::uint8_t> inner;
+  /** For each cell and facet k (4c + k): is the facet a surface triangle? */
+  LargeArray<std::uint8_t> surfaceFacet;
+  std::size_t numberOfInnerCells{ 0 };
+  /** Surface facets with one inner and one outer cell (all of them, on a closed surface). */
+  std::size_t separatingFacets{ 0 };
+  std::size_t surfaceTriangles{ 0 };
+
+  bool IsInner(std::uint32_t cell) const { return cell != DelaunayCells::Infinite && inner[cell] != 0; }
+};
+
+/** Classifies the cells of `delaunay` (the triangulation of the surface's points, point i being
+ * vertex i) against the surface `triangles` (three point ids each). Throws
+ * SurfaceNotConformingError if some triangle is not a facet, std::invalid_argument if a triangle
+ * repeats a vertex or the surface does not separate (a facet with the same side on both sides). */
+std::shared_ptr<const InnerCells> ClassifyInnerCells(const DelaunayTriangulation & delaunay,
+                                                     const std::uint32_t * triangles,
+                                                     std::size_t numberOfTriangles);
+} // namespace dciso
+
+#endif
