@@ -272,7 +272,7 @@ public:
       m_Phases[i] = 2.0 * Pi * UniformFromCounter(p.seed, 3 * i + 2);
     }
     // Threshold tau such that |g| < tau on a share (1 - porosity) of a fixed sampling of the container.
-    std::vector<double> samples;
+    std::vector<double> samples, gradients;
     const int n = 64;
     for (int k = 0; k < n; ++k)
     {
@@ -286,14 +286,30 @@ public:
           if (Container(q) >= 0)
           {
             samples.push_back(std::abs(Gyroid(q)));
+            gradients.push_back(GyroidGradientNorm(q));
           }
         }
       }
     }
     const std::size_t rank = static_cast<std::size_t>((1.0 - p.porosity) * double(samples.size()));
-    std::nth_element(samples.begin(), samples.begin() + rank, samples.end());
-    m_Threshold = samples[rank];
+    std::vector<double> sorted = samples;
+    std::nth_element(sorted.begin(), sorted.begin() + rank, sorted.end());
+    m_Threshold = sorted[rank];
     m_ContainerSamples = samples.size();
+    // The plates are |g| < tau: where the field's gradient is |grad g|, a plate is 2 tau / |grad g|
+    // thick. Its mean over the samples that lie in a plate is the thickness the generator means
+    // (volume-weighted, as local thickness is).
+    double sum = 0;
+    std::size_t inPlates = 0;
+    for (std::size_t i = 0; i < samples.size(); ++i)
+    {
+      if (samples[i] < m_Threshold && gradients[i] > 0)
+      {
+        sum += 2.0 * m_Threshold / gradients[i];
+        ++inPlates;
+      }
+    }
+    m_PlateThickness = inPlates ? sum / double(inPlates) : 0.0;
   }
   double Evaluate(const Vector3 & p) const override
   {
@@ -317,6 +333,10 @@ public:
     facts["noise_amplitude"] = m_P.noiseAmplitude;
     facts["threshold_samples"] = m_ContainerSamples;
     facts["bone_volume_expected"] = (1.0 - m_P.porosity) * facts["container_volume"].get<double>();
+    // 2 tau / |grad g| averaged over the container samples in the plates (the local plate
+    // thickness, exact for a thin plate), and the rougher 2 tau / (1.2 frequency) of Evaluate's scaling.
+    facts["plate_thickness_mean"] = m_PlateThickness;
+    facts["plate_thickness_nominal"] = 2.0 * m_Threshold / (1.2 * m_Frequency);
   }
 
 private:
@@ -341,7 +361,28 @@ private:
     return g + m_P.noiseAmplitude * noise / std::sqrt(8.0);
   }
 
+  /** |grad g| of the field Gyroid returns (noise included), analytically. */
+  double GyroidGradientNorm(const Vector3 & p) const
+  {
+    const double w = m_Frequency;
+    const double x = w * p[0], y = w * p[1], z = w * p[2];
+    Vector3 g{ w * (std::cos(x) * std::cos(y) - std::sin(z) * std::sin(x)),
+               w * (std::cos(y) * std::cos(z) - std::sin(x) * std::sin(y)),
+               w * (std::cos(z) * std::cos(x) - std::sin(y) * std::sin(z)) };
+    for (int i = 0; i < 8; ++i)
+    {
+      const double s = -std::sin(m_Waves[i][0] * p[0] + m_Waves[i][1] * p[1] + m_Waves[i][2] * p[2] + m_Phases[i]) *
+                       m_P.noiseAmplitude / std::sqrt(8.0);
+      for (int a = 0; a < 3; ++a)
+      {
+        g[a] += s * m_Waves[i][a];
+      }
+    }
+    return std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  }
+
   TrabecularParameters m_P;
+  double m_PlateThickness{ 0.0 };
   double m_Frequency;
   std::array<Vector3, 8> m_Waves{};
   std::array<double, 8> m_Phases{};
