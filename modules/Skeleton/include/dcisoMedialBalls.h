@@ -1,0 +1,73 @@
+#ifndef dcisoMedialBalls_h
+#define dcisoMedialBalls_h
+
+#include "dcisoIndexToPhysical.h"
+#include "dcisoVoronoiSkeleton.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace dciso
+{
+/** A voxel grid: its size and its index-to-physical map. */
+struct VoxelGrid
+{
+  std::array<std::size_t, 3> size{ 0, 0, 0 };
+  IndexToPhysical geometry;
+  std::size_t NumberOfVoxels() const { return size[0] * size[1] * size[2]; }
+};
+
+/** \brief The skeleton's balls on the image grid: the medial-axis transform, read back.
+ *
+ * Only the balls whose centre lies in an inner voxel count: the largest balls inside the object.
+ * - thickness: for each inner voxel, the diameter of the largest such ball that holds the voxel's
+ *   centre (Hildebrand and Rüegsegger's local thickness), 0 where none does;
+ * - covered: is the voxel's centre in the union of the balls (the reconstruction of the object
+ *   from its skeleton)? */
+struct MedialBallRaster
+{
+  std::vector<float> thickness;
+  std::vector<std::uint8_t> covered;
+  std::size_t ballsUsed{ 0 };
+};
+
+/** `inner` holds one flag per voxel, x fastest. */
+MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
+                                      const VoxelGrid & grid,
+                                      const std::vector<std::uint8_t> & inner);
+
+/** How the union of the balls agrees with the object, voxel by voxel. */
+struct ReconstructionAgreement
+{
+  std::size_t objectVoxels{ 0 }, coveredVoxels{ 0 }, both{ 0 };
+  /** 1 - (voxels in one but not the other) / (object voxels). */
+  double Share() const
+  {
+    return objectVoxels ? 1.0 - double(objectVoxels + coveredVoxels - 2 * both) / double(objectVoxels) : 1.0;
+  }
+};
+ReconstructionAgreement CompareReconstruction(const MedialBallRaster & raster, const std::vector<std::uint8_t> & inner);
+
+/** Mean, standard deviation and a histogram of the thickness of the inner voxels that have one. */
+struct ThicknessStatistics
+{
+  std::size_t voxels{ 0 }, voxelsWithoutBall{ 0 };
+  double mean{ 0 }, standardDeviation{ 0 }, minimum{ 0 }, maximum{ 0 };
+  double binWidth{ 0 };
+  std::vector<std::size_t> histogram;
+};
+ThicknessStatistics SummarizeThickness(const MedialBallRaster & raster,
+                                       const std::vector<std::uint8_t> & inner,
+                                       std::size_t bins = 32);
+
+/** The local thickness at each surface point (x, y, z per point, physical): the largest value
+ * among the inner voxels around its nearest voxel (the surface lies between voxel centres). */
+std::vector<double> ThicknessAtPoints(const MedialBallRaster & raster,
+                                      const VoxelGrid & grid,
+                                      const std::vector<std::uint8_t> & inner,
+                                      const std::vector<double> & points);
+} // namespace dciso
+
+#endif

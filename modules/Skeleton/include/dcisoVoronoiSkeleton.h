@@ -1,0 +1,115 @@
+#ifndef dcisoVoronoiSkeleton_h
+#define dcisoVoronoiSkeleton_h
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace dciso
+{
+struct InnerCells;
+
+/** \brief The skeleton of section 4 of Attali & Lachaud: the Voronoi dual of the inner Delaunay
+ * elements, a 2-complex of vertices, edges and polygons.
+ *
+ * - Vertices: the circumcentres of the inner cells, with the ball radius. Cells with one
+ *   circumsphere (cospherical points, everywhere in binary and integer data) give one vertex.
+ * - Edges: dual to the facets between two inner cells with different vertices, one per pair.
+ * - Polygons: dual to the Delaunay edges pq whose incident cells are all inner, their vertices in
+ *   order around pq; each carries its generating pair (p, q) and two scores, lambda = |pq| (the
+ *   lambda-medial axis) and the angle pxq seen from the polygon (the largest over its vertices x:
+ *   the theta-medial axis). A polygon whose cells collapse to fewer than 3 vertices is no polygon.
+ * - Edges that bound no polygon dangle. Their scores are those of their dual facet pqr: lambda is
+ *   the diameter of the smallest ball holding p, q and r, the angle the largest that two of them
+ *   make from one of the edge's ends.
+ * Its Euler characteristic V - E + F equals the solid's (the surface's divided by 2). */
+struct VoronoiSkeleton
+{
+  /** x, y, z per vertex, and its ball radius. */
+  std::vector<double> points;
+  std::vector<double> radii;
+  /** Vertex pairs (smaller id first), sorted and distinct. */
+  std::vector<std::array<std::uint32_t, 2>> edges;
+  std::vector<double> edgeLambda, edgeAngle;
+  /** Polygon f has the vertices polygonVertices[polygonOffsets[f] .. polygonOffsets[f + 1]). */
+  std::vector<std::uint64_t> polygonOffsets{ 0 };
+  std::vector<std::uint32_t> polygonVertices;
+  std::vector<std::array<std::uint32_t, 2>> polygonGenerators;
+  std::vector<double> polygonLambda, polygonAngle;
+
+  std::size_t NumberOfVertices() const { return radii.size(); }
+  std::size_t NumberOfEdges() const { return edges.size(); }
+  std::size_t NumberOfPolygons() const { return polygonGenerators.size(); }
+  long long EulerCharacteristic() const
+  {
+    return static_cast<long long>(NumberOfVertices()) - static_cast<long long>(NumberOfEdges()) +
+           static_cast<long long>(NumberOfPolygons());
+  }
+  /** The id of the edge joining vertices a and b (either order), or -1. */
+  long long EdgeId(std::uint32_t a, std::uint32_t b) const;
+  /** Calls f(f, e) for each side of each polygon f, e being the side's edge id. */
+  template<typename F>
+  void ForEachPolygonSide(F && f) const
+  {
+    for (std::uint32_t p = 0; p < NumberOfPolygons(); ++p)
+    {
+      const std::uint64_t begin = polygonOffsets[p], end = polygonOffsets[p + 1];
+      for (std::uint64_t k = begin; k < end; ++k)
+      {
+        f(p, EdgeId(polygonVertices[k], polygonVertices[k + 1 < end ? k + 1 : begin]));
+      }
+    }
+  }
+  /** For each edge: does it bound a polygon? */
+  std::vector<char> BoundingEdges() const;
+  /** Edges that bound no polygon. */
+  std::size_t NumberOfDanglingEdges() const;
+};
+
+/** The skeleton of the inner cells; `surfacePoints` holds x, y, z per Delaunay vertex (the
+ * surface's points, physical). */
+VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * surfacePoints);
+
+/** What a pruning score measures. */
+enum class PruningScore
+{
+  /** lambda = |pq| in mm (Chazal and Lieutier's lambda-medial axis). */
+  Lambda,
+  /** The angle pxq in degrees (the theta-medial axis of Attali and Montanvert). */
+  Angle
+};
+
+/** The default lambda threshold (mm) for images of voxel size h (mm, the largest spacing):
+ * max(MinimumLambdaInVoxels * h, LambdaRootScale * sqrt(h)). Measured on grey ellipsoids
+ * (docs/skeleton.md):
+ * - below 2 voxels, the circumcentres of flat inner cells, thousands of voxels away, survive;
+ * - a threshold proportional to h leaves a fringe beyond the medial sheet's rim of a constant
+ *   width in mm (the contact points of a ball there spread over about sqrt(h^2 R / delta)), so
+ *   the distance to the sheet would not fall with h; with sqrt(h) it falls like h. */
+constexpr double MinimumLambdaInVoxels = 2.0;
+/** mm^(1/2): 2 * sqrt(h) is 2 voxels at 1 mm, 4 at 0.25 mm, 5.7 at 0.125 mm. */
+constexpr double LambdaRootScale = 2.0;
+double DefaultPruningLambda(double voxelSize);
+
+struct PruningStatistics
+{
+  std::size_t removedPolygons{ 0 };
+  std::size_t removedEdges{ 0 };
+  std::size_t removedVertices{ 0 };
+};
+
+/** \brief Pruning by collapses (Attali and Montanvert, the paper's reference [1]).
+ *
+ * Peels, in order of increasing score, only a polygon that has a free edge (an edge no other
+ * polygon bounds) and scores below `threshold`, with that edge; then a dangling edge that has a
+ * free end (a vertex no other edge reaches) and scores below `threshold`, with that vertex. Each
+ * step is an elementary collapse, so the result keeps the skeleton's homotopy type; thresholding
+ * alone would not. Vertices are renumbered. */
+VoronoiSkeleton PruneSkeleton(const VoronoiSkeleton & skeleton,
+                              PruningScore score,
+                              double threshold,
+                              PruningStatistics * statistics = nullptr);
+} // namespace dciso
+
+#endif

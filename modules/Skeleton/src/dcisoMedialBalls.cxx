@@ -1,0 +1,190 @@
+#include "dcisoMedialBalls.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace dciso
+{
+namespace
+{
+std::size_t Offset(const VoxelGrid & grid, std::size_t x, std::size_t y, std::size_t z)
+{
+  return x + grid.size[0] * (y + grid.size[1] * z);
+}
+
+/** The voxel nearest to a physical point, or false outside the image. */
+bool NearestVoxel(const VoxelGrid & grid, const std::array<double, 3> & p, std::array<std::size_t, 3> & voxel)
+{
+  const auto index = grid.geometry.Inverse(p);
+  for (int a = 0; a < 3; ++a)
+  {
+    const double r = std::round(index[a]);
+    if (!(r >= 0 && r < double(grid.size[a])))
+    {
+      return false;
+    }
+    voxel[a] = static_cast<std::size_t>(r);
+  }
+  return true;
+}
+} // namespace
+
+MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
+                                      const VoxelGrid & grid,
+                                      const std::vector<std::uint8_t> & inner)
+{
+  if (inner.size() != grid.NumberOfVoxels())
+  {
+    throw std::invalid_argument("the inner flags do not match the voxel grid");
+  }
+  MedialBallRaster raster;
+  raster.thickness.assign(grid.NumberOfVoxels(), 0.0f);
+  raster.covered.assign(grid.NumberOfVoxels(), 0);
+  const auto & spacing = grid.geometry.Spacing();
+  for (std::size_t v = 0; v < skeleton.NumberOfVertices(); ++v)
+  {
+    const std::array<double, 3> centre{ skeleton.points[3 * v],
+                                        skeleton.points[3 * v + 1],
+                                        skeleton.points[3 * v + 2] };
+    std::array<std::size_t, 3> home;
+    if (!NearestVoxel(grid, centre, home) || !inner[Offset(grid, home[0], home[1], home[2])])
+    {
+      continue;
+    }
+    ++raster.ballsUsed;
+    const double r = skeleton.radii[v], r2 = r * r;
+    const float diameter = static_cast<float>(2 * r);
+    // The direction is a rotation: distances in index space times the spacing are physical.
+    const auto c = grid.geometry.Inverse(centre);
+    std::array<std::size_t, 3> low, high;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double extent = r / spacing[a];
+      low[a] = static_cast<std::size_t>(std::max(0.0, std::ceil(c[a] - extent)));
+      high[a] = static_cast<std::size_t>(std::max(0.0, std::min(double(grid.size[a] - 1), std::floor(c[a] + extent))));
+    }
+    for (std::size_t z = low[2]; z <= high[2]; ++z)
+    {
+      const double dz = (double(z) - c[2]) * spacing[2];
+      for (std::size_t y = low[1]; y <= high[1]; ++y)
+      {
+        const double dy = (double(y) - c[1]) * spacing[1];
+        const double rest = r2 - dz * dz - dy * dy;
+        if (rest < 0)
+        {
+          continue;
+        }
+        // The row's voxels inside the ball, from the half-width in x.
+        const double half = std::sqrt(rest) / spacing[0];
+        const double x0 = std::max(double(low[0]), std::ceil(c[0] - half));
+        const double x1 = std::min(double(high[0]), std::floor(c[0] + half));
+        for (double xf = x0; xf <= x1; ++xf)
+        {
+          const std::size_t o = Offset(grid, static_cast<std::size_t>(xf), y, z);
+          raster.covered[o] = 1;
+          if (inner[o])
+          {
+            raster.thickness[o] = std::max(raster.thickness[o], diameter);
+          }
+        }
+      }
+    }
+  }
+  return raster;
+}
+
+ReconstructionAgreement CompareReconstruction(const MedialBallRaster & raster, const std::vector<std::uint8_t> & inner)
+{
+  ReconstructionAgreement a;
+  for (std::size_t i = 0; i < inner.size(); ++i)
+  {
+    a.objectVoxels += inner[i] != 0;
+    a.coveredVoxels += raster.covered[i] != 0;
+    a.both += inner[i] && raster.covered[i];
+  }
+  return a;
+}
+
+ThicknessStatistics SummarizeThickness(const MedialBallRaster & raster,
+                                       const std::vector<std::uint8_t> & inner,
+                                       std::size_t bins)
+{
+  ThicknessStatistics s;
+  double sum = 0, sum2 = 0;
+  s.minimum = HUGE_VAL;
+  s.maximum = 0;
+  for (std::size_t i = 0; i < inner.size(); ++i)
+  {
+    if (!inner[i])
+    {
+      continue;
+    }
+    const double t = raster.thickness[i];
+    if (t <= 0)
+    {
+      ++s.voxelsWithoutBall;
+      continue;
+    }
+    ++s.voxels;
+    sum += t;
+    sum2 += t * t;
+    s.minimum = std::min(s.minimum, t);
+    s.maximum = std::max(s.maximum, t);
+  }
+  if (s.voxels == 0)
+  {
+    s.minimum = 0;
+    return s;
+  }
+  s.mean = sum / double(s.voxels);
+  s.standardDeviation = std::sqrt(std::max(0.0, sum2 / double(s.voxels) - s.mean * s.mean));
+  s.binWidth = s.maximum / double(bins);
+  s.histogram.assign(bins, 0);
+  for (std::size_t i = 0; i < inner.size(); ++i)
+  {
+    if (inner[i] && raster.thickness[i] > 0)
+    {
+      const auto bin = static_cast<std::size_t>(raster.thickness[i] / s.binWidth);
+      ++s.histogram[std::min(bin, bins - 1)];
+    }
+  }
+  return s;
+}
+
+std::vector<double> ThicknessAtPoints(const MedialBallRaster & raster,
+                                      const VoxelGrid & grid,
+                                      const std::vector<std::uint8_t> & inner,
+                                      const std::vector<double> & points)
+{
+  std::vector<double> out(points.size() / 3, 0.0);
+  for (std::size_t p = 0; p < out.size(); ++p)
+  {
+    const auto index = grid.geometry.Inverse({ points[3 * p], points[3 * p + 1], points[3 * p + 2] });
+    double best = 0;
+    // The voxels of the cube around the point: a surface point lies between voxel centres.
+    for (int dz = 0; dz <= 1; ++dz)
+    {
+      for (int dy = 0; dy <= 1; ++dy)
+      {
+        for (int dx = 0; dx <= 1; ++dx)
+        {
+          const double x = std::floor(index[0]) + dx, y = std::floor(index[1]) + dy, z = std::floor(index[2]) + dz;
+          if (x < 0 || y < 0 || z < 0 || x >= double(grid.size[0]) || y >= double(grid.size[1]) ||
+              z >= double(grid.size[2]))
+          {
+            continue;
+          }
+          const std::size_t o = Offset(grid, std::size_t(x), std::size_t(y), std::size_t(z));
+          if (inner[o])
+          {
+            best = std::max(best, double(raster.thickness[o]));
+          }
+        }
+      }
+    }
+    out[p] = best;
+  }
+  return out;
+}
+} // namespace dciso

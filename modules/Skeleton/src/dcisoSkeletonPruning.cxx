@@ -1,0 +1,319 @@
+// Pruning by elementary collapses: a polygon with a free edge goes with that edge, a dangling edge
+// with a free end goes with that vertex. Each collapse keeps the homotopy type.
+#include "dcisoVoronoiSkeleton.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <stdexcept>
+#include <tuple>
+
+namespace dciso
+{
+namespace
+{
+/** Compressed lists: the items of key k are items[offsets[k] .. offsets[k + 1]). */
+struct Incidence
+{
+  std::vector<std::uint64_t> offsets;
+  std::vector<std::uint32_t> items;
+
+  Incidence(std::size_t keys, const std::vector<std::pair<std::uint32_t, std::uint32_t>> & pairs)
+    : offsets(keys + 1, 0)
+    , items(pairs.size())
+  {
+    for (const auto & [key, item] : pairs)
+    {
+      ++offsets[key + 1];
+    }
+    for (std::size_t k = 0; k < keys; ++k)
+    {
+      offsets[k + 1] += offsets[k];
+    }
+    std::vector<std::uint64_t> next(offsets.begin(), offsets.end() - 1);
+    for (const auto & [key, item] : pairs)
+    {
+      items[next[key]++] = item;
+    }
+  }
+
+  template<typename F>
+  void ForEach(std::uint32_t key, F && f) const
+  {
+    for (std::uint64_t i = offsets[key]; i < offsets[key + 1]; ++i)
+    {
+      f(items[i]);
+    }
+  }
+};
+
+class Pruning
+{
+public:
+  Pruning(const VoronoiSkeleton & s, PruningScore score, double threshold)
+    : m_S(s)
+    , m_Threshold(threshold)
+    , m_PolygonScore(score == PruningScore::Lambda ? s.polygonLambda : s.polygonAngle)
+    , m_EdgeScore(score == PruningScore::Lambda ? s.edgeLambda : s.edgeAngle)
+    , m_PolygonEdges(BoundaryEdges(s))
+    , m_EdgePolygons(s.NumberOfEdges(), Transpose(m_PolygonEdges))
+    , m_VertexEdges(s.NumberOfVertices(), EdgeEnds(s))
+  {
+    m_PolygonAlive.assign(s.NumberOfPolygons(), 1);
+    m_EdgeAlive.assign(s.NumberOfEdges(), 1);
+    m_VertexAlive.assign(s.NumberOfVertices(), 1);
+    m_EdgeUses.assign(s.NumberOfEdges(), 0);
+    m_VertexDegree.assign(s.NumberOfVertices(), 0);
+    for (const auto & [polygon, edge] : m_PolygonEdges)
+    {
+      ++m_EdgeUses[edge];
+    }
+    for (const auto & e : s.edges)
+    {
+      ++m_VertexDegree[e[0]];
+      ++m_VertexDegree[e[1]];
+    }
+    m_PolygonEdgeList = Incidence(s.NumberOfPolygons(), m_PolygonEdges);
+  }
+
+  VoronoiSkeleton Run(PruningStatistics & statistics)
+  {
+    for (std::uint32_t f = 0; f < m_S.NumberOfPolygons(); ++f)
+    {
+      OfferPolygon(f);
+    }
+    for (std::uint32_t e = 0; e < m_S.NumberOfEdges(); ++e)
+    {
+      OfferEdge(e);
+    }
+    while (!m_Queue.empty())
+    {
+      const auto [score, kind, id] = m_Queue.top();
+      m_Queue.pop();
+      if (kind == Kind::Polygon)
+      {
+        CollapsePolygon(id, statistics);
+      }
+      else
+      {
+        CollapseEdge(id, statistics);
+      }
+    }
+    return Compact();
+  }
+
+private:
+  enum class Kind : int
+  {
+    Polygon = 0,
+    Edge = 1
+  };
+  using Entry = std::tuple<double, Kind, std::uint32_t>;
+
+  static std::vector<std::pair<std::uint32_t, std::uint32_t>> BoundaryEdges(const VoronoiSkeleton & s)
+  {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+    s.ForEachPolygonSide(
+      [&](std::uint32_t f, long long e)
+      {
+        if (e < 0)
+        {
+          throw std::logic_error("a polygon side is not a skeleton edge");
+        }
+        out.emplace_back(f, static_cast<std::uint32_t>(e));
+      });
+    return out;
+  }
+
+  static std::vector<std::pair<std::uint32_t, std::uint32_t>> Transpose(
+    const std::vector<std::pair<std::uint32_t, std::uint32_t>> & pairs)
+  {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+    out.reserve(pairs.size());
+    for (const auto & [a, b] : pairs)
+    {
+      out.emplace_back(b, a);
+    }
+    return out;
+  }
+
+  static std::vector<std::pair<std::uint32_t, std::uint32_t>> EdgeEnds(const VoronoiSkeleton & s)
+  {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+    for (std::uint32_t e = 0; e < s.NumberOfEdges(); ++e)
+    {
+      out.emplace_back(s.edges[e][0], e);
+      out.emplace_back(s.edges[e][1], e);
+    }
+    return out;
+  }
+
+  /** A side of polygon f that no other polygon bounds, or -1. */
+  long long FreeEdge(std::uint32_t f) const
+  {
+    long long found = -1;
+    m_PolygonEdgeList.ForEach(f,
+                              [&](std::uint32_t e)
+                              {
+                                if (found < 0 && m_EdgeUses[e] == 1)
+                                {
+                                  found = e;
+                                }
+                              });
+    return found;
+  }
+
+  /** An end of dangling edge e that no other edge reaches, or -1. */
+  long long FreeEnd(std::uint32_t e) const
+  {
+    for (const std::uint32_t v : m_S.edges[e])
+    {
+      if (m_VertexDegree[v] == 1)
+      {
+        return v;
+      }
+    }
+    return -1;
+  }
+
+  void OfferPolygon(std::uint32_t f)
+  {
+    if (m_PolygonAlive[f] && m_PolygonScore[f] < m_Threshold && FreeEdge(f) >= 0)
+    {
+      m_Queue.emplace(m_PolygonScore[f], Kind::Polygon, f);
+    }
+  }
+
+  void OfferEdge(std::uint32_t e)
+  {
+    if (m_EdgeAlive[e] && m_EdgeUses[e] == 0 && m_EdgeScore[e] < m_Threshold && FreeEnd(e) >= 0)
+    {
+      m_Queue.emplace(m_EdgeScore[e], Kind::Edge, e);
+    }
+  }
+
+  void RemoveEdge(std::uint32_t e, PruningStatistics & statistics)
+  {
+    m_EdgeAlive[e] = 0;
+    ++statistics.removedEdges;
+    for (const std::uint32_t v : m_S.edges[e])
+    {
+      --m_VertexDegree[v];
+      // An edge at v may now have a free end.
+      m_VertexEdges.ForEach(v, [&](std::uint32_t other) { OfferEdge(other); });
+    }
+  }
+
+  void CollapsePolygon(std::uint32_t f, PruningStatistics & statistics)
+  {
+    if (!m_PolygonAlive[f])
+    {
+      return;
+    }
+    const long long free = FreeEdge(f);
+    if (free < 0)
+    {
+      return; // it had a free edge when offered; another collapse took it
+    }
+    m_PolygonAlive[f] = 0;
+    ++statistics.removedPolygons;
+    m_PolygonEdgeList.ForEach(f, [&](std::uint32_t e) { --m_EdgeUses[e]; });
+    RemoveEdge(static_cast<std::uint32_t>(free), statistics);
+    m_PolygonEdgeList.ForEach(f,
+                              [&](std::uint32_t e)
+                              {
+                                if (!m_EdgeAlive[e])
+                                {
+                                  return;
+                                }
+                                // The polygon left on a side that is free now, or the side dangles.
+                                m_EdgePolygons.ForEach(e, [&](std::uint32_t g) { OfferPolygon(g); });
+                                OfferEdge(e);
+                              });
+  }
+
+  void CollapseEdge(std::uint32_t e, PruningStatistics & statistics)
+  {
+    if (!m_EdgeAlive[e] || m_EdgeUses[e] != 0)
+    {
+      return;
+    }
+    const long long end = FreeEnd(e);
+    if (end < 0)
+    {
+      return;
+    }
+    m_VertexAlive[end] = 0;
+    ++statistics.removedVertices;
+    RemoveEdge(e, statistics);
+  }
+
+  VoronoiSkeleton Compact() const
+  {
+    VoronoiSkeleton out;
+    std::vector<std::uint32_t> newId(m_S.NumberOfVertices(), 0);
+    for (std::uint32_t v = 0; v < m_S.NumberOfVertices(); ++v)
+    {
+      if (m_VertexAlive[v])
+      {
+        newId[v] = static_cast<std::uint32_t>(out.radii.size());
+        out.points.insert(out.points.end(), m_S.points.begin() + 3 * v, m_S.points.begin() + 3 * v + 3);
+        out.radii.push_back(m_S.radii[v]);
+      }
+    }
+    for (std::uint32_t e = 0; e < m_S.NumberOfEdges(); ++e)
+    {
+      if (m_EdgeAlive[e])
+      {
+        out.edges.push_back({ newId[m_S.edges[e][0]], newId[m_S.edges[e][1]] });
+        out.edgeLambda.push_back(m_S.edgeLambda[e]);
+        out.edgeAngle.push_back(m_S.edgeAngle[e]);
+      }
+    }
+    for (std::uint32_t f = 0; f < m_S.NumberOfPolygons(); ++f)
+    {
+      if (m_PolygonAlive[f])
+      {
+        for (std::uint64_t k = m_S.polygonOffsets[f]; k < m_S.polygonOffsets[f + 1]; ++k)
+        {
+          out.polygonVertices.push_back(newId[m_S.polygonVertices[k]]);
+        }
+        out.polygonOffsets.push_back(out.polygonVertices.size());
+        out.polygonGenerators.push_back(m_S.polygonGenerators[f]);
+        out.polygonLambda.push_back(m_S.polygonLambda[f]);
+        out.polygonAngle.push_back(m_S.polygonAngle[f]);
+      }
+    }
+    return out;
+  }
+
+  const VoronoiSkeleton & m_S;
+  const double m_Threshold;
+  const std::vector<double> & m_PolygonScore;
+  const std::vector<double> & m_EdgeScore;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> m_PolygonEdges;
+  Incidence m_EdgePolygons;
+  Incidence m_VertexEdges;
+  Incidence m_PolygonEdgeList{ 0, {} };
+  std::vector<char> m_PolygonAlive, m_EdgeAlive, m_VertexAlive;
+  std::vector<std::uint32_t> m_EdgeUses, m_VertexDegree;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> m_Queue;
+};
+} // namespace
+
+double DefaultPruningLambda(double voxelSize)
+{
+  return std::max(MinimumLambdaInVoxels * voxelSize, LambdaRootScale * std::sqrt(voxelSize));
+}
+
+VoronoiSkeleton PruneSkeleton(const VoronoiSkeleton & skeleton,
+                              PruningScore score,
+                              double threshold,
+                              PruningStatistics * statistics)
+{
+  PruningStatistics local;
+  Pruning pruning(skeleton, score, threshold);
+  VoronoiSkeleton pruned = pruning.Run(statistics ? *statistics : local);
+  return pruned;
+}
+} // namespace dciso

@@ -1,0 +1,288 @@
+#include "dcisoVoronoiSkeleton.h"
+
+#include "dcisoDisjointSets.h"
+#include "dcisoInnerCells.h"
+#include "dcisoVector3.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace dciso
+{
+namespace
+{
+constexpr double DegreesPerRadian = 180.0 / M_PI;
+
+Vector3 At(const double * points, std::uint32_t id)
+{
+  return { points[3 * id], points[3 * id + 1], points[3 * id + 2] };
+}
+
+double Length(const Vector3 & v)
+{
+  return std::sqrt(Dot(v, v));
+}
+
+/** The angle a x b at x, in degrees. */
+double AngleAt(const Vector3 & x, const Vector3 & a, const Vector3 & b)
+{
+  const Vector3 u = Subtract(a, x), w = Subtract(b, x);
+  const double n = Length(u) * Length(w);
+  return n > 0 ? std::acos(std::clamp(Dot(u, w) / n, -1.0, 1.0)) * DegreesPerRadian : 0.0;
+}
+
+/** The diameter of the smallest ball that holds the triangle: its longest edge when it is not
+ * acute, else its circumdiameter. */
+double SmallestBallDiameter(const Vector3 & p, const Vector3 & q, const Vector3 & r)
+{
+  const double a = Length(Subtract(q, r)), b = Length(Subtract(p, r)), c = Length(Subtract(p, q));
+  const double longest = std::max({ a, b, c });
+  const double rest = a * a + b * b + c * c - longest * longest;
+  if (longest * longest >= rest)
+  {
+    return longest;
+  }
+  const double area2 = Length(Cross(Subtract(q, p), Subtract(r, p))); // twice the area
+  return area2 > 0 ? a * b * c / area2 : longest;                     // 2R = abc / (2 area)
+}
+
+/** The cells around the Delaunay edge (a, b) of cell c0, in order, if all of them are inner and
+ * c0 has the smallest id among them (so that each edge is taken once). */
+bool InnerRingFrom(const InnerCells & inner,
+                   std::uint32_t c0,
+                   std::uint32_t a,
+                   std::uint32_t b,
+                   std::uint32_t first,
+                   std::vector<std::uint32_t> & ring)
+{
+  const auto & v = inner.cells.vertices;
+  const auto & n = inner.cells.neighbours;
+  ring.clear();
+  std::uint32_t cell = c0, opposite = first;
+  do
+  {
+    ring.push_back(cell);
+    int local = 0, other = -1;
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::uint32_t w = v[4 * cell + k];
+      if (w == opposite)
+      {
+        local = k;
+      }
+      else if (w != a && w != b)
+      {
+        other = k;
+      }
+    }
+    const std::uint32_t next = n[4 * cell + local];
+    if (!inner.IsInner(next) || next < c0)
+    {
+      return false;
+    }
+    opposite = v[4 * cell + other];
+    cell = next;
+  } while (cell != c0);
+  return true;
+}
+} // namespace
+
+long long VoronoiSkeleton::EdgeId(std::uint32_t a, std::uint32_t b) const
+{
+  const std::array<std::uint32_t, 2> e{ std::min(a, b), std::max(a, b) };
+  const auto it = std::lower_bound(edges.begin(), edges.end(), e);
+  return it != edges.end() && *it == e ? it - edges.begin() : -1;
+}
+
+std::vector<char> VoronoiSkeleton::BoundingEdges() const
+{
+  std::vector<char> bounds(edges.size(), 0);
+  ForEachPolygonSide(
+    [&](std::uint32_t, long long e)
+    {
+      if (e >= 0)
+      {
+        bounds[e] = 1;
+      }
+    });
+  return bounds;
+}
+
+std::size_t VoronoiSkeleton::NumberOfDanglingEdges() const
+{
+  const std::vector<char> bounds = BoundingEdges();
+  return static_cast<std::size_t>(std::count(bounds.begin(), bounds.end(), 0));
+}
+
+VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * surfacePoints)
+{
+  const DelaunayCells & cells = inner.cells;
+  const std::size_t n = cells.NumberOfCells();
+  // Cells with one circumsphere share one Voronoi vertex; so do neighbours whose circumcentres
+  // round to the same doubles (nearly cospherical points, as integer data give), so that no edge
+  // of the skeleton has length 0.
+  DisjointSets groups(n);
+  const auto & centres = cells.circumcentres;
+  for (std::uint32_t c = 0; c < n; ++c)
+  {
+    for (int k = 0; inner.inner[c] && k < 4; ++k)
+    {
+      const std::uint32_t m = cells.neighbours[4 * c + k];
+      if (!inner.IsInner(m))
+      {
+        continue;
+      }
+      const bool sameCentre = centres[3 * c] == centres[3 * m] && centres[3 * c + 1] == centres[3 * m + 1] &&
+                              centres[3 * c + 2] == centres[3 * m + 2];
+      if ((cells.cospherical[c] >> k & 1u) || sameCentre)
+      {
+        groups.Join(c, m);
+      }
+    }
+  }
+  // A group's vertex is its smallest cell's circumcentre: two groups joined by an edge can still
+  // land on the same doubles. Contract such edges until none is left (an edge contraction keeps
+  // the homotopy type).
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    for (std::uint32_t c = 0; c < n; ++c)
+    {
+      for (int k = 0; inner.inner[c] && k < 4; ++k)
+      {
+        const std::uint32_t m = cells.neighbours[4 * c + k];
+        if (!inner.IsInner(m))
+        {
+          continue;
+        }
+        const std::uint32_t a = groups.Find(c), b = groups.Find(m);
+        if (a != b && centres[3 * a] == centres[3 * b] && centres[3 * a + 1] == centres[3 * b + 1] &&
+            centres[3 * a + 2] == centres[3 * b + 2])
+        {
+          groups.Join(a, b);
+          changed = true;
+        }
+      }
+    }
+  }
+  VoronoiSkeleton s;
+  std::vector<std::uint32_t> vertexOf(n, DelaunayCells::Infinite);
+  for (std::uint32_t c = 0; c < n; ++c)
+  {
+    if (!inner.inner[c])
+    {
+      continue;
+    }
+    const std::uint32_t root = groups.Find(c);
+    if (vertexOf[root] == DelaunayCells::Infinite)
+    {
+      vertexOf[root] = static_cast<std::uint32_t>(s.radii.size());
+      const Vector3 centre{ cells.circumcentres[3 * c],
+                            cells.circumcentres[3 * c + 1],
+                            cells.circumcentres[3 * c + 2] };
+      s.points.insert(s.points.end(), centre.begin(), centre.end());
+      s.radii.push_back(Length(Subtract(centre, At(surfacePoints, cells.vertices[4 * c]))));
+    }
+    vertexOf[c] = vertexOf[root];
+  }
+  // Edges: dual to the facets between two inner cells with different vertices.
+  struct EdgeRecord
+  {
+    std::array<std::uint32_t, 2> pair;
+    std::array<std::uint32_t, 3> facet;
+  };
+  std::vector<EdgeRecord> records;
+  for (std::uint32_t c = 0; c < n; ++c)
+  {
+    for (int k = 0; inner.inner[c] && k < 4; ++k)
+    {
+      const std::uint32_t m = cells.neighbours[4 * c + k];
+      if (inner.IsInner(m) && c < m && vertexOf[c] != vertexOf[m])
+      {
+        const std::uint32_t * v = &cells.vertices[4 * c];
+        records.push_back({ { std::min(vertexOf[c], vertexOf[m]), std::max(vertexOf[c], vertexOf[m]) },
+                            { v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4] } });
+      }
+    }
+  }
+  std::sort(records.begin(),
+            records.end(),
+            [](const EdgeRecord & x, const EdgeRecord & y)
+            { return x.pair < y.pair || (x.pair == y.pair && x.facet < y.facet); });
+  for (std::size_t i = 0; i < records.size(); ++i)
+  {
+    if (i > 0 && records[i].pair == records[i - 1].pair)
+    {
+      continue;
+    }
+    const auto & r = records[i];
+    s.edges.push_back(r.pair);
+    const Vector3 p = At(surfacePoints, r.facet[0]), q = At(surfacePoints, r.facet[1]),
+                  w = At(surfacePoints, r.facet[2]);
+    s.edgeLambda.push_back(SmallestBallDiameter(p, q, w));
+    double angle = 0.0;
+    for (const std::uint32_t end : r.pair)
+    {
+      const Vector3 x = At(s.points.data(), end);
+      angle = std::max({ angle, AngleAt(x, p, q), AngleAt(x, q, w), AngleAt(x, p, w) });
+    }
+    s.edgeAngle.push_back(angle);
+  }
+  // Polygons: dual to the Delaunay edges whose cells are all inner.
+  std::vector<std::uint32_t> ring, polygon;
+  for (std::uint32_t c = 0; c < n; ++c)
+  {
+    if (!inner.inner[c])
+    {
+      continue;
+    }
+    const std::uint32_t * v = &cells.vertices[4 * c];
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        int k = 0;
+        while (k == i || k == j)
+        {
+          ++k;
+        }
+        if (!InnerRingFrom(inner, c, v[i], v[j], v[k], ring))
+        {
+          continue;
+        }
+        polygon.clear();
+        for (const std::uint32_t cell : ring)
+        {
+          if (polygon.empty() || polygon.back() != vertexOf[cell])
+          {
+            polygon.push_back(vertexOf[cell]);
+          }
+        }
+        while (polygon.size() > 1 && polygon.back() == polygon.front())
+        {
+          polygon.pop_back();
+        }
+        if (polygon.size() < 3)
+        {
+          continue; // cospherical cells: the polygon collapsed onto an edge or a vertex
+        }
+        const std::uint32_t a = std::min(v[i], v[j]), b = std::max(v[i], v[j]);
+        const Vector3 p = At(surfacePoints, a), q = At(surfacePoints, b);
+        double angle = 0.0;
+        for (const std::uint32_t x : polygon)
+        {
+          angle = std::max(angle, AngleAt(At(s.points.data(), x), p, q));
+        }
+        s.polygonVertices.insert(s.polygonVertices.end(), polygon.begin(), polygon.end());
+        s.polygonOffsets.push_back(s.polygonVertices.size());
+        s.polygonGenerators.push_back({ a, b });
+        s.polygonLambda.push_back(Length(Subtract(q, p)));
+        s.polygonAngle.push_back(angle);
+      }
+    }
+  }
+  return s;
+}
+} // namespace dciso

@@ -1,0 +1,304 @@
+// The Voronoi skeleton over the shape corpus and all four pairs: the homotopy type of the solid
+// (Euler characteristic V - E + F equal to the surface's divided by 2), before and after pruning.
+#include "dcisoMedialBalls.h"
+#include "dcisoVoronoiSkeleton.h"
+#include "itkInnerDelaunayTetrahedraFilter.h"
+#include "itkVoronoiSkeletonFilter.h"
+
+#include "dcisoPhantomCorpus.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace
+{
+struct Stages
+{
+  Surface surface;
+  std::shared_ptr<const dciso::InnerCells> inner;
+  dciso::VoronoiSkeleton skeleton;
+};
+
+Stages RunStages(const CorpusEntry & entry, ConnectednessPair pair)
+{
+  Stages s;
+  s.surface = Extract(entry, pair, TriangulationMode::Conforming);
+  auto volume = itk::InnerDelaunayTetrahedraFilter<dciso::SurfaceMesh>::New();
+  volume->SetInput(s.surface.filter->GetOutput());
+  volume->SetDelaunayTriangulation(s.surface.filter->GetDelaunayTriangulation());
+  volume->Update();
+  s.inner = volume->GetInnerCells();
+  s.skeleton = dciso::BuildVoronoiSkeleton(*s.inner, s.surface.arrays.points.data());
+  return s;
+}
+} // namespace
+
+TEST(VoronoiSkeleton, HasTheHomotopyTypeOfTheSolidBeforeAndAfterPruning)
+{
+  for (const auto & entry : Corpus())
+  {
+    for (const auto pair : dciso::AllConnectednessPairs)
+    {
+      SCOPED_TRACE(entry.name + " pair " + dciso::ToString(pair));
+      const Stages s = RunStages(entry, pair);
+      const long long solid = s.surface.report.eulerCharacteristic / 2;
+      EXPECT_EQ(s.skeleton.EulerCharacteristic(), solid)
+        << s.skeleton.NumberOfVertices() << " vertices, " << s.skeleton.NumberOfEdges() << " edges, "
+        << s.skeleton.NumberOfPolygons() << " polygons";
+      for (const auto score : { dciso::PruningScore::Lambda, dciso::PruningScore::Angle })
+      {
+        dciso::PruningStatistics statistics;
+        const double threshold = score == dciso::PruningScore::Lambda ? 2.0 : 60.0;
+        const auto pruned = dciso::PruneSkeleton(s.skeleton, score, threshold, &statistics);
+        EXPECT_EQ(pruned.EulerCharacteristic(), solid);
+        EXPECT_GT(statistics.removedPolygons, 0u);
+        EXPECT_LT(pruned.NumberOfPolygons(), s.skeleton.NumberOfPolygons());
+      }
+    }
+  }
+}
+
+namespace
+{
+/** Surface, inner cells, skeleton pruned with the default lambda, and its balls on the grid. */
+struct MedialAxis
+{
+  Stages stages;
+  dciso::VoronoiSkeleton pruned;
+  dciso::VoxelGrid grid;
+  std::vector<std::uint8_t> inner;
+  dciso::MedialBallRaster raster;
+};
+
+MedialAxis ComputeMedialAxis(const CorpusEntry & entry)
+{
+  MedialAxis m;
+  m.stages = RunStages(entry, ConnectednessPair::Pair6_18);
+  const auto & spacing = entry.image->GetSpacing();
+  const double h = std::max({ spacing[0], spacing[1], spacing[2] });
+  m.pruned = dciso::PruneSkeleton(m.stages.skeleton, dciso::PruningScore::Lambda, dciso::DefaultPruningLambda(h));
+  m.grid.size = dciso::test::SizeOf(entry.image.GetPointer());
+  m.grid.geometry = dciso::IndexToPhysical::FromSpacing({ spacing[0], spacing[1], spacing[2] });
+  m.inner = dciso::test::InnerFlags(entry.image.GetPointer(), entry.level);
+  m.raster = dciso::RasterizeMedialBalls(m.stages.skeleton, m.grid, m.inner);
+  return m;
+}
+
+/** A grey image of a solid given by a signed distance d(x) in mm (positive inside): the level set
+ * 100 of 100 + 20 d / h is the solid's boundary. */
+template<typename F>
+CorpusEntry SignedDistanceImage(const std::string & name, std::array<unsigned, 3> size, double h, F && distance)
+{
+  auto image = ImageType::New();
+  ImageType::SizeType s{ { size[0], size[1], size[2] } };
+  image->SetRegions(s);
+  const double spacing[3] = { h, h, h };
+  image->SetSpacing(spacing);
+  image->Allocate();
+  for (unsigned z = 0; z < size[2]; ++z)
+    for (unsigned y = 0; y < size[1]; ++y)
+      for (unsigned x = 0; x < size[0]; ++x)
+        image->GetBufferPointer()[x + size[0] * (y + size[1] * z)] =
+          static_cast<float>(100 + 20 * distance(x * h, y * h, z * h) / h);
+  return { name, image, 100 };
+}
+
+/** The mean deviation of the thickness from `expected` over the inner voxels `keep` selects, and
+ * the share of them within `tolerance` of it. */
+template<typename F>
+std::pair<double, double> ThicknessError(const MedialAxis & m, double expected, double tolerance, F && keep)
+{
+  double sum = 0;
+  std::size_t n = 0, within = 0;
+  for (std::size_t z = 0; z < m.grid.size[2]; ++z)
+    for (std::size_t y = 0; y < m.grid.size[1]; ++y)
+      for (std::size_t x = 0; x < m.grid.size[0]; ++x)
+      {
+        const std::size_t o = x + m.grid.size[0] * (y + m.grid.size[1] * z);
+        if (m.inner[o] && keep(x, y, z))
+        {
+          sum += m.raster.thickness[o];
+          within += std::abs(m.raster.thickness[o] - expected) <= tolerance;
+          ++n;
+        }
+      }
+  return { n ? sum / n - expected : HUGE_VAL, n ? double(within) / n : 0.0 };
+}
+} // namespace
+
+/** The share of voxels whose thickness must lie within a voxel of the truth: the surface is
+ * polygonal, and a voxel just inside it can be reached only by a smaller ball. */
+constexpr double MostVoxels = 0.95;
+
+TEST(LocalThickness, OfASlabACylinderAndASphereIsTheirAnalyticThickness)
+{
+  const double h = 0.5;
+  {
+    // A slab 6 mm thick across the image: T on the middle 80 % of its extent, within a voxel.
+    const unsigned n = 60;
+    const double z0 = 0.5 * (24 - 1) * h + 0.13;
+    const auto slab =
+      SignedDistanceImage("slab", { n, n, 24 }, h, [&](double, double, double z) { return 3.0 - std::abs(z - z0); });
+    const MedialAxis m = ComputeMedialAxis(slab);
+    const auto [mean, within] = ThicknessError(m,
+                                               6.0,
+                                               h,
+                                               [&](std::size_t x, std::size_t y, std::size_t) {
+                                                 return x >= n / 10 && x < n - n / 10 && y >= n / 10 && y < n - n / 10;
+                                               });
+    EXPECT_LT(std::abs(mean), h) << "mean thickness off by " << mean << " mm";
+    EXPECT_GE(within, MostVoxels) << "voxels within a voxel of the thickness";
+  }
+  {
+    // A cylinder of radius 4 mm along z: 2r on the middle 80 % of its length.
+    const unsigned n = 24, length = 50;
+    const double c = 0.5 * (n - 1) * h + 0.11;
+    const auto cylinder = SignedDistanceImage(
+      "cylinder", { n, n, length }, h, [&](double x, double y, double) { return 4.0 - std::hypot(x - c, y - c); });
+    const MedialAxis m = ComputeMedialAxis(cylinder);
+    const auto [mean, within] = ThicknessError(
+      m, 8.0, h, [&](std::size_t, std::size_t, std::size_t z) { return z >= length / 10 && z < length - length / 10; });
+    EXPECT_LT(std::abs(mean), h) << "mean thickness off by " << mean << " mm";
+    EXPECT_GE(within, MostVoxels) << "voxels within a voxel of the thickness";
+  }
+  {
+    // A sphere of radius 5 mm: 2R everywhere.
+    auto sphere = itk::EllipsoidImageSource<ImageType>::New();
+    sphere->SetRadius(5.0);
+    const CorpusEntry entry{ "sphere", dciso::RenderPhantom(sphere.GetPointer(), { 26, 26, 26 }, { h, h, h }), 100 };
+    const MedialAxis m = ComputeMedialAxis(entry);
+    const auto [mean, within] = ThicknessError(m, 10.0, h, [](std::size_t, std::size_t, std::size_t) { return true; });
+    EXPECT_LT(std::abs(mean), h) << "mean thickness off by " << mean << " mm";
+    EXPECT_GE(within, MostVoxels) << "voxels within a voxel of the thickness";
+    EXPECT_EQ(m.pruned.EulerCharacteristic(), 1);
+  }
+}
+
+TEST(LocalThickness, OfTheBonePhantomIsThePlateThicknessItsGeneratorMeans)
+{
+  auto bone = itk::TrabecularBoneImageSource<ImageType>::New();
+  dciso::TrabecularParameters p;
+  p.containerRadius = 8;
+  p.period = 6;
+  p.porosity = 0.7;
+  p.noiseAmplitude = 0.0;
+  bone->SetTrabecularParameters(p);
+  const double h = 0.25;
+  const CorpusEntry entry{ "bone", dciso::RenderPhantom(bone.GetPointer(), { 68, 68, 68 }, { h, h, h }), 100 };
+  nlohmann::json facts;
+  dciso::MakeTrabecularBone(p)->DescribeFacts(facts);
+  const double nominal = facts["plate_thickness_mean"].get<double>();
+  const MedialAxis m = ComputeMedialAxis(entry);
+  const auto statistics = dciso::SummarizeThickness(m.raster, m.inner);
+  EXPECT_NEAR(statistics.mean / nominal, 1.0, 0.10)
+    << "mean " << statistics.mean << " mm against the nominal plate " << nominal << " mm";
+  EXPECT_LT(statistics.voxelsWithoutBall, statistics.voxels / 100);
+}
+
+TEST(SkeletonPruning, CollapsesKeepTheHomotopyTypeWhereThresholdingAloneDoesNot)
+{
+  // Removing every polygon and edge that scores below the threshold is not a collapse: on the
+  // ellipsoid it changes the Euler characteristic. Peeling only free faces does not.
+  const auto & entry = Corpus().front();
+  const Stages s = RunStages(entry, ConnectednessPair::Pair6_18);
+  const double threshold = dciso::DefaultPruningLambda(1.0);
+  const auto & k = s.skeleton;
+  std::size_t polygonsKept = 0, edgesKept = 0;
+  for (std::size_t f = 0; f < k.NumberOfPolygons(); ++f)
+  {
+    polygonsKept += k.polygonLambda[f] >= threshold;
+  }
+  for (std::size_t e = 0; e < k.NumberOfEdges(); ++e)
+  {
+    edgesKept += k.edgeLambda[e] >= threshold;
+  }
+  const long long thresholded = static_cast<long long>(k.NumberOfVertices()) - static_cast<long long>(edgesKept) +
+                                static_cast<long long>(polygonsKept);
+  EXPECT_NE(thresholded, 1) << "thresholding alone kept the ball's Euler characteristic here";
+  dciso::PruningStatistics statistics;
+  const auto pruned = dciso::PruneSkeleton(k, dciso::PruningScore::Lambda, threshold, &statistics);
+  EXPECT_EQ(pruned.EulerCharacteristic(), 1);
+  EXPECT_GT(statistics.removedPolygons, k.NumberOfPolygons() / 10);
+  // Every remaining polygon or dangling edge either scores at least the threshold or has no free
+  // side left to be peeled from.
+  EXPECT_EQ(pruned.NumberOfPolygons() + statistics.removedPolygons, k.NumberOfPolygons());
+  EXPECT_EQ(pruned.NumberOfEdges() + statistics.removedEdges, k.NumberOfEdges());
+  EXPECT_EQ(pruned.NumberOfVertices() + statistics.removedVertices, k.NumberOfVertices());
+}
+
+// Every member compiles.
+template class itk::VoronoiSkeletonFilter<dciso::SurfaceMesh>;
+template class itk::SkeletonPruningFilter<dciso::SurfaceMesh>;
+
+TEST(SkeletonFilters, RunAsAnItkPipelineFromTheSurfaceToThePrunedSkeleton)
+{
+  const auto & entry =
+    *std::find_if(Corpus().begin(), Corpus().end(), [](const auto & e) { return e.name == "torus"; });
+  const Stages s = RunStages(entry, ConnectednessPair::Pair18_6);
+  auto volume = itk::InnerDelaunayTetrahedraFilter<dciso::SurfaceMesh>::New();
+  volume->SetInput(s.surface.filter->GetOutput());
+  volume->SetDelaunayTriangulation(s.surface.filter->GetDelaunayTriangulation());
+  auto skeleton = itk::VoronoiSkeletonFilter<dciso::SurfaceMesh>::New();
+  skeleton->SetInput(volume->GetOutput());
+  volume->Update();
+  skeleton->SetInnerCells(volume->GetInnerCells());
+  skeleton->Update();
+  const auto * mesh = skeleton->GetOutput();
+  const auto & k = *skeleton->GetSkeleton();
+  EXPECT_EQ(k.EulerCharacteristic(), 0); // a solid torus
+  EXPECT_EQ(mesh->GetNumberOfPoints(), k.NumberOfVertices());
+  EXPECT_EQ(mesh->GetNumberOfCells(), k.NumberOfPolygons() + k.NumberOfDanglingEdges());
+  EXPECT_EQ(mesh->GetPointData()->Size(), k.NumberOfVertices());
+  // Every point datum is the radius of an empty ball through the cell's points: positive.
+  for (auto it = mesh->GetPointData()->Begin(); it != mesh->GetPointData()->End(); ++it)
+  {
+    ASSERT_GT(it.Value(), 0.0);
+  }
+  auto pruning = itk::SkeletonPruningFilter<dciso::SurfaceMesh>::New();
+  pruning->SetInput(skeleton->GetOutput());
+  pruning->SetSkeleton(skeleton->GetSkeleton());
+  pruning->Update();
+  EXPECT_DOUBLE_EQ(pruning->GetAppliedThreshold(), dciso::DefaultPruningLambda(1.0));
+  const auto & pruned = *pruning->GetPrunedSkeleton();
+  EXPECT_EQ(pruned.EulerCharacteristic(), 0);
+  EXPECT_EQ(pruning->GetOutput()->GetNumberOfCells(), pruned.NumberOfPolygons() + pruned.NumberOfDanglingEdges());
+  EXPECT_EQ(pruning->GetStatistics().removedPolygons, k.NumberOfPolygons() - pruned.NumberOfPolygons());
+  pruning->SetScore(dciso::PruningScore::Angle);
+  pruning->SetThreshold(45.0);
+  pruning->Update();
+  EXPECT_EQ(pruning->GetPrunedSkeleton()->EulerCharacteristic(), 0);
+  EXPECT_DOUBLE_EQ(pruning->GetAppliedThreshold(), 45.0);
+}
+
+TEST(VoronoiSkeleton, MergesTheCircumcentresOfCosphericalCellsSoThatNoEdgeHasZeroLength)
+{
+  // Binary and integer data put C-vertices on exactly cospherical sets: several inner cells share
+  // one circumsphere, hence one Voronoi vertex. Kept apart, they would be joined by edges of
+  // length 0 (the Euler characteristic would not show it: one vertex and one edge more).
+  for (const char * name : { "binary ellipsoid", "integer ties" })
+  {
+    const auto & entry =
+      *std::find_if(Corpus().begin(), Corpus().end(), [&](const auto & e) { return e.name == name; });
+    for (const auto pair : dciso::AllConnectednessPairs)
+    {
+      SCOPED_TRACE(std::string(name) + " pair " + dciso::ToString(pair));
+      const Stages s = RunStages(entry, pair);
+      std::size_t cospherical = 0;
+      for (std::size_t c = 0; c < s.inner->cells.NumberOfCells(); ++c)
+      {
+        cospherical += s.inner->inner[c] && s.inner->cells.cospherical[c] != 0;
+      }
+      EXPECT_GT(cospherical, 0u) << "the input has no cospherical inner cells: the test would prove nothing";
+      std::size_t zeroLength = 0;
+      for (const auto & e : s.skeleton.edges)
+      {
+        const double * p = &s.skeleton.points[3 * e[0]];
+        const double * q = &s.skeleton.points[3 * e[1]];
+        zeroLength += p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+      }
+      EXPECT_EQ(zeroLength, 0u);
+      EXPECT_LT(s.skeleton.NumberOfVertices(), s.inner->numberOfInnerCells);
+    }
+  }
+}
