@@ -2,6 +2,7 @@
 #define dcisoVoronoiSkeleton_h
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -80,8 +81,8 @@ enum class PruningScore
   Angle
 };
 
-/** The default lambda threshold (mm) for images of voxel size h (mm, the largest spacing):
- * max(MinimumLambdaInVoxels * h, LambdaRootScale * sqrt(h)). Measured on grey ellipsoids
+/** The default lambda threshold (mm) for images of voxel size h (mm, the largest spacing).
+ * Measured on grey ellipsoids
  * (docs/skeleton.md):
  * - below 2 voxels, the circumcentres of flat inner cells, thousands of voxels away, survive;
  * - a threshold proportional to h leaves a fringe beyond the medial sheet's rim of a constant
@@ -90,7 +91,14 @@ enum class PruningScore
 constexpr double MinimumLambdaInVoxels = 2.0;
 /** mm^(1/2): 2 * sqrt(h) is 2 voxels at 1 mm, 4 at 0.25 mm, 5.7 at 0.125 mm. */
 constexpr double LambdaRootScale = 2.0;
-double DefaultPruningLambda(double voxelSize);
+/** A plate of thickness T has polygons with lambda about T: a threshold above it peels the plate
+ * off. So the default is capped at this share of the object's mean local thickness (measured on a
+ * bone phantom with 0.58 mm plates at 0.25 mm voxels: the union of the balls of the pruned
+ * skeleton agrees with 98 % of its voxels at lambda 0.5 mm, with 35 % at the uncapped 1 mm). On the
+ * ellipsoids the cap does not bind. */
+constexpr double MeanThicknessShare = 0.5;
+/** max(MinimumLambdaInVoxels h, min(LambdaRootScale sqrt(h), MeanThicknessShare meanThickness)). */
+double DefaultPruningLambda(double voxelSize, double meanThickness = HUGE_VAL);
 
 struct PruningStatistics
 {

@@ -66,7 +66,8 @@ private:
  *
  * Input: the output of VoronoiSkeletonFilter and its skeleton (SetSkeleton). Score: lambda (mm,
  * the default) or the angle (degrees). Threshold: a value, or below 0 (the default) for
- * dciso::DefaultPruningLambda(VoxelSize).
+ * dciso::DefaultPruningLambda(VoxelSize, MeanThickness); give the object's mean local thickness
+ * (dciso::SummarizeThickness) so that thin plates are not peeled off.
  *
  * \ingroup DcisoSkeleton
  */
@@ -99,6 +100,9 @@ public:
   /** The image's largest spacing (mm), for the default threshold. */
   itkSetMacro(VoxelSize, double);
   itkGetConstMacro(VoxelSize, double);
+  /** The object's mean local thickness (mm), which caps the default threshold; none by default. */
+  itkSetMacro(MeanThickness, double);
+  itkGetConstMacro(MeanThickness, double);
 
   std::shared_ptr<const dciso::VoronoiSkeleton> GetPrunedSkeleton() const { return m_Pruned; }
   const dciso::PruningStatistics & GetStatistics() const { return m_Statistics; }
@@ -117,6 +121,7 @@ private:
   ScoreType m_Score{ ScoreType::Lambda };
   double m_Threshold{ -1.0 };
   double m_VoxelSize{ 1.0 };
+  double m_MeanThickness{ HUGE_VAL };
   double m_AppliedThreshold{ 0.0 };
   dciso::PruningStatistics m_Statistics;
 };

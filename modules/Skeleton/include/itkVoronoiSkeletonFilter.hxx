@@ -118,7 +118,7 @@ void SkeletonPruningFilter<TMesh>::GenerateData()
     itkExceptionMacro(<< "no skeleton: hand on VoronoiSkeletonFilter::GetSkeleton (SetSkeleton)");
   }
   ProgressReporter progress(this, 0, 1);
-  m_AppliedThreshold = m_Threshold >= 0 ? m_Threshold : dciso::DefaultPruningLambda(m_VoxelSize);
+  m_AppliedThreshold = m_Threshold >= 0 ? m_Threshold : dciso::DefaultPruningLambda(m_VoxelSize, m_MeanThickness);
   m_Statistics = {};
   m_Pruned = std::make_shared<const dciso::VoronoiSkeleton>(
     dciso::PruneSkeleton(*m_Skeleton, m_Score, m_AppliedThreshold, &m_Statistics));
@@ -133,6 +133,7 @@ void SkeletonPruningFilter<TMesh>::PrintSelf(std::ostream & os, Indent indent) c
   os << indent << "Score: " << (m_Score == ScoreType::Lambda ? "lambda" : "angle") << std::endl;
   os << indent << "Threshold: " << m_Threshold << std::endl;
   os << indent << "VoxelSize: " << m_VoxelSize << std::endl;
+  os << indent << "MeanThickness: " << m_MeanThickness << std::endl;
   os << indent << "AppliedThreshold: " << m_AppliedThreshold << std::endl;
 }
 } // namespace itk

@@ -301,9 +301,10 @@ private:
 };
 } // namespace
 
-double DefaultPruningLambda(double voxelSize)
+double DefaultPruningLambda(double voxelSize, double meanThickness)
 {
-  return std::max(MinimumLambdaInVoxels * voxelSize, LambdaRootScale * std::sqrt(voxelSize));
+  return std::max(MinimumLambdaInVoxels * voxelSize,
+                  std::min(LambdaRootScale * std::sqrt(voxelSize), MeanThicknessShare * meanThickness));
 }
 
 VoronoiSkeleton PruneSkeleton(const VoronoiSkeleton & skeleton,

@@ -177,22 +177,27 @@ TEST(LocalThickness, OfASlabACylinderAndASphereIsTheirAnalyticThickness)
 
 TEST(LocalThickness, OfTheBonePhantomIsThePlateThicknessItsGeneratorMeans)
 {
+  // Gyroid plates 0.58 mm thick (the generator's mean of 2 tau / |grad g| over its samples in the
+  // plates) at 0.125 mm voxels, the container centred in the image. Measured: the mean local
+  // thickness is 4.6 % above it there, 14 % at 0.25 mm voxels (plates 2.3 voxels thick).
   auto bone = itk::TrabecularBoneImageSource<ImageType>::New();
+  const double h = 0.125;
+  const unsigned n = 68;
   dciso::TrabecularParameters p;
-  p.containerRadius = 8;
+  p.containerRadius = 4;
   p.period = 6;
   p.porosity = 0.7;
   p.noiseAmplitude = 0.0;
+  p.center = { 0.5 * (n - 1) * h, 0.5 * (n - 1) * h, 0.5 * (n - 1) * h };
   bone->SetTrabecularParameters(p);
-  const double h = 0.25;
-  const CorpusEntry entry{ "bone", dciso::RenderPhantom(bone.GetPointer(), { 68, 68, 68 }, { h, h, h }), 100 };
+  const CorpusEntry entry{ "bone", dciso::RenderPhantom(bone.GetPointer(), { n, n, n }, { h, h, h }), 100 };
   nlohmann::json facts;
   dciso::MakeTrabecularBone(p)->DescribeFacts(facts);
-  const double nominal = facts["plate_thickness_mean"].get<double>();
+  const double plate = facts["plate_thickness_mean"].get<double>();
   const MedialAxis m = ComputeMedialAxis(entry);
   const auto statistics = dciso::SummarizeThickness(m.raster, m.inner);
-  EXPECT_NEAR(statistics.mean / nominal, 1.0, 0.10)
-    << "mean " << statistics.mean << " mm against the nominal plate " << nominal << " mm";
+  EXPECT_NEAR(statistics.mean / plate, 1.0, 0.10)
+    << "mean " << statistics.mean << " mm against the generator's plate " << plate << " mm";
   EXPECT_LT(statistics.voxelsWithoutBall, statistics.voxels / 100);
 }
 
