@@ -14,3 +14,15 @@ endif()
 add_executable(dciso-check-written-mesh dcisoCheckWrittenMesh.cxx)
 target_link_libraries(dciso-check-written-mesh PRIVATE CGAL::CGAL ${VTK_LIBRARIES} dciso_warnings)
 vtk_module_autoinit(TARGETS dciso-check-written-mesh MODULES ${VTK_LIBRARIES})
+
+# The skeleton against the analytic medial sheet of an ellipsoid, as the resolution grows.
+add_executable(dciso-validate-skeleton dcisoValidateSkeleton.cxx)
+target_link_libraries(dciso-validate-skeleton PRIVATE
+  DcisoIsoSurface DcisoVolume DcisoSkeleton DcisoSyntheticDatasets dciso_warnings)
+if(DCISO_BUILD_TESTING)
+  # The convergence goals at 24, 48 and 96 voxels across (about 5 s); docs/skeleton.md has 192.
+  add_test(NAME validation.skeleton.ellipsoid COMMAND dciso-validate-skeleton --check --resolutions 24,48,96)
+  add_test(NAME validation.skeleton.prolate
+           COMMAND dciso-validate-skeleton --check --resolutions 24,48,96 --semi-axes 12,6,6)
+  set_tests_properties(validation.skeleton.ellipsoid validation.skeleton.prolate PROPERTIES LABELS validation TIMEOUT 600)
+endif()

@@ -1,0 +1,283 @@
+// dciso-validate-skeleton: how fast the pruned Voronoi skeleton of a grey ellipsoid converges to
+// its analytic medial sheet (the heart of figure 4 of Attali & Lachaud).
+//
+// For each resolution (voxels across the longest diameter) it renders the ellipsoid with
+// semi-axes 12, 8, 5 mm off the grid's centre, builds the conforming surface, the inner cells and
+// the skeleton, prunes it, and measures both one-sided Hausdorff distances between the skeleton
+// (its polygons and edges sampled, not only its vertices) and the elliptic disc z = 0,
+// x^2/A^2 + y^2/B^2 <= 1, A = (a^2 - c^2)/a, B = (b^2 - c^2)/b. Distances are in voxels.
+#include "dcisoMedialAxis.h"
+#include "dcisoMedialBalls.h"
+#include "dcisoSkeletonSampling.h"
+#include "dcisoVoronoiSkeleton.h"
+#include "itkDelaunayConformingIsoSurfaceFilter.h"
+#include "itkImplicitShapeImageSource.h"
+#include "itkInnerDelaunayTetrahedraFilter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+using ImageType = itk::Image<float, 3>;
+
+std::vector<double> ParseList(const char * text)
+{
+  std::vector<double> values;
+  std::stringstream s(text);
+  std::string item;
+  while (std::getline(s, item, ','))
+  {
+    values.push_back(std::stod(item));
+  }
+  return values;
+}
+
+struct Row
+{
+  int across;
+  double voxel;
+  std::size_t surfaceVertices, vertices, edges, polygons, prunedPolygons;
+  long long euler, prunedEuler;
+  double skeletonToSheetMax, skeletonToSheetMean, sheetToSkeletonMax, seconds;
+  double threshold; // as applied: mm for lambda, degrees for the angle
+  double reconstruction;
+};
+
+Row Measure(const dciso::Vector3 & semiAxes,
+            int across,
+            dciso::PruningScore score,
+            double threshold,
+            bool thresholdInVoxels)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const double a = *std::max_element(semiAxes.begin(), semiAxes.end());
+  const double h = 2 * a / across;
+  // Two voxels of margin beyond the ellipsoid on every side, and a centre off the grid's symmetry.
+  std::array<unsigned, 3> size;
+  dciso::Vector3 center;
+  for (int i = 0; i < 3; ++i)
+  {
+    size[i] = static_cast<unsigned>(std::ceil(2 * semiAxes[i] / h)) + 5;
+    center[i] = 0.5 * (size[i] - 1) * h + (0.37 - 0.12 * i) * h;
+  }
+  auto source = itk::EllipsoidImageSource<ImageType>::New();
+  source->SetSemiAxes(semiAxes);
+  source->SetCenter(center);
+  const auto image = dciso::RenderPhantom(source.GetPointer(), size, { h, h, h });
+  auto surface = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
+  surface->SetInput(image);
+  surface->SetLevel(100);
+  surface->Update();
+  auto volume = itk::InnerDelaunayTetrahedraFilter<dciso::SurfaceMesh>::New();
+  volume->SetInput(surface->GetOutput());
+  volume->SetDelaunayTriangulation(surface->GetDelaunayTriangulation());
+  volume->Update();
+  std::vector<double> points;
+  for (auto it = surface->GetOutput()->GetPoints()->Begin(); it != surface->GetOutput()->GetPoints()->End(); ++it)
+  {
+    points.insert(points.end(), { it.Value()[0], it.Value()[1], it.Value()[2] });
+  }
+  const auto skeleton = dciso::BuildVoronoiSkeleton(*volume->GetInnerCells(), points.data());
+  const double t = threshold == 0 ? dciso::DefaultPruningLambda(h) : thresholdInVoxels ? threshold * h : threshold;
+  const auto pruned = dciso::PruneSkeleton(skeleton, score, t);
+  // Both ways, sampled at a tenth of a voxel on the skeleton and a quarter on the sheet.
+  const dciso::EllipsoidMedialAxis sheet(semiAxes, center);
+  const auto samples = dciso::SampleSkeleton(pruned, 0.1 * h);
+  double maxOut = 0, sumOut = 0;
+  for (const auto & p : samples)
+  {
+    const double d = sheet.Distance(p);
+    maxOut = std::max(maxOut, d);
+    sumOut += d;
+  }
+  const dciso::PointSetDistance toSkeleton(samples, h);
+  double maxIn = 0;
+  for (const auto & q : sheet.Sample(0.25 * h))
+  {
+    maxIn = std::max(maxIn, toSkeleton.Distance(q));
+  }
+  Row r;
+  r.across = across;
+  r.voxel = h;
+  r.surfaceVertices = points.size() / 3;
+  r.vertices = skeleton.NumberOfVertices();
+  r.edges = skeleton.NumberOfEdges();
+  r.polygons = skeleton.NumberOfPolygons();
+  r.prunedPolygons = pruned.NumberOfPolygons();
+  r.euler = skeleton.EulerCharacteristic();
+  r.prunedEuler = pruned.EulerCharacteristic();
+  r.skeletonToSheetMax = maxOut / h;
+  r.skeletonToSheetMean = samples.empty() ? 0 : sumOut / samples.size() / h;
+  r.sheetToSkeletonMax = maxIn / h;
+  r.threshold = t;
+  // The union of the pruned skeleton's balls against the object's voxels.
+  dciso::VoxelGrid grid;
+  grid.size = { size[0], size[1], size[2] };
+  grid.geometry = dciso::IndexToPhysical::FromSpacing({ h, h, h });
+  std::vector<std::uint8_t> innerVoxels(grid.NumberOfVoxels());
+  for (std::size_t i = 0; i < innerVoxels.size(); ++i)
+  {
+    innerVoxels[i] = image->GetBufferPointer()[i] >= 100;
+  }
+  r.reconstruction =
+    dciso::CompareReconstruction(dciso::RasterizeMedialBalls(pruned, grid, innerVoxels), innerVoxels).Share();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+/** The goals of the skeleton (issue 13), on the rows of one threshold; prints each failure. */
+int CheckGoals(const std::vector<Row> & rows, const dciso::Vector3 & semiAxes)
+{
+  int failures = 0;
+  auto fail = [&](const Row & r, const std::string & what)
+  {
+    std::cerr << "dciso-validate-skeleton: " << r.across << " voxels across: " << what << "\n";
+    ++failures;
+  };
+  const bool segment = semiAxes[1] == semiAxes[2] || semiAxes[0] == semiAxes[1] || semiAxes[0] == semiAxes[2];
+  for (std::size_t i = 0; i < rows.size(); ++i)
+  {
+    const Row & r = rows[i];
+    // The homotopy type of the solid (a ball: chi = 1), before and after pruning.
+    if (r.euler != 1 || r.prunedEuler != 1)
+      fail(r, "the skeleton's Euler characteristic is not the ball's (1)");
+    if (segment)
+    {
+      // A spheroid: within 2 voxels of the analytic segment or disc.
+      if (r.skeletonToSheetMax > 2.0)
+        fail(r, "the skeleton is more than 2 voxels from the spheroid's medial axis");
+      continue;
+    }
+    if (r.across >= 96 && (r.skeletonToSheetMax > 1.5 || r.sheetToSkeletonMax > 2.0))
+      fail(r, "skeleton to sheet over 1.5 voxels, or sheet to skeleton over 2");
+    if (r.across >= 96 && r.reconstruction < 0.99)
+      fail(r, "the union of the balls agrees with under 99 % of the object's voxels");
+    // Both distances fall, in mm, as the resolution grows.
+    if (i > 0 && (r.skeletonToSheetMax * r.voxel >= rows[i - 1].skeletonToSheetMax * rows[i - 1].voxel ||
+                  r.sheetToSkeletonMax * r.voxel >= rows[i - 1].sheetToSkeletonMax * rows[i - 1].voxel))
+      fail(r, "a distance (mm) did not fall from the coarser resolution");
+  }
+  return failures;
+}
+} // namespace
+
+int main(int argc, char * argv[])
+{
+  std::vector<double> resolutions{ 24, 48, 96 };
+  std::vector<double> thresholds{ 0.0 };
+  dciso::Vector3 semiAxes{ 12, 8, 5 };
+  dciso::PruningScore score = dciso::PruningScore::Lambda;
+  bool check = false;
+  std::string csvPath;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "--check")
+      check = true;
+    else if (arg == "--csv" && i + 1 < argc)
+      csvPath = argv[++i];
+    else if (arg == "--resolutions" && i + 1 < argc)
+      resolutions = ParseList(argv[++i]);
+    else if (arg == "--thresholds" && i + 1 < argc)
+      thresholds = ParseList(argv[++i]);
+    else if (arg == "--semi-axes" && i + 1 < argc)
+    {
+      const auto v = ParseList(argv[++i]);
+      if (v.size() != 3)
+      {
+        std::cerr << "--semi-axes takes three numbers\n";
+        return 2;
+      }
+      semiAxes = { v[0], v[1], v[2] };
+    }
+    else if (arg == "--score" && i + 1 < argc)
+    {
+      const std::string s = argv[++i];
+      if (s != "lambda" && s != "angle")
+      {
+        std::cerr << "--score is lambda or angle\n";
+        return 2;
+      }
+      score = s == "lambda" ? dciso::PruningScore::Lambda : dciso::PruningScore::Angle;
+    }
+    else
+    {
+      std::cerr
+        << "usage: dciso-validate-skeleton [--check] [--csv FILE] [--resolutions 24,48,96] [--score lambda|angle]\n"
+           "         [--thresholds 0 (0: the default lambda; else lambda in voxels, angle in degrees)]\n"
+           "         [--semi-axes 12,8,5]\n";
+      return 2;
+    }
+  }
+  std::cout
+    << "| voxels across | voxel (mm) | threshold | surface vertices | skeleton V / E / F | chi | pruned F | "
+       "pruned chi | skeleton to sheet, max (voxels) | mean | sheet to skeleton, max (voxels) | union of balls agrees "
+       "| time (s) |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  int failures = 0;
+  std::FILE * csv = csvPath.empty() ? nullptr : std::fopen(csvPath.c_str(), "w");
+  if (!csvPath.empty() && csv == nullptr)
+  {
+    std::cerr << "dciso-validate-skeleton: cannot write '" << csvPath << "'\n";
+    return 1;
+  }
+  if (csv)
+  {
+    std::fprintf(csv, "across,voxel_mm,threshold,skeleton_to_sheet_voxels,sheet_to_skeleton_voxels,reconstruction\n");
+  }
+  for (const double threshold : thresholds)
+  {
+    std::vector<Row> rows;
+    for (const double across : resolutions)
+    {
+      const Row r = Measure(semiAxes, int(across), score, threshold, score == dciso::PruningScore::Lambda);
+      rows.push_back(r);
+      std::printf(
+        "| %d | %.4g | %.3g %s | %zu | %zu / %zu / %zu | %lld | %zu | %lld | %.3f | %.3f | %.3f | %.2f %% | %.1f |\n",
+        r.across,
+        r.voxel,
+        r.threshold,
+        score == dciso::PruningScore::Lambda ? "mm" : "deg",
+        r.surfaceVertices,
+        r.vertices,
+        r.edges,
+        r.polygons,
+        r.euler,
+        r.prunedPolygons,
+        r.prunedEuler,
+        r.skeletonToSheetMax,
+        r.skeletonToSheetMean,
+        r.sheetToSkeletonMax,
+        100 * r.reconstruction,
+        r.seconds);
+      std::fflush(stdout);
+      if (csv)
+      {
+        std::fprintf(csv,
+                     "%d,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                     r.across,
+                     r.voxel,
+                     r.threshold,
+                     r.skeletonToSheetMax,
+                     r.sheetToSkeletonMax,
+                     r.reconstruction);
+      }
+    }
+    if (check)
+    {
+      failures += CheckGoals(rows, semiAxes);
+    }
+  }
+  if (csv)
+  {
+    std::fclose(csv);
+  }
+  return failures == 0 ? 0 : 1;
+}
