@@ -1,9 +1,11 @@
 add_executable(dciso
   src/dciso.cxx src/dcisoArguments.cxx src/dcisoProgress.cxx
-  src/dcisoPhantomCommand.cxx src/dcisoInfoCommand.cxx src/dcisoSurfaceCommand.cxx src/dcisoAnnouncedCommands.cxx)
+  src/dcisoPhantomCommand.cxx src/dcisoInfoCommand.cxx src/dcisoSurfaceStage.cxx src/dcisoSurfaceCommand.cxx
+  src/dcisoMedialCommands.cxx)
 target_include_directories(dciso PRIVATE src)
 target_link_libraries(dciso PRIVATE
-  DcisoImageIO DcisoIsoSurface DcisoDelaunay DcisoMeshBridge DcisoMeshAnalysis DcisoDigitalTopology DcisoSyntheticDatasets
+  DcisoImageIO DcisoIsoSurface DcisoDelaunay DcisoVolume DcisoSkeleton DcisoMeshBridge DcisoMeshAnalysis
+  DcisoDigitalTopology DcisoSyntheticDatasets
   nlohmann_json::nlohmann_json dciso_warnings)
 
 dciso_add_test(NAME DcisoCommandLineTests SOURCES test/dcisoCommandLineTest.cxx

@@ -22,8 +22,10 @@ const char * const Help =
   "  phantom SHAPE -o IMAGE    write a synthetic phantom and its analytic facts (.json)\n"
   "  info IMAGE                describe an image: size, spacing, direction, pixel type, range\n"
   "  surface IMAGE -o MESH     the iso-surface as a closed oriented triangle mesh\n"
-  "  volume IMAGE -o MESH      the inner Delaunay tetrahedra (not available yet)\n"
-  "  skeleton IMAGE -o MESH    the Voronoi skeleton with ball radii (not available yet)\n"
+  "  volume IMAGE -o MESH      the inner Delaunay tetrahedra as a volume mesh (.vtu)\n"
+  "  skeleton IMAGE -o MESH    the pruned Voronoi skeleton with ball radii (.vtp)\n"
+  "  thickness IMAGE -o IMAGE  local thickness per voxel from the skeleton's balls\n"
+  "  run IMAGE -o DIR          surface, volume, skeleton, thickness and one report\n"
   "\n"
   "'dciso COMMAND --help' describes each command. Exit codes: 0 done, 1 failed (the message says\n"
   "why, and no partial output is left), 2 bad command line.\n";
@@ -48,8 +50,14 @@ int main(int argc, char * argv[])
       return dciso::cli::RunInfo(args);
     if (command == "surface")
       return dciso::cli::RunSurface(args);
-    if (command == "volume" || command == "skeleton")
-      return dciso::cli::RunNotAvailableYet(command, args);
+    if (command == "volume")
+      return dciso::cli::RunVolume(args);
+    if (command == "skeleton")
+      return dciso::cli::RunSkeleton(args);
+    if (command == "thickness")
+      return dciso::cli::RunThickness(args);
+    if (command == "run")
+      return dciso::cli::RunAll(args);
     std::cerr << "dciso: unknown command '" << command << "' (see dciso --help)\n";
     return 2;
   }

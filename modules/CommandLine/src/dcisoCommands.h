@@ -11,8 +11,12 @@ namespace dciso::cli
 int RunPhantom(const std::vector<std::string> & args);
 int RunInfo(const std::vector<std::string> & args);
 int RunSurface(const std::vector<std::string> & args);
-/** `volume` and `skeleton`: announced, not built yet; they say so and exit 1. */
-int RunNotAvailableYet(const std::string & command, const std::vector<std::string> & args);
+/** The stages after the surface: the inner tetrahedra, the pruned skeleton, the local thickness,
+ * and all of them with one report. */
+int RunVolume(const std::vector<std::string> & args);
+int RunSkeleton(const std::vector<std::string> & args);
+int RunThickness(const std::vector<std::string> & args);
+int RunAll(const std::vector<std::string> & args);
 
 } // namespace dciso::cli
 

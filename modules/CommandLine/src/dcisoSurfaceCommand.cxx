@@ -2,6 +2,7 @@
 #include "dcisoAtomicOutput.h"
 #include "dcisoCommands.h"
 #include "dcisoDelaunayTriangulation.h"
+#include "dcisoSurfaceStage.h"
 #include "dcisoDigitalTopology.h"
 #include "dcisoImageIO.h"
 #include "dcisoMeshBridge.h"
@@ -29,16 +30,8 @@ const char * const Summary =
 
 Arguments MakeArguments()
 {
-  return Arguments("surface",
-                   { { "-o", "MESH", "output mesh: .vtp .vtu .vtk .obj .ply .stl .off" },
-                     { "--level", "C", "inner voxels have value >= C (required unless --label)" },
-                     { "--label", "N", "inner voxels have value == N (a label of a segmentation)" },
-                     { "--connectivity", "K,L", "connectedness pair: 6,18 6,26 18,6 26,6 (default 6,18)" },
-                     { "--triangulation", "MODE", "conforming (default: every triangle a Delaunay facet) or hull" },
-                     { "--report", "FILE.json", "write counts, area, volume, topology and timings" },
-                     { "--threads", "N", "work units (default: all cores)" },
-                     { "--quiet", "", "no progress bar" } },
-                   { "IMAGE" });
+  return Arguments(
+    "surface", SurfaceOptions({ { "-o", "MESH", "output mesh: .vtp .vtu .vtk .obj .ply .stl .off" } }), { "IMAGE" });
 }
 
 /** The Delaunay conformity of the file as written, and what it was measured on. */
@@ -134,150 +127,6 @@ double Seconds(std::chrono::steady_clock::time_point since)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
-
-struct SurfaceJob
-{
-  const Arguments & args;
-  std::string input;
-  std::string output;
-  dciso::ConnectednessPair pair;
-  dciso::TriangulationMode mode;
-
-  template<typename TPixel>
-  int operator()() const
-  {
-    using ImageType = itk::Image<TPixel, 3>;
-    auto start = std::chrono::steady_clock::now();
-    const auto image = dciso::ReadScalarImage<TPixel>(input);
-    const auto stats = dciso::ComputeValueStatistics<TPixel>(image);
-    const double readSeconds = Seconds(start);
-    if (stats.nanVoxels > 0)
-    {
-      throw std::runtime_error("image '" + input + "' has " + std::to_string(stats.nanVoxels) +
-                               " NaN voxels; replace them (e.g. by the background value) first");
-    }
-    const bool byLabel = args.Has("--label");
-    const double level = byLabel ? args.GetDouble("--label", 0) : args.GetDouble("--level", 0);
-    if (!(level >= stats.minimum && level <= stats.maximum))
-    {
-      std::ostringstream message;
-      message << (byLabel ? "label " : "level ") << level << " is outside the data range [" << stats.minimum << ", "
-              << stats.maximum << "] of '" << input << "': the surface would be "
-              << (level < stats.minimum && !byLabel ? "the image border" : "empty");
-      throw std::runtime_error(message.str());
-    }
-
-    start = std::chrono::steady_clock::now();
-    auto filter = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
-    filter->SetInput(image);
-    filter->SetLevel(level);
-    filter->SetSelectLabel(byLabel);
-    filter->SetLabel(level);
-    filter->SetConnectednessPair(pair);
-    filter->SetTriangulationMode(mode);
-    if (args.Has("--threads"))
-    {
-      filter->SetNumberOfWorkUnits(static_cast<unsigned>(args.GetInteger("--threads", 1, 1, 1024)));
-    }
-    auto progress = ProgressBar::Attach(filter, "surface", args.Has("--quiet"));
-    filter->Update();
-    const double surfaceSeconds = Seconds(start);
-    const auto * mesh = filter->GetOutput();
-    if (mesh->GetNumberOfCells() == 0)
-    {
-      throw std::runtime_error("the surface is empty: no voxel of '" + input +
-                               "' is inner at this level; nothing written");
-    }
-
-    if (mode == dciso::TriangulationMode::Conforming && filter->GetNumberOfNonConformingLoops() > 0)
-    {
-      std::cerr << "dciso surface: warning: " << filter->GetNumberOfNonConformingLoops()
-                << " loop(s) kept triangles that are not Delaunay facets ("
-                << mesh->GetNumberOfCells() - filter->GetNumberOfDelaunayFacets() << " of " << mesh->GetNumberOfCells()
-                << " triangles); the surface is still a closed manifold\n";
-    }
-    start = std::chrono::steady_clock::now();
-    const auto [points, triangles] = dciso::ToArrays(mesh);
-    const auto report = dciso::AnalyzeSurfaceMesh(points, triangles);
-    std::vector<std::uint8_t> inner(image->GetBufferedRegion().GetNumberOfPixels());
-    for (std::size_t i = 0; i < inner.size(); ++i)
-    {
-      const double v = static_cast<double>(image->GetBufferPointer()[i]);
-      inner[i] = byLabel ? v == level : v >= level;
-    }
-    const auto size = image->GetLargestPossibleRegion().GetSize();
-    const long long digital = dciso::DigitalEulerCharacteristic(inner, { size[0], size[1], size[2] }, pair);
-    const auto [conformity, measuredOn] = MeasureWrittenConformity(
-      filter->GetDelaunayTriangulation().get(), points, triangles, dciso::LowerCaseExtension(output));
-    const double analysisSeconds = Seconds(start);
-    if (dciso::LowerCaseExtension(output) == ".stl" && conformity.facets < conformity.triangles)
-    {
-      std::cerr << "dciso surface: warning: .stl stores float coordinates; after that rounding "
-                << conformity.triangles - conformity.facets << " of " << conformity.triangles
-                << " triangles are no longer Delaunay facets (" << 100.0 * conformity.FacetShare()
-                << " % are). Write .vtp, .ply, .obj or .off to keep the doubles\n";
-    }
-
-    start = std::chrono::steady_clock::now();
-    dciso::WriteMesh(mesh, output);
-    const double writeSeconds = Seconds(start);
-
-    std::cout << "wrote " << output << ": " << report.numberOfPoints << " vertices, " << report.numberOfTriangles
-              << " triangles, area " << report.area << " mm^2, volume " << report.volume << " mm^3, Euler "
-              << report.eulerCharacteristic << " (" << report.Summary() << "; digital topology predicts " << 2 * digital
-              << "); Delaunay facets " << conformity.facets << " of " << conformity.triangles << " ("
-              << 100.0 * conformity.FacetShare() << " %)"
-              << (mode == dciso::TriangulationMode::Conforming
-                    ? ", Steiner points " + std::to_string(filter->GetNumberOfSteinerPoints())
-                    : std::string())
-              << "\n";
-    if (args.Has("--report"))
-    {
-      nlohmann::json j;
-      j["input"] = input;
-      j["output"] = output;
-      j[byLabel ? "label" : "level"] = level;
-      j["connectivity"] = dciso::ToString(pair);
-      j["triangulation"] = mode == dciso::TriangulationMode::Hull ? "hull" : "conforming";
-      j["vertices"] = report.numberOfPoints;
-      j["triangles"] = report.numberOfTriangles;
-      j["edges"] = report.numberOfEdges;
-      j["area_mm2"] = report.area;
-      j["enclosed_volume_mm3"] = report.volume;
-      j["euler_characteristic"] = report.eulerCharacteristic;
-      j["euler_characteristic_digital"] = 2 * digital;
-      j["connected_components"] = report.connectedComponents;
-      j["closed_oriented_manifold"] = report.IsClosedOrientedManifold();
-      j["defects"] = report.Summary();
-      j["degenerate_triangles"] = report.degenerateTriangles;
-      j["surface_cubes"] = filter->GetNumberOfSurfaceCubes();
-      j["tubes"] = filter->GetNumberOfTubes();
-      j["tie_triangles"] = filter->GetNumberOfTieTriangles();
-      j["triangulation_failures"] = filter->GetNumberOfTriangulationFailures();
-      j["delaunay_facets"] = conformity.facets;
-      j["delaunay_facet_share"] = conformity.FacetShare();
-      j["delaunay_measured_on"] = measuredOn;
-      j["delaunay_edges"] = conformity.delaunayEdges;
-      j["delaunay_edge_share"] = conformity.EdgeShare();
-      if (mode == dciso::TriangulationMode::Conforming)
-      {
-        j["steiner_points"] = filter->GetNumberOfSteinerPoints();
-        j["merged_patches"] = filter->GetNumberOfMergedPatches();
-        j["subdivided_patches"] = filter->GetNumberOfSubdividedPatches();
-        j["non_conforming_loops"] = filter->GetNumberOfNonConformingLoops();
-        j["conforming_loops"] = filter->GetNumberOfConformingLoops();
-      }
-      j["timings_s"] = { { "read", readSeconds },
-                         { "surface", surfaceSeconds },
-                         { "delaunay_within_surface", filter->GetDelaunaySeconds() },
-                         { "analysis", analysisSeconds },
-                         { "write", writeSeconds } };
-      dciso::WriteTextFileAtomically(args.Get("--report"), j.dump(2) + "\n");
-      std::cout << "wrote " << args.Get("--report") << "\n";
-    }
-    return 0;
-  }
-};
 } // namespace
 
 int RunSurface(const std::vector<std::string> & argv)
@@ -293,37 +142,74 @@ int RunSurface(const std::vector<std::string> & argv)
   {
     throw UsageError("'dciso surface' needs an output mesh: -o MESH");
   }
-  if (args.Has("--level") == args.Has("--label"))
-  {
-    throw UsageError("'dciso surface' needs exactly one of --level C or --label N");
-  }
-  args.GetDouble(args.Has("--level") ? "--level" : "--label", 0); // usage check of the number
   const std::string output = args.Get("-o");
-  const auto & known = dciso::SupportedMeshExtensions();
-  if (std::find(known.begin(), known.end(), dciso::LowerCaseExtension(output)) == known.end())
+  CheckExtension("output mesh", output, dciso::SupportedMeshExtensions());
+  const SurfaceStage stage = RunSurfaceStage(args, "surface", false);
+  const auto * mesh = stage.mesh.GetPointer();
+  const SurfaceCounts & counts = stage.counts;
+  const bool conforming = stage.mode == dciso::TriangulationMode::Conforming;
+  if (conforming && counts.nonConformingLoops > 0)
   {
-    throw UsageError("output mesh '" + output + "': use .vtp, .vtu, .vtk, .obj, .ply, .stl or .off");
+    std::cerr << "dciso surface: warning: " << counts.nonConformingLoops
+              << " loop(s) kept triangles that are not Delaunay facets ("
+              << mesh->GetNumberOfCells() - counts.delaunayFacets << " of " << mesh->GetNumberOfCells()
+              << " triangles); the surface is still a closed manifold\n";
   }
-  SurfaceJob job{ args, args.Positionals()[0], output, {}, {} };
-  try
+  auto start = std::chrono::steady_clock::now();
+  const auto [points, triangles] = dciso::ToArrays(mesh);
+  const auto report = dciso::AnalyzeSurfaceMesh(points, triangles);
+  const auto & size = stage.grid.size;
+  const long long digital = dciso::DigitalEulerCharacteristic(stage.inner, { size[0], size[1], size[2] }, stage.pair);
+  const auto [conformity, measuredOn] =
+    MeasureWrittenConformity(stage.delaunay.get(), points, triangles, dciso::LowerCaseExtension(output));
+  const double analysisSeconds = Seconds(start);
+  if (dciso::LowerCaseExtension(output) == ".stl" && conformity.facets < conformity.triangles)
   {
-    job.pair = dciso::ParseConnectednessPair(args.Get("--connectivity", "6,18"));
-    job.mode = dciso::ParseTriangulationMode(args.Get("--triangulation", "conforming"));
+    std::cerr << "dciso surface: warning: .stl stores float coordinates; after that rounding "
+              << conformity.triangles - conformity.facets << " of " << conformity.triangles
+              << " triangles are no longer Delaunay facets (" << 100.0 * conformity.FacetShare()
+              << " % are). Write .vtp, .ply, .obj or .off to keep the doubles\n";
   }
-  catch (const std::invalid_argument & e)
+  start = std::chrono::steady_clock::now();
+  dciso::WriteMesh(mesh, output);
+  const double writeSeconds = Seconds(start);
+
+  std::cout << "wrote " << output << ": " << report.numberOfPoints << " vertices, " << report.numberOfTriangles
+            << " triangles, area " << report.area << " mm^2, volume " << report.volume << " mm^3, Euler "
+            << report.eulerCharacteristic << " (" << report.Summary() << "; digital topology predicts " << 2 * digital
+            << "); Delaunay facets " << conformity.facets << " of " << conformity.triangles << " ("
+            << 100.0 * conformity.FacetShare() << " %)"
+            << (conforming ? ", Steiner points " + std::to_string(counts.steinerPoints) : std::string()) << "\n";
+  if (args.Has("--report"))
   {
-    throw UsageError(e.what());
+    nlohmann::json j;
+    ReportSurfaceStage(stage, j);
+    j["output"] = output;
+    j["vertices"] = report.numberOfPoints;
+    j["triangles"] = report.numberOfTriangles;
+    j["edges"] = report.numberOfEdges;
+    j["area_mm2"] = report.area;
+    j["enclosed_volume_mm3"] = report.volume;
+    j["euler_characteristic"] = report.eulerCharacteristic;
+    j["euler_characteristic_digital"] = 2 * digital;
+    j["connected_components"] = report.connectedComponents;
+    j["closed_oriented_manifold"] = report.IsClosedOrientedManifold();
+    j["defects"] = report.Summary();
+    j["degenerate_triangles"] = report.degenerateTriangles;
+    j["delaunay_facets"] = conformity.facets;
+    j["delaunay_facet_share"] = conformity.FacetShare();
+    j["delaunay_measured_on"] = measuredOn;
+    j["delaunay_edges"] = conformity.delaunayEdges;
+    j["delaunay_edge_share"] = conformity.EdgeShare();
+    j["timings_s"] = { { "read", stage.readSeconds },
+                       { "surface", stage.surfaceSeconds },
+                       { "delaunay_within_surface", counts.delaunaySeconds },
+                       { "analysis", analysisSeconds },
+                       { "write", writeSeconds } };
+    dciso::WriteTextFileAtomically(args.Get("--report"), j.dump(2) + "\n");
+    std::cout << "wrote " << args.Get("--report") << "\n";
   }
-  const auto info = dciso::ReadImageInformation(job.input);
-  try
-  {
-    dciso::CheckDirectionIsOrthogonal(info.direction);
-  }
-  catch (const std::invalid_argument & e)
-  {
-    throw std::runtime_error("image '" + job.input + "': " + e.what());
-  }
-  return dciso::DispatchScalarPixelType(info.pixelType, job);
+  return 0;
 }
 
 } // namespace dciso::cli

@@ -237,10 +237,66 @@ TEST(CommandLine, BadInputIsRefusedClearlyWithoutPartialFiles)
   ExpectRefused("surface " + P("s.nrrd") + " --level 100 -o " + P("no-such-dir/s.vtp"), 1, "does not exist");
 
   // Announced commands say they are not there yet.
-  ExpectRefused("volume " + P("s.nrrd") + " -o " + P("v.vtu"), 1, "not available yet", P("v.vtu"));
-  ExpectRefused("skeleton " + P("s.nrrd") + " -o " + P("k.vtp"), 1, "not available yet", P("k.vtp"));
+  // The stages after the surface need every triangle a Delaunay facet, one pruning, their formats.
+  ExpectRefused("volume " + P("s.nrrd") + " --level 100 --triangulation hull -o " + P("v.vtu"),
+                2,
+                "needs the conforming triangulation",
+                P("v.vtu"));
+  ExpectRefused("volume " + P("s.nrrd") + " --level 100 -o " + P("v.stl"), 2, "use .vtu", P("v.stl"));
+  ExpectRefused("skeleton " + P("s.nrrd") + " --level 100 --no-prune --prune-angle 30 -o " + P("k.vtp"),
+                2,
+                "at most one of",
+                P("k.vtp"));
+  ExpectRefused(
+    "skeleton " + P("s.nrrd") + " --level 100 --prune-angle 200 -o " + P("k.vtp"), 2, "between 0 and 180", P("k.vtp"));
+  ExpectRefused("thickness " + P("s.nrrd") + " --level 100", 2, "needs an output image");
+  ExpectRefused("run " + P("s.nrrd") + " --level 100 -o " + P("s.nrrd"), 2, "is a file");
+  ExpectRefused("skeleton " + P("missing.nrrd") + " --level 100 -o " + P("k.vtp"), 1, "missing.nrrd", P("k.vtp"));
   ExpectRefused("surface " + P("s.nrrd") + " --level 100 --triangulation delaunay -o " + out,
                 2,
                 "invalid triangulation mode 'delaunay'",
                 out);
+}
+
+TEST(CommandLine, VolumeSkeletonThicknessAndRunWriteTheirFilesAndReports)
+{
+  // A torus (genus 1): the tetrahedra fill the enclosed volume, the skeleton keeps the solid's
+  // Euler characteristic (0) through pruning, and the thickness is the tube's diameter.
+  ASSERT_EQ(RunDciso("phantom torus --size 48,48,20 --radii 12,5 --quiet -o " + P("t.nrrd")).exitCode, 0);
+  const std::string common = P("t.nrrd") + " --level 100 --connectivity 18,6 --quiet";
+  const Result v = RunDciso("volume " + common + " -o " + P("t.vtu") + " --report " + P("v.json"));
+  ASSERT_EQ(v.exitCode, 0) << v.err;
+  const auto volume = nlohmann::json::parse(Slurp(P("v.json")));
+  EXPECT_LT(volume["volume_relative_difference"].get<double>(), 1e-9);
+  EXPECT_GT(volume["tetrahedra"].get<int>(), 1000);
+  EXPECT_GT(fs::file_size(P("t.vtu")), 1000u);
+  const Result k = RunDciso("skeleton " + common + " -o " + P("k.vtp") + " --report " + P("k.json"));
+  ASSERT_EQ(k.exitCode, 0) << k.err;
+  const auto skeleton = nlohmann::json::parse(Slurp(P("k.json")));
+  EXPECT_EQ(skeleton["object_euler_characteristic"], 0);
+  EXPECT_EQ(skeleton["skeleton"]["euler_characteristic"], 0);
+  EXPECT_EQ(skeleton["pruned_skeleton"]["euler_characteristic"], 0);
+  EXPECT_LT(skeleton["pruned_skeleton"]["polygons"].get<int>(), skeleton["skeleton"]["polygons"].get<int>());
+  const Result none = RunDciso("skeleton " + common + " --no-prune -o " + P("k0.vtp") + " --report " + P("k0.json"));
+  ASSERT_EQ(none.exitCode, 0) << none.err;
+  EXPECT_EQ(nlohmann::json::parse(Slurp(P("k0.json")))["pruned_skeleton"]["polygons"],
+            skeleton["skeleton"]["polygons"]);
+  const Result t = RunDciso("thickness " + common + " -o " + P("th.nrrd") + " --surface-out " + P("th.vtp") +
+                            " --report " + P("th.json"));
+  ASSERT_EQ(t.exitCode, 0) << t.err;
+  const auto thickness = nlohmann::json::parse(Slurp(P("th.json")));
+  EXPECT_NEAR(thickness["thickness_mm"]["mean"].get<double>(), 10.0, 1.0); // the tube: 2 r = 10 mm
+  EXPECT_GT(thickness["reconstruction"]["agreement"].get<double>(), 0.95);
+  EXPECT_TRUE(fs::exists(P("th.vtp")));
+  const auto info = RunDciso("info " + P("th.nrrd"));
+  EXPECT_NE(info.out.find("48 x 48 x 20 voxels"), std::string::npos) << info.out;
+  const Result all = RunDciso("run " + common + " -o " + P("out"));
+  ASSERT_EQ(all.exitCode, 0) << all.err;
+  for (const char * file : { "surface.vtp", "volume.vtu", "skeleton.vtp", "thickness.nrrd", "report.json" })
+  {
+    EXPECT_TRUE(fs::exists(Scratch() / "out" / file)) << file;
+  }
+  const auto report = nlohmann::json::parse(Slurp(Scratch() / "out" / "report.json"));
+  EXPECT_EQ(report["pruned_skeleton"], skeleton["pruned_skeleton"]);
+  EXPECT_EQ(report["tetrahedra"], volume["tetrahedra"]);
 }

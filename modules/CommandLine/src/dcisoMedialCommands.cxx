@@ -1,0 +1,514 @@
+// `dciso volume`, `dciso skeleton`, `dciso thickness` and `dciso run`: the stages after the surface
+// (section 4 of Attali & Lachaud), on the surface's own Delaunay triangulation.
+#include "dcisoArguments.h"
+#include "dcisoAtomicOutput.h"
+#include "dcisoCommands.h"
+#include "dcisoMedialBalls.h"
+#include "dcisoMeshBridge.h"
+#include "dcisoSurfaceMeshAnalysis.h"
+#include "dcisoSurfaceStage.h"
+#include "dcisoVoronoiSkeleton.h"
+#include "itkInnerDelaunayTetrahedraFilter.h"
+
+#include <itkImage.h>
+#include <itkImageFileWriter.h>
+#include <nlohmann/json.hpp>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+namespace dciso::cli
+{
+namespace
+{
+double Seconds(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+/** The inner tetrahedra of the stage's surface, on its own triangulation. */
+itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::Pointer InnerTetrahedra(const SurfaceStage & stage)
+{
+  auto volume = itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::New();
+  volume->SetInput(stage.mesh);
+  volume->SetDelaunayTriangulation(stage.delaunay);
+  volume->Update();
+  return volume;
+}
+
+std::vector<double> PointsOf(const SurfaceMesh * mesh)
+{
+  std::vector<double> points;
+  points.reserve(3 * mesh->GetNumberOfPoints());
+  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
+  {
+    points.insert(points.end(), { it.Value()[0], it.Value()[1], it.Value()[2] });
+  }
+  return points;
+}
+
+/** How the skeleton is pruned: by lambda (mm), by angle (degrees), or not at all. Without a
+ * threshold given, the default lambda, capped by the object's mean thickness once it is known. */
+struct Pruning
+{
+  bool enabled{ true };
+  bool byDefault{ true };
+  PruningScore score{ PruningScore::Lambda };
+  double threshold{ 0 };
+  std::string Describe() const
+  {
+    if (!enabled)
+      return "none";
+    return score == PruningScore::Lambda ? "lambda < " + std::to_string(threshold) + " mm"
+                                         : "angle < " + std::to_string(threshold) + " degrees";
+  }
+};
+
+Pruning ParsePruning(const Arguments & args, double voxelSize)
+{
+  const int given = int(args.Has("--prune-lambda")) + int(args.Has("--prune-angle")) + int(args.Has("--no-prune"));
+  if (given > 1)
+  {
+    throw UsageError("give at most one of --prune-lambda, --prune-angle and --no-prune");
+  }
+  Pruning p;
+  p.threshold = DefaultPruningLambda(voxelSize);
+  if (args.Has("--no-prune"))
+  {
+    p.enabled = false;
+  }
+  else if (args.Has("--prune-lambda"))
+  {
+    p.byDefault = false;
+    p.threshold = args.GetDouble("--prune-lambda", 0);
+    if (!(p.threshold >= 0))
+      throw UsageError("option '--prune-lambda' expects a length in mm, 0 or more");
+  }
+  else if (args.Has("--prune-angle"))
+  {
+    p.byDefault = false;
+    p.score = PruningScore::Angle;
+    p.threshold = args.GetDouble("--prune-angle", 0);
+    if (!(p.threshold >= 0 && p.threshold <= 180))
+      throw UsageError("option '--prune-angle' expects degrees between 0 and 180");
+  }
+  return p;
+}
+
+/** The skeleton as polygons and dangling edges, with the radius per point and lambda and the
+ * angle per cell; .vtp or .vtk. */
+void WriteSkeleton(const VoronoiSkeleton & s, const std::string & path)
+{
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(s.NumberOfVertices()));
+  for (std::size_t v = 0; v < s.NumberOfVertices(); ++v)
+  {
+    points->SetPoint(static_cast<vtkIdType>(v), &s.points[3 * v]);
+  }
+  poly->SetPoints(points);
+  auto radius = vtkSmartPointer<vtkDoubleArray>::New();
+  radius->SetName("radius");
+  for (const double r : s.radii)
+    radius->InsertNextValue(r);
+  poly->GetPointData()->AddArray(radius);
+  poly->GetPointData()->SetActiveScalars("radius");
+  // VTK orders cell data as vertices, lines, then polygons.
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  auto lambda = vtkSmartPointer<vtkDoubleArray>::New();
+  auto angle = vtkSmartPointer<vtkDoubleArray>::New();
+  lambda->SetName("lambda");
+  angle->SetName("angle");
+  const std::vector<char> bounds = s.BoundingEdges();
+  for (std::size_t e = 0; e < s.NumberOfEdges(); ++e)
+  {
+    if (!bounds[e])
+    {
+      const vtkIdType ids[2] = { s.edges[e][0], s.edges[e][1] };
+      lines->InsertNextCell(2, ids);
+      lambda->InsertNextValue(s.edgeLambda[e]);
+      angle->InsertNextValue(s.edgeAngle[e]);
+    }
+  }
+  std::vector<vtkIdType> ids;
+  for (std::size_t f = 0; f < s.NumberOfPolygons(); ++f)
+  {
+    ids.assign(s.polygonVertices.begin() + std::ptrdiff_t(s.polygonOffsets[f]),
+               s.polygonVertices.begin() + std::ptrdiff_t(s.polygonOffsets[f + 1]));
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    lambda->InsertNextValue(s.polygonLambda[f]);
+    angle->InsertNextValue(s.polygonAngle[f]);
+  }
+  poly->SetLines(lines);
+  poly->SetPolys(polys);
+  poly->GetCellData()->AddArray(lambda);
+  poly->GetCellData()->AddArray(angle);
+  AtomicOutput output(path);
+  int ok = 0;
+  if (LowerCaseExtension(path) == ".vtk")
+  {
+    auto writer = vtkSmartPointer<vtkPolyDataWriter>::New();
+    writer->SetInputData(poly);
+    writer->SetFileName(output.TemporaryPath().c_str());
+    writer->SetFileTypeToBinary();
+    ok = writer->Write();
+  }
+  else
+  {
+    auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    writer->SetInputData(poly);
+    writer->SetFileName(output.TemporaryPath().c_str());
+    writer->SetDataModeToAppended();
+    ok = writer->Write();
+  }
+  if (ok != 1)
+  {
+    throw std::runtime_error("cannot write skeleton '" + path + "': VTK could not write the file");
+  }
+  output.Commit();
+}
+
+void WriteThicknessImage(const SurfaceStage & stage, const MedialBallRaster & raster, const std::string & path)
+{
+  using ImageType = itk::Image<float, 3>;
+  auto image = ImageType::New();
+  ImageType::SizeType size;
+  ImageType::SpacingType spacing;
+  ImageType::PointType origin;
+  ImageType::DirectionType direction;
+  for (unsigned i = 0; i < 3; ++i)
+  {
+    size[i] = stage.grid.size[i];
+    spacing[i] = stage.grid.geometry.Spacing()[i];
+    origin[i] = stage.grid.geometry.Origin()[i];
+    for (unsigned j = 0; j < 3; ++j)
+      direction[i][j] = stage.grid.geometry.Direction()[i][j];
+  }
+  image->SetRegions(size);
+  image->SetSpacing(spacing);
+  image->SetOrigin(origin);
+  image->SetDirection(direction);
+  image->Allocate();
+  std::copy(raster.thickness.begin(), raster.thickness.end(), image->GetBufferPointer());
+  AtomicOutput output(path);
+  auto writer = itk::ImageFileWriter<ImageType>::New();
+  writer->SetInput(image);
+  writer->SetFileName(output.TemporaryPath());
+  writer->SetUseCompression(true);
+  writer->Update();
+  output.Commit();
+}
+
+/** What each stage measured, for the report and the summary lines. */
+struct MedialResults
+{
+  itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::Pointer volume;
+  SurfaceMeshReport surface;
+  double tetrahedraVolume{ 0 };
+  std::size_t tetrahedra{ 0 };
+  VoronoiSkeleton skeleton, pruned;
+  PruningStatistics pruning;
+  MedialBallRaster raster;
+  ThicknessStatistics thickness;
+  ReconstructionAgreement reconstruction;
+  nlohmann::json timings;
+};
+
+void ReportVolume(const MedialResults & r, nlohmann::json & j)
+{
+  j["tetrahedra"] = r.tetrahedra;
+  j["tetrahedra_volume_mm3"] = r.tetrahedraVolume;
+  j["enclosed_volume_mm3"] = r.surface.volume;
+  j["volume_relative_difference"] = std::abs(r.tetrahedraVolume - r.surface.volume) / r.surface.volume;
+}
+
+void ReportSkeleton(const MedialResults & r, const Pruning & pruning, nlohmann::json & j)
+{
+  const auto counts = [](const VoronoiSkeleton & s)
+  {
+    return nlohmann::json{ { "vertices", s.NumberOfVertices() },
+                           { "edges", s.NumberOfEdges() },
+                           { "polygons", s.NumberOfPolygons() },
+                           { "dangling_edges", s.NumberOfDanglingEdges() },
+                           { "euler_characteristic", s.EulerCharacteristic() } };
+  };
+  j["skeleton"] = counts(r.skeleton);
+  j["pruned_skeleton"] = counts(r.pruned);
+  j["pruning"] = pruning.Describe();
+  j["pruning_removed"] = { { "polygons", r.pruning.removedPolygons },
+                           { "edges", r.pruning.removedEdges },
+                           { "vertices", r.pruning.removedVertices } };
+  j["object_euler_characteristic"] = r.surface.eulerCharacteristic / 2;
+}
+
+void ReportThickness(const MedialResults & r, nlohmann::json & j)
+{
+  const ThicknessStatistics & t = r.thickness;
+  j["thickness_mm"] = { { "mean", t.mean },
+                        { "standard_deviation", t.standardDeviation },
+                        { "minimum", t.minimum },
+                        { "maximum", t.maximum },
+                        { "voxels", t.voxels },
+                        { "inner_voxels_in_no_ball", t.voxelsWithoutBall },
+                        { "histogram_bin_mm", t.binWidth },
+                        { "histogram", t.histogram } };
+  j["reconstruction"] = { { "object_voxels", r.reconstruction.objectVoxels },
+                          { "union_of_balls_voxels", r.reconstruction.coveredVoxels },
+                          { "agreement", r.reconstruction.Share() } };
+}
+
+/** What a command computes beyond the surface. */
+struct Wanted
+{
+  bool volume{ false }, skeleton{ false }, thickness{ false };
+};
+
+MedialResults RunMedialStages(const SurfaceStage & stage, Pruning & pruning, Wanted wanted)
+{
+  MedialResults r;
+  auto start = std::chrono::steady_clock::now();
+  const std::vector<double> points = PointsOf(stage.mesh);
+  r.surface = AnalyzeSurfaceMesh(points, ToArrays(stage.mesh).triangles);
+  r.volume = InnerTetrahedra(stage);
+  const auto & volume = r.volume;
+  r.tetrahedra = volume->GetNumberOfInnerTetrahedra();
+  r.tetrahedraVolume = volume->GetVolume();
+  r.timings["volume"] = Seconds(start);
+  if (!wanted.skeleton && !wanted.thickness)
+  {
+    return r;
+  }
+  start = std::chrono::steady_clock::now();
+  r.skeleton = BuildVoronoiSkeleton(*volume->GetInnerCells(), points.data());
+  r.timings["skeleton"] = Seconds(start);
+  // Local thickness needs the largest inscribed balls: those of the whole skeleton centred in the
+  // object (a lambda above a structure's thickness would peel the structure off). Its mean caps
+  // the default pruning.
+  if (wanted.thickness || (pruning.enabled && pruning.byDefault))
+  {
+    start = std::chrono::steady_clock::now();
+    r.raster = RasterizeMedialBalls(r.skeleton, stage.grid, stage.inner);
+    r.thickness = SummarizeThickness(r.raster, stage.inner);
+    r.timings["thickness"] = Seconds(start);
+    if (pruning.byDefault && r.thickness.voxels > 0)
+    {
+      pruning.threshold = DefaultPruningLambda(stage.voxelSize, r.thickness.mean);
+    }
+  }
+  start = std::chrono::steady_clock::now();
+  r.pruned = pruning.enabled ? PruneSkeleton(r.skeleton, pruning.score, pruning.threshold, &r.pruning) : r.skeleton;
+  r.timings["pruning"] = Seconds(start);
+  if (wanted.thickness)
+  {
+    // The reconstruction is the pruned skeleton's.
+    start = std::chrono::steady_clock::now();
+    r.reconstruction = CompareReconstruction(RasterizeMedialBalls(r.pruned, stage.grid, stage.inner), stage.inner);
+    r.timings["reconstruction"] = Seconds(start);
+  }
+  return r;
+}
+
+void WriteReport(const Arguments & args, const nlohmann::json & j)
+{
+  if (args.Has("--report"))
+  {
+    WriteTextFileAtomically(args.Get("--report"), j.dump(2) + "\n");
+    std::cout << "wrote " << args.Get("--report") << "\n";
+  }
+}
+
+const std::vector<OptionSpec> PruningOptions{
+  { "--prune-lambda",
+    "L",
+    "peel polygons whose generating points are under L mm apart (default: max(2h, min(2 sqrt(h), half the mean "
+    "thickness)))" },
+  { "--prune-angle", "DEG", "peel polygons seen under an angle below DEG degrees instead" },
+  { "--no-prune", "", "keep the whole Voronoi skeleton" }
+};
+
+std::vector<OptionSpec> Concatenate(std::vector<OptionSpec> a, const std::vector<OptionSpec> & b)
+{
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+std::string RequireOutput(const Arguments & args, const std::string & command, const std::string & what)
+{
+  if (!args.Has("-o"))
+  {
+    throw UsageError("'dciso " + command + "' needs " + what + ": -o " +
+                     (command == "run"         ? "DIR"
+                      : command == "thickness" ? "IMAGE"
+                                               : "MESH"));
+  }
+  return args.Get("-o");
+}
+
+/** Parses the arguments; prints the usage and returns false for --help. */
+bool Parse(Arguments & args, const std::vector<std::string> & argv, const char * summary)
+{
+  args.Parse(argv);
+  if (args.HelpRequested())
+  {
+    std::cout << args.Usage(summary);
+    return false;
+  }
+  return true;
+}
+} // namespace
+
+int RunVolume(const std::vector<std::string> & argv)
+{
+  Arguments args("volume", SurfaceOptions({ { "-o", "MESH", "output volume mesh: .vtu (tetrahedra)" } }), { "IMAGE" });
+  if (!Parse(args,
+             argv,
+             "The inner Delaunay tetrahedra of the conforming iso-surface: a volume mesh of the solid, every\n"
+             "tetrahedron positively oriented, their volumes adding up to the volume the surface encloses."))
+    return 0;
+  const std::string output = RequireOutput(args, "volume", "an output volume mesh");
+  CheckExtension("output volume mesh", output, { ".vtu" });
+  const SurfaceStage stage = RunSurfaceStage(args, "volume", true);
+  Pruning none;
+  none.enabled = false;
+  const MedialResults r = RunMedialStages(stage, none, { true, false, false });
+  WriteMesh(r.volume->GetOutput(), output);
+  std::cout << "wrote " << output << ": " << r.tetrahedra << " tetrahedra, volume " << r.tetrahedraVolume
+            << " mm^3 (the surface encloses " << r.surface.volume << " mm^3)\n";
+  nlohmann::json j;
+  ReportSurfaceStage(stage, j);
+  j["output"] = output;
+  ReportVolume(r, j);
+  WriteReport(args, j);
+  return 0;
+}
+
+int RunSkeleton(const std::vector<std::string> & argv)
+{
+  Arguments args("skeleton",
+                 SurfaceOptions(Concatenate({ { "-o", "MESH", "output skeleton: .vtp or .vtk" } }, PruningOptions)),
+                 { "IMAGE" });
+  if (!Parse(args,
+             argv,
+             "The Voronoi skeleton of the inner Delaunay cells: ball centres with their radius (point data\n"
+             "'radius'), Voronoi polygons and dangling edges with their scores (cell data 'lambda', mm, and\n"
+             "'angle', degrees), pruned by collapses that keep its homotopy type."))
+    return 0;
+  const std::string output = RequireOutput(args, "skeleton", "an output skeleton");
+  CheckExtension("output skeleton", output, { ".vtp", ".vtk" });
+  if (args.Has("--prune-lambda") + args.Has("--prune-angle") + args.Has("--no-prune") > 1)
+    ParsePruning(args, 1.0); // the usage error before the image is read
+  const SurfaceStage stage = RunSurfaceStage(args, "skeleton", true);
+  Pruning pruning = ParsePruning(args, stage.voxelSize);
+  const MedialResults r = RunMedialStages(stage, pruning, { true, true, false });
+  WriteSkeleton(r.pruned, output);
+  std::cout << "wrote " << output << ": " << r.pruned.NumberOfVertices() << " vertices, " << r.pruned.NumberOfEdges()
+            << " edges, " << r.pruned.NumberOfPolygons() << " polygons (pruning " << pruning.Describe() << " removed "
+            << r.pruning.removedPolygons << " of " << r.skeleton.NumberOfPolygons() << "); Euler "
+            << r.pruned.EulerCharacteristic() << ", the object's " << r.surface.eulerCharacteristic / 2 << "\n";
+  nlohmann::json j;
+  ReportSurfaceStage(stage, j);
+  j["output"] = output;
+  ReportSkeleton(r, pruning, j);
+  WriteReport(args, j);
+  return 0;
+}
+
+int RunThickness(const std::vector<std::string> & argv)
+{
+  Arguments args(
+    "thickness",
+    SurfaceOptions(Concatenate({ { "-o", "IMAGE", "output thickness image: .nrrd .nii .nii.gz .mha" },
+                                 { "--surface-out", "MESH", "the surface with the thickness per vertex" } },
+                               PruningOptions)),
+    { "IMAGE" });
+  if (!Parse(args,
+             argv,
+             "Local thickness (Hildebrand and Ruegsegger): at each inner voxel, the diameter of the largest\n"
+             "skeleton ball inside the object that holds it (mm; 0 outside). Trabecular bone's Tb.Th is its mean."))
+    return 0;
+  const std::string output = RequireOutput(args, "thickness", "an output image");
+  CheckExtension("output thickness image", output, { ".nrrd", ".nii", ".nii.gz", ".mha", ".mhd" });
+  if (args.Has("--surface-out"))
+    CheckExtension("surface mesh", args.Get("--surface-out"), SupportedMeshExtensions());
+  const SurfaceStage stage = RunSurfaceStage(args, "thickness", true);
+  Pruning pruning = ParsePruning(args, stage.voxelSize);
+  const MedialResults r = RunMedialStages(stage, pruning, { true, true, true });
+  WriteThicknessImage(stage, r.raster, output);
+  std::cout << "wrote " << output << ": mean thickness " << r.thickness.mean << " mm (sd "
+            << r.thickness.standardDeviation << ", " << r.thickness.voxels << " voxels)\n";
+  if (args.Has("--surface-out"))
+  {
+    auto mesh = SurfaceMesh::New();
+    mesh->Graft(stage.mesh);
+    const auto values = ThicknessAtPoints(r.raster, stage.grid, stage.inner, PointsOf(stage.mesh));
+    auto data = SurfaceMesh::PointDataContainer::New();
+    data->Reserve(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i)
+      data->SetElement(i, values[i]);
+    mesh->SetPointData(data);
+    WriteMesh(mesh, args.Get("--surface-out"), "thickness");
+    std::cout << "wrote " << args.Get("--surface-out") << "\n";
+  }
+  nlohmann::json j;
+  ReportSurfaceStage(stage, j);
+  j["output"] = output;
+  ReportThickness(r, j);
+  WriteReport(args, j);
+  return 0;
+}
+
+int RunAll(const std::vector<std::string> & argv)
+{
+  Arguments args("run", SurfaceOptions(Concatenate({ { "-o", "DIR", "output folder" } }, PruningOptions)), { "IMAGE" });
+  if (!Parse(args,
+             argv,
+             "Surface, inner tetrahedra, skeleton, thickness and one JSON report, into DIR: surface.vtp,\n"
+             "volume.vtu, skeleton.vtp, thickness.nrrd, report.json."))
+    return 0;
+  const std::filesystem::path dir = RequireOutput(args, "run", "an output folder");
+  if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir))
+    throw UsageError("output folder '" + dir.string() + "' is a file");
+  const SurfaceStage stage = RunSurfaceStage(args, "run", true);
+  Pruning pruning = ParsePruning(args, stage.voxelSize);
+  const MedialResults r = RunMedialStages(stage, pruning, { true, true, true });
+  std::filesystem::create_directories(dir);
+  auto start = std::chrono::steady_clock::now();
+  WriteMesh(stage.mesh, (dir / "surface.vtp").string());
+  WriteMesh(r.volume->GetOutput(), (dir / "volume.vtu").string());
+  WriteSkeleton(r.pruned, (dir / "skeleton.vtp").string());
+  WriteThicknessImage(stage, r.raster, (dir / "thickness.nrrd").string());
+  nlohmann::json j;
+  ReportSurfaceStage(stage, j);
+  j["vertices"] = r.surface.numberOfPoints;
+  j["triangles"] = r.surface.numberOfTriangles;
+  j["area_mm2"] = r.surface.area;
+  j["euler_characteristic"] = r.surface.eulerCharacteristic;
+  j["closed_oriented_manifold"] = r.surface.IsClosedOrientedManifold();
+  ReportVolume(r, j);
+  ReportSkeleton(r, pruning, j);
+  ReportThickness(r, j);
+  nlohmann::json timings = r.timings;
+  timings["read"] = stage.readSeconds;
+  timings["surface"] = stage.surfaceSeconds;
+  timings["write"] = Seconds(start);
+  j["timings_s"] = timings;
+  WriteTextFileAtomically((dir / "report.json").string(), j.dump(2) + "\n");
+  std::cout << "wrote " << dir.string() << ": surface.vtp (" << r.surface.numberOfTriangles
+            << " triangles), volume.vtu (" << r.tetrahedra << " tetrahedra), skeleton.vtp ("
+            << r.pruned.NumberOfPolygons() << " polygons), thickness.nrrd (mean " << r.thickness.mean
+            << " mm), report.json\n";
+  return 0;
+}
+} // namespace dciso::cli

@@ -1,0 +1,66 @@
+#ifndef dcisoSurfaceStage_h
+#define dcisoSurfaceStage_h
+
+#include "dcisoArguments.h"
+#include "dcisoConnectednessPair.h"
+#include "dcisoDelaunayTriangulation.h"
+#include "dcisoIsoSurfaceExtractor.h"
+#include "dcisoMeshTypes.h"
+#include "dcisoMedialBalls.h"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dciso::cli
+{
+/** The options of every command that starts from an iso-surface (surface, volume, skeleton,
+ * thickness, run), after its own. */
+std::vector<OptionSpec> SurfaceOptions(std::vector<OptionSpec> own);
+
+/** What the filter reports about the surface it built. */
+struct SurfaceCounts
+{
+  std::uint64_t surfaceCubes{ 0 }, tubes{ 0 }, tieTriangles{ 0 }, triangulationFailures{ 0 };
+  std::uint64_t conformingLoops{ 0 }, nonConformingLoops{ 0 }, steinerPoints{ 0 }, mergedPatches{ 0 },
+    subdividedPatches{ 0 }, delaunayFacets{ 0 };
+  double delaunaySeconds{ 0 };
+};
+
+/** The surface of an image, and what the later stages need from the image: its grid and which
+ * voxels are inner. */
+struct SurfaceStage
+{
+  std::string input;
+  bool byLabel{ false };
+  double level{ 0 };
+  ConnectednessPair pair{ ConnectednessPair::Pair6_18 };
+  TriangulationMode mode{ TriangulationMode::Conforming };
+  SurfaceMesh::Pointer mesh;
+  std::shared_ptr<const DelaunayTriangulation> delaunay;
+  SurfaceCounts counts;
+  VoxelGrid grid;
+  std::vector<std::uint8_t> inner;
+  /** The largest spacing (mm). */
+  double voxelSize{ 1 };
+  double readSeconds{ 0 }, surfaceSeconds{ 0 };
+};
+
+/** Checks the options of SurfaceOptions (level or label, pair, mode, threads), reads the image,
+ * refuses NaN voxels, a level outside the data range, a non-orthogonal direction and an empty
+ * surface, and builds the surface. With `needsConforming` the hull mode is a usage error (the
+ * volume and the skeleton need every triangle a Delaunay facet), and a surface left with
+ * non-conforming loops is refused. */
+SurfaceStage RunSurfaceStage(const Arguments & args, const std::string & command, bool needsConforming);
+
+/** The surface part of a report: the parameters and the filter's counts. */
+void ReportSurfaceStage(const SurfaceStage & stage, nlohmann::json & report);
+
+/** Throws UsageError unless `path` ends in one of `extensions` ("output mesh 'x': use ..."). */
+void CheckExtension(const std::string & what, const std::string & path, const std::vector<std::string> & extensions);
+} // namespace dciso::cli
+
+#endif
