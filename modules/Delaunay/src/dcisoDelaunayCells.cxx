@@ -33,28 +33,33 @@ DelaunayCells ExportCells(const DelaunayTriangulation & delaunay)
   cells.vertices.resize(4 * n);
   cells.neighbours.resize(4 * n);
   cells.circumcentres.resize(3 * n);
-  cells.cospherical.resize(n);
+  cells.cospherical.assign(n, 0);
   const auto sideOfSphere = t.geom_traits().side_of_oriented_sphere_3_object();
   for (std::size_t i = 0; i < n; ++i)
   {
     const auto c = handles[i];
-    std::uint8_t mask = 0;
     for (int k = 0; k < 4; ++k)
     {
       cells.vertices[4 * i + k] = c->vertex(k)->info();
       const auto neighbour = c->neighbor(k);
-      cells.neighbours[4 * i + k] = neighbour->info();
-      if (neighbour->info() != DelaunayCells::Infinite)
+      const std::uint32_t m = neighbour->info();
+      cells.neighbours[4 * i + k] = m;
+      // Each pair of finite cells is tested once, from its smaller id, and both get the bit.
+      if (m != DelaunayCells::Infinite && m > i)
       {
-        const auto & opposite = neighbour->vertex(neighbour->index(c))->point();
-        const bool same =
-          sideOfSphere(
-            c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point(), opposite) ==
-          CGAL::ON_ORIENTED_BOUNDARY;
-        mask |= same ? std::uint8_t(1u << k) : std::uint8_t(0);
+        const int back = neighbour->index(c);
+        const bool same = sideOfSphere(c->vertex(0)->point(),
+                                       c->vertex(1)->point(),
+                                       c->vertex(2)->point(),
+                                       c->vertex(3)->point(),
+                                       neighbour->vertex(back)->point()) == CGAL::ON_ORIENTED_BOUNDARY;
+        if (same)
+        {
+          cells.cospherical[i] |= std::uint8_t(1u << k);
+          cells.cospherical[m] |= std::uint8_t(1u << back);
+        }
       }
     }
-    cells.cospherical[i] = mask;
     const auto centre = t.dual(c);
     cells.circumcentres[3 * i] = centre.x();
     cells.circumcentres[3 * i + 1] = centre.y();
