@@ -1,6 +1,7 @@
 add_executable(dciso-benchmarks dcisoIsoSurfaceBenchmark.cxx)
 target_link_libraries(dciso-benchmarks PRIVATE
-  DcisoIsoSurface DcisoDelaunay DcisoSyntheticDatasets ${VTK_LIBRARIES} benchmark::benchmark dciso_warnings)
+  DcisoIsoSurface DcisoDelaunay DcisoVolume DcisoSkeleton DcisoSyntheticDatasets ${VTK_LIBRARIES} benchmark::benchmark
+  dciso_warnings)
 vtk_module_autoinit(TARGETS dciso-benchmarks MODULES ${VTK_LIBRARIES})
 find_package(benchmark REQUIRED)
 if(DCISO_BUILD_TESTING)

@@ -3,8 +3,11 @@
 // ns_per_cube (per 8-cube of the grid), triangles.
 #include "dcisoDelaunayTriangulation.h"
 #include "dcisoIsoSurfaceExtractor.h"
+#include "dcisoMedialBalls.h"
+#include "dcisoVoronoiSkeleton.h"
 #include "itkDelaunayConformingIsoSurfaceFilter.h"
 #include "itkImplicitShapeImageSource.h"
+#include "itkInnerDelaunayTetrahedraFilter.h"
 
 #include <itkMultiThreaderBase.h>
 #include <vtkFlyingEdges3D.h>
@@ -17,6 +20,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <map>
 #include <memory>
 
@@ -205,6 +209,79 @@ void BM_HullSurfaceFilter(benchmark::State & state, Phantom phantom)
   SetCounters(state, image, double(triangles));
 }
 
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/** The stages after the surface (section 4), each timed, against CGAL's build of the triangulation
+ * of the same surface points in the same run: inner tetrahedra, skeleton, pruning (the default,
+ * capped by the mean thickness), local thickness and reconstruction. The surface is built once,
+ * outside the timing. */
+void BM_MedialStages(benchmark::State & state, Phantom phantom)
+{
+  const auto * image = PhantomImage(phantom, unsigned(state.range(0)));
+  auto surface = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
+  surface->SetInput(image);
+  surface->SetLevel(100.0);
+  surface->SetNumberOfWorkUnits(1);
+  surface->Update();
+  std::vector<double> points;
+  for (auto it = surface->GetOutput()->GetPoints()->Begin(); it != surface->GetOutput()->GetPoints()->End(); ++it)
+  {
+    points.insert(points.end(), { it.Value()[0], it.Value()[1], it.Value()[2] });
+  }
+  dciso::VoxelGrid grid;
+  const auto n = image->GetLargestPossibleRegion().GetSize();
+  grid.size = { n[0], n[1], n[2] };
+  std::vector<std::uint8_t> inner(grid.NumberOfVoxels());
+  for (std::size_t i = 0; i < inner.size(); ++i)
+  {
+    inner[i] = image->GetBufferPointer()[i] >= 100.0f;
+  }
+  double triangulation = 0, volume = 0, skeleton = 0, pruning = 0, thickness = 0, reconstruction = 0;
+  std::size_t polygons = 0;
+  StartFromFreshPages();
+  for (auto _ : state)
+  {
+    auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(dciso::DelaunayTriangulation::Build(points.data(), points.size() / 3)->NumberOfVertices());
+    triangulation = SecondsSince(start);
+    start = std::chrono::steady_clock::now();
+    auto tetrahedra = itk::InnerDelaunayTetrahedraFilter<dciso::SurfaceMesh>::New();
+    tetrahedra->SetInput(surface->GetOutput());
+    tetrahedra->SetDelaunayTriangulation(surface->GetDelaunayTriangulation());
+    tetrahedra->Update();
+    volume = SecondsSince(start);
+    start = std::chrono::steady_clock::now();
+    const auto k = dciso::BuildVoronoiSkeleton(*tetrahedra->GetInnerCells(), points.data());
+    skeleton = SecondsSince(start);
+    start = std::chrono::steady_clock::now();
+    const auto raster = dciso::RasterizeMedialBalls(k, grid, inner);
+    const double mean = dciso::SummarizeThickness(raster, inner).mean;
+    thickness = SecondsSince(start);
+    start = std::chrono::steady_clock::now();
+    const auto pruned = dciso::PruneSkeleton(k, dciso::PruningScore::Lambda, dciso::DefaultPruningLambda(1.0, mean));
+    pruning = SecondsSince(start);
+    start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(
+      dciso::CompareReconstruction(dciso::RasterizeMedialBalls(pruned, grid, inner), inner).both);
+    reconstruction = SecondsSince(start);
+    polygons = pruned.NumberOfPolygons();
+  }
+  SetCounters(state, image, double(surface->GetOutput()->GetNumberOfCells()));
+  state.counters["vertices"] = double(points.size() / 3);
+  state.counters["triangulation_s"] = triangulation;
+  state.counters["volume_s"] = volume;
+  state.counters["skeleton_s"] = skeleton;
+  state.counters["pruning_s"] = pruning;
+  state.counters["thickness_s"] = thickness;
+  state.counters["reconstruction_s"] = reconstruction;
+  state.counters["pruned_polygons"] = double(polygons);
+  state.counters["medial_over_triangulation"] =
+    (volume + skeleton + pruning + thickness + reconstruction) / std::max(triangulation, 1e-9);
+}
+
 template<typename TVtkFilter>
 void BM_Vtk(benchmark::State & state, Phantom phantom)
 {
@@ -269,6 +346,16 @@ int main(int argc, char ** argv)
         ->UseRealTime()
         ->Iterations(1);
     }
+  }
+  for (const auto & [name, phantom] : phantoms)
+  {
+    benchmark::RegisterBenchmark((std::string("MedialStages/") + name).c_str(), BM_MedialStages, phantom)
+      ->ArgName("n")
+      ->Arg(64)
+      ->Arg(256)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->Iterations(1);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv))
