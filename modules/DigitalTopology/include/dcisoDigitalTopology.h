@@ -11,7 +11,7 @@
 namespace dciso
 {
 /** \brief The Euler characteristic of the digital object X (the inner voxels) under a
- * connectedness pair, computed from the voxels alone (DESIGN.md, "Digital topology").
+ * connectedness pair, computed from the voxels alone (docs/construction.md, "How this is checked").
  *
  * `inner` has size[0] * size[1] * size[2] entries (x fastest), non-zero for inner voxels; the
  * image is padded with one outer voxel all round.

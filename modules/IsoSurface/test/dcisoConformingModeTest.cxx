@@ -90,7 +90,7 @@ TEST(ConformingMode, HandsOnATriangulationOfTheVeryDoublesItWrites)
 
 TEST(ConformingMode, HullModeIsNotAlwaysConformingWhichIsWhyThisModeExists)
 {
-  // DESIGN.md's measurement: on a grey ellipsoid, (6,18) hull triangles are often not Delaunay.
+  // docs/conformity.md's measurement: on a grey ellipsoid, (6,18) hull triangles are often not Delaunay.
   const auto & entry = Corpus().front();
   const auto hull = Extract(entry, ConnectednessPair::Pair6_18, TriangulationMode::Hull);
   const auto measured = dciso::MeasureDelaunayConformity(hull.arrays.points, hull.arrays.triangles);

@@ -1,5 +1,6 @@
 // The generated table against the rules it comes from, and its triangulations against a
-// brute-force convex hull (DESIGN.md, "equivalent formulation"), for all 256 configurations x 4 pairs.
+// brute-force convex hull (docs/construction.md: each fat component's hull with its C-vertices), for all 256
+// configurations x 4 pairs.
 #include "dcisoCubeConfigurationTable.h"
 #include "dcisoLoopTriangulation.h"
 
