@@ -7,6 +7,7 @@
 #include "dcisoMeshBridge.h"
 #include "dcisoSurfaceMeshAnalysis.h"
 #include "dcisoSurfaceStage.h"
+#include "dcisoThicknessImage.h"
 #include "dcisoVoronoiSkeleton.h"
 #include "itkInnerDelaunayTetrahedraFilter.h"
 
@@ -183,25 +184,7 @@ void WriteSkeleton(const VoronoiSkeleton & s, const std::string & path)
 void WriteThicknessImage(const SurfaceStage & stage, const MedialBallRaster & raster, const std::string & path)
 {
   using ImageType = itk::Image<float, 3>;
-  auto image = ImageType::New();
-  ImageType::SizeType size;
-  ImageType::SpacingType spacing;
-  ImageType::PointType origin;
-  ImageType::DirectionType direction;
-  for (unsigned i = 0; i < 3; ++i)
-  {
-    size[i] = stage.grid.size[i];
-    spacing[i] = stage.grid.geometry.Spacing()[i];
-    origin[i] = stage.grid.geometry.Origin()[i];
-    for (unsigned j = 0; j < 3; ++j)
-      direction[i][j] = stage.grid.geometry.Direction()[i][j];
-  }
-  image->SetRegions(size);
-  image->SetSpacing(spacing);
-  image->SetOrigin(origin);
-  image->SetDirection(direction);
-  image->Allocate();
-  std::copy(raster.thickness.begin(), raster.thickness.end(), image->GetBufferPointer());
+  const ImageType::Pointer image = MakeThicknessImage(raster, stage.grid);
   AtomicOutput output(path);
   auto writer = itk::ImageFileWriter<ImageType>::New();
   writer->SetInput(image);

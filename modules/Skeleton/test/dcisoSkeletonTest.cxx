@@ -1,6 +1,7 @@
 // The Voronoi skeleton over the shape corpus and all four pairs: the homotopy type of the solid
 // (Euler characteristic V - E + F equal to the surface's divided by 2), before and after pruning.
 #include "dcisoMedialBalls.h"
+#include "dcisoThicknessImage.h"
 #include "dcisoVoronoiSkeleton.h"
 #include "itkInnerDelaunayTetrahedraFilter.h"
 #include "itkVoronoiSkeletonFilter.h"
@@ -172,6 +173,11 @@ TEST(LocalThickness, OfASlabACylinderAndASphereIsTheirAnalyticThickness)
     EXPECT_LT(std::abs(mean), h) << "mean thickness off by " << mean << " mm";
     EXPECT_GE(within, MostVoxels) << "voxels within a voxel of the thickness";
     EXPECT_EQ(m.pruned.EulerCharacteristic(), 1);
+    // As an ITK image on the input's grid: the centre voxel holds 2R too.
+    const auto image = dciso::MakeThicknessImage(m.raster, m.grid);
+    EXPECT_EQ(image->GetSpacing()[0], h);
+    EXPECT_EQ(image->GetLargestPossibleRegion().GetSize()[2], 26u);
+    EXPECT_NEAR(image->GetPixel({ { 13, 13, 13 } }), 10.0, h);
   }
 }
 
