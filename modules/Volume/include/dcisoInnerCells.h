@@ -33,8 +33,6 @@ struct InnerCells
   DelaunayCells cells;
   /** 1 for an inner cell, by cell id. */
   LargeArray<std::uint8_t> inner;
-  /** For each cell and facet k (4c + k): is the facet a surface triangle? */
-  LargeArray<std::uint8_t> surfaceFacet;
   std::size_t numberOfInnerCells{ 0 };
   /** Surface facets with one inner and one outer cell (all of them, on a closed surface). */
   std::size_t separatingFacets{ 0 };

@@ -96,7 +96,7 @@ std::shared_ptr<const InnerCells> ClassifyInnerCells(const DelaunayTriangulation
   // cell's corners to (a, b, c, d): no geometry is needed. Seeding from both sides of every facet
   // finds the cavities too (outer cells enclosed by the solid), which a flood from the infinite
   // cell alone would call inner.
-  r.surfaceFacet.assign(4 * n, 0);
+  LargeArray<std::uint8_t> surfaceFacet(4 * n, 0); // by cell and facet k: 4c + k
   std::vector<std::uint8_t> sides(numberOfTriangles, 0);
   enum : std::uint8_t
   {
@@ -130,7 +130,7 @@ std::shared_ptr<const InnerCells> ClassifyInnerCells(const DelaunayTriangulation
       {
         continue;
       }
-      r.surfaceFacet[4 * c + k] = 1;
+      surfaceFacet[4 * c + k] = 1;
       const bool onHull = r.cells.neighbours[4 * c + k] == DelaunayCells::Infinite;
       // A facet on the convex hull has its other side in the infinite cell.
       sides[t] += onHull ? 2 : 1;
@@ -167,7 +167,7 @@ std::shared_ptr<const InnerCells> ClassifyInnerCells(const DelaunayTriangulation
   {
     for (int k = 0; k < 4; ++k)
     {
-      if (r.cells.neighbours[4 * c + k] == DelaunayCells::Infinite && !r.surfaceFacet[4 * c + k])
+      if (r.cells.neighbours[4 * c + k] == DelaunayCells::Infinite && !surfaceFacet[4 * c + k])
       {
         assign(c, Outer);
       }
@@ -182,7 +182,7 @@ std::shared_ptr<const InnerCells> ClassifyInnerCells(const DelaunayTriangulation
     for (int k = 0; k < 4; ++k)
     {
       const std::uint32_t m = r.cells.neighbours[4 * c + k];
-      if (!r.surfaceFacet[4 * c + k])
+      if (!surfaceFacet[4 * c + k])
       {
         if (m != DelaunayCells::Infinite)
         {
@@ -213,7 +213,7 @@ std::shared_ptr<const InnerCells> ClassifyInnerCells(const DelaunayTriangulation
     for (int k = 0; k < 4; ++k)
     {
       const std::uint32_t m = r.cells.neighbours[4 * c + k];
-      if (r.surfaceFacet[4 * c + k] && (m == DelaunayCells::Infinite || c < m))
+      if (surfaceFacet[4 * c + k] && (m == DelaunayCells::Infinite || c < m))
       {
         const bool other = m != DelaunayCells::Infinite && r.inner[m];
         r.separatingFacets += (r.inner[c] != 0) != other ? 1 : 0;
