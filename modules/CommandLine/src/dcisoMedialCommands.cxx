@@ -32,11 +32,6 @@ namespace dciso::cli
 {
 namespace
 {
-double Seconds(std::chrono::steady_clock::time_point since)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 /** The inner tetrahedra of the stage's surface, on its own triangulation. */
 itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::Pointer InnerTetrahedra(const SurfaceStage & stage)
 {
@@ -45,17 +40,6 @@ itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::Pointer InnerTetrahedra(const S
   volume->SetDelaunayTriangulation(stage.delaunay);
   volume->Update();
   return volume;
-}
-
-std::vector<double> PointsOf(const SurfaceMesh * mesh)
-{
-  std::vector<double> points;
-  points.reserve(3 * mesh->GetNumberOfPoints());
-  for (auto it = mesh->GetPoints()->Begin(); it != mesh->GetPoints()->End(); ++it)
-  {
-    points.insert(points.end(), { it.Value()[0], it.Value()[1], it.Value()[2] });
-  }
-  return points;
 }
 
 /** How the skeleton is pruned: by lambda (mm), by angle (degrees), or not at all. Without a
@@ -262,20 +246,21 @@ MedialResults RunMedialStages(const SurfaceStage & stage, Pruning & pruning, Wan
 {
   MedialResults r;
   auto start = std::chrono::steady_clock::now();
-  const std::vector<double> points = PointsOf(stage.mesh);
-  r.surface = AnalyzeSurfaceMesh(points, ToArrays(stage.mesh).triangles);
+  const MeshArrays arrays = ToArrays(stage.mesh);
+  const std::vector<double> & points = arrays.points;
+  r.surface = AnalyzeSurfaceMesh(points, arrays.triangles);
   r.volume = InnerTetrahedra(stage);
   const auto & volume = r.volume;
   r.tetrahedra = volume->GetNumberOfInnerTetrahedra();
   r.tetrahedraVolume = volume->GetVolume();
-  r.timings["volume"] = Seconds(start);
+  r.timings["volume"] = SecondsSince(start);
   if (!wanted.skeleton && !wanted.thickness)
   {
     return r;
   }
   start = std::chrono::steady_clock::now();
   r.skeleton = BuildVoronoiSkeleton(*volume->GetInnerCells(), points.data());
-  r.timings["skeleton"] = Seconds(start);
+  r.timings["skeleton"] = SecondsSince(start);
   // Local thickness needs the largest inscribed balls: those of the whole skeleton centred in the
   // object (a lambda above a structure's thickness would peel the structure off). Its mean caps
   // the default pruning.
@@ -284,7 +269,7 @@ MedialResults RunMedialStages(const SurfaceStage & stage, Pruning & pruning, Wan
     start = std::chrono::steady_clock::now();
     r.raster = RasterizeMedialBalls(r.skeleton, stage.grid, stage.inner);
     r.thickness = SummarizeThickness(r.raster, stage.inner);
-    r.timings["thickness"] = Seconds(start);
+    r.timings["thickness"] = SecondsSince(start);
     if (pruning.byDefault && r.thickness.voxels > 0)
     {
       pruning.threshold = DefaultPruningLambda(stage.voxelSize, r.thickness.mean);
@@ -292,13 +277,13 @@ MedialResults RunMedialStages(const SurfaceStage & stage, Pruning & pruning, Wan
   }
   start = std::chrono::steady_clock::now();
   r.pruned = pruning.enabled ? PruneSkeleton(r.skeleton, pruning.score, pruning.threshold, &r.pruning) : r.skeleton;
-  r.timings["pruning"] = Seconds(start);
+  r.timings["pruning"] = SecondsSince(start);
   if (wanted.thickness)
   {
     // The reconstruction is the pruned skeleton's.
     start = std::chrono::steady_clock::now();
     r.reconstruction = CompareReconstruction(RasterizeMedialBalls(r.pruned, stage.grid, stage.inner), stage.inner);
-    r.timings["reconstruction"] = Seconds(start);
+    r.timings["reconstruction"] = SecondsSince(start);
   }
   return r;
 }
@@ -390,8 +375,7 @@ int RunSkeleton(const std::vector<std::string> & argv)
     return 0;
   const std::string output = RequireOutput(args, "skeleton", "an output skeleton");
   CheckExtension("output skeleton", output, { ".vtp", ".vtk" });
-  if (args.Has("--prune-lambda") + args.Has("--prune-angle") + args.Has("--no-prune") > 1)
-    ParsePruning(args, 1.0); // the usage error before the image is read
+  ParsePruning(args, 1.0); // usage errors before the image is read
   const SurfaceStage stage = RunSurfaceStage(args, "skeleton", true);
   Pruning pruning = ParsePruning(args, stage.voxelSize);
   const MedialResults r = RunMedialStages(stage, pruning, { true, true, false });
@@ -425,6 +409,7 @@ int RunThickness(const std::vector<std::string> & argv)
   CheckExtension("output thickness image", output, { ".nrrd", ".nii", ".nii.gz", ".mha", ".mhd" });
   if (args.Has("--surface-out"))
     CheckExtension("surface mesh", args.Get("--surface-out"), SupportedMeshExtensions());
+  ParsePruning(args, 1.0); // usage errors before the image is read
   const SurfaceStage stage = RunSurfaceStage(args, "thickness", true);
   Pruning pruning = ParsePruning(args, stage.voxelSize);
   const MedialResults r = RunMedialStages(stage, pruning, { true, true, true });
@@ -435,7 +420,7 @@ int RunThickness(const std::vector<std::string> & argv)
   {
     auto mesh = SurfaceMesh::New();
     mesh->Graft(stage.mesh);
-    const auto values = ThicknessAtPoints(r.raster, stage.grid, stage.inner, PointsOf(stage.mesh));
+    const auto values = ThicknessAtPoints(r.raster, stage.grid, stage.inner, ToArrays(stage.mesh).points);
     auto data = SurfaceMesh::PointDataContainer::New();
     data->Reserve(values.size());
     for (std::size_t i = 0; i < values.size(); ++i)
@@ -463,6 +448,7 @@ int RunAll(const std::vector<std::string> & argv)
   const std::filesystem::path dir = RequireOutput(args, "run", "an output folder");
   if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir))
     throw UsageError("output folder '" + dir.string() + "' is a file");
+  ParsePruning(args, 1.0); // usage errors before the image is read
   const SurfaceStage stage = RunSurfaceStage(args, "run", true);
   Pruning pruning = ParsePruning(args, stage.voxelSize);
   const MedialResults r = RunMedialStages(stage, pruning, { true, true, true });
@@ -485,7 +471,7 @@ int RunAll(const std::vector<std::string> & argv)
   nlohmann::json timings = r.timings;
   timings["read"] = stage.readSeconds;
   timings["surface"] = stage.surfaceSeconds;
-  timings["write"] = Seconds(start);
+  timings["write"] = SecondsSince(start);
   j["timings_s"] = timings;
   WriteTextFileAtomically((dir / "report.json").string(), j.dump(2) + "\n");
   std::cout << "wrote " << dir.string() << ": surface.vtp (" << r.surface.numberOfTriangles

@@ -4,12 +4,8 @@
 #include "dcisoDelaunayTriangulation.h"
 #include "dcisoSurfaceStage.h"
 #include "dcisoDigitalTopology.h"
-#include "dcisoImageIO.h"
 #include "dcisoMeshBridge.h"
-#include "dcisoProgress.h"
-#include "dcisoResourceChecks.h"
 #include "dcisoSurfaceMeshAnalysis.h"
-#include "itkDelaunayConformingIsoSurfaceFilter.h"
 
 #include <nlohmann/json.hpp>
 
@@ -123,10 +119,6 @@ WrittenConformity MeasureWrittenConformity(const dciso::DelaunayTriangulation * 
            "written coordinates, double, a fresh Delaunay triangulation" };
 }
 
-double Seconds(std::chrono::steady_clock::time_point since)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
 } // namespace
 
 int RunSurface(const std::vector<std::string> & argv)
@@ -162,7 +154,7 @@ int RunSurface(const std::vector<std::string> & argv)
   const long long digital = dciso::DigitalEulerCharacteristic(stage.inner, { size[0], size[1], size[2] }, stage.pair);
   const auto [conformity, measuredOn] =
     MeasureWrittenConformity(stage.delaunay.get(), points, triangles, dciso::LowerCaseExtension(output));
-  const double analysisSeconds = Seconds(start);
+  const double analysisSeconds = SecondsSince(start);
   if (dciso::LowerCaseExtension(output) == ".stl" && conformity.facets < conformity.triangles)
   {
     std::cerr << "dciso surface: warning: .stl stores float coordinates; after that rounding "
@@ -172,7 +164,7 @@ int RunSurface(const std::vector<std::string> & argv)
   }
   start = std::chrono::steady_clock::now();
   dciso::WriteMesh(mesh, output);
-  const double writeSeconds = Seconds(start);
+  const double writeSeconds = SecondsSince(start);
 
   std::cout << "wrote " << output << ": " << report.numberOfPoints << " vertices, " << report.numberOfTriangles
             << " triangles, area " << report.area << " mm^2, volume " << report.volume << " mm^3, Euler "

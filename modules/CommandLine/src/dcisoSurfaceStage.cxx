@@ -16,11 +16,6 @@ namespace dciso::cli
 {
 namespace
 {
-double Seconds(std::chrono::steady_clock::time_point since)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 struct SurfaceJob
 {
   const Arguments & args;
@@ -34,7 +29,7 @@ struct SurfaceJob
     auto start = std::chrono::steady_clock::now();
     const auto image = ReadScalarImage<TPixel>(stage.input);
     const auto stats = ComputeValueStatistics<TPixel>(image);
-    stage.readSeconds = Seconds(start);
+    stage.readSeconds = SecondsSince(start);
     if (stats.nanVoxels > 0)
     {
       throw std::runtime_error("image '" + stage.input + "' has " + std::to_string(stats.nanVoxels) +
@@ -63,7 +58,7 @@ struct SurfaceJob
     }
     auto progress = ProgressBar::Attach(filter, "surface", args.Has("--quiet"));
     filter->Update();
-    stage.surfaceSeconds = Seconds(start);
+    stage.surfaceSeconds = SecondsSince(start);
     stage.mesh = filter->GetOutput();
     stage.delaunay = filter->GetDelaunayTriangulation();
     if (stage.mesh->GetNumberOfCells() == 0)

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -17,6 +18,12 @@
 
 namespace dciso::cli
 {
+/** Seconds since `start`, for the reports' timings. */
+inline double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 /** The options of every command that starts from an iso-surface (surface, volume, skeleton,
  * thickness, run), after its own. */
 std::vector<OptionSpec> SurfaceOptions(std::vector<OptionSpec> own);

@@ -252,6 +252,12 @@ TEST(CommandLine, BadInputIsRefusedClearlyWithoutPartialFiles)
   ExpectRefused("thickness " + P("s.nrrd") + " --level 100", 2, "needs an output image");
   ExpectRefused("run " + P("s.nrrd") + " --level 100 -o " + P("s.nrrd"), 2, "is a file");
   ExpectRefused("skeleton " + P("missing.nrrd") + " --level 100 -o " + P("k.vtp"), 1, "missing.nrrd", P("k.vtp"));
+  // A bad pruning option is a usage error before any image is read.
+  ExpectRefused("run " + P("missing.nrrd") + " --level 100 --prune-angle 200 -o " + P("out"), 2, "between 0 and 180");
+  ExpectRefused("thickness " + P("missing.nrrd") + " --level 100 --prune-lambda -1 -o " + P("t.nrrd"),
+                2,
+                "--prune-lambda",
+                P("t.nrrd"));
   ExpectRefused("surface " + P("s.nrrd") + " --level 100 --triangulation delaunay -o " + out,
                 2,
                 "invalid triangulation mode 'delaunay'",
