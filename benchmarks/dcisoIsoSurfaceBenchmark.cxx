@@ -226,11 +226,7 @@ void BM_MedialStages(benchmark::State & state, Phantom phantom)
   surface->SetLevel(100.0);
   surface->SetNumberOfWorkUnits(1);
   surface->Update();
-  std::vector<double> points;
-  for (auto it = surface->GetOutput()->GetPoints()->Begin(); it != surface->GetOutput()->GetPoints()->End(); ++it)
-  {
-    points.insert(points.end(), { it.Value()[0], it.Value()[1], it.Value()[2] });
-  }
+  const std::vector<double> points = dciso::ToArrays(surface->GetOutput()).points;
   dciso::VoxelGrid grid;
   const auto n = image->GetLargestPossibleRegion().GetSize();
   grid.size = { n[0], n[1], n[2] };

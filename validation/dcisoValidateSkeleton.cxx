@@ -80,11 +80,7 @@ Row Measure(const dciso::Vector3 & semiAxes,
   volume->SetInput(surface->GetOutput());
   volume->SetDelaunayTriangulation(surface->GetDelaunayTriangulation());
   volume->Update();
-  std::vector<double> points;
-  for (auto it = surface->GetOutput()->GetPoints()->Begin(); it != surface->GetOutput()->GetPoints()->End(); ++it)
-  {
-    points.insert(points.end(), { it.Value()[0], it.Value()[1], it.Value()[2] });
-  }
+  const std::vector<double> points = dciso::ToArrays(surface->GetOutput()).points;
   const auto skeleton = dciso::BuildVoronoiSkeleton(*volume->GetInnerCells(), points.data());
   const double t = threshold == 0 ? dciso::DefaultPruningLambda(h) : thresholdInVoxels ? threshold * h : threshold;
   const auto pruned = dciso::PruneSkeleton(skeleton, score, t);

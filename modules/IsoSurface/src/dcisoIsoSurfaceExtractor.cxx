@@ -226,7 +226,8 @@ public:
       }
       Conform(mesh, cubes, chunkCubes, statistics, threader);
     }
-    ToPhysical(mesh, threader);
+    // The points, index coordinates until now, become physical: the doubles the triangulation holds.
+    ToPhysical(mesh.points.data(), mesh.points.data(), mesh.NumberOfPoints(), threader);
     for (const SlabStatistics & st : statistics)
     {
       mesh.surfaceCubes += st.surfaceCubes;
@@ -303,20 +304,11 @@ private:
     // The triangulation is built on the coordinates that will be written (ToPhysical at the end
     // of Run gives the same doubles).
     LargeArray<double> physical(3 * n);
-    const IndexToPhysical & geometry = m_Parameters.geometry;
-    ForEach(threader,
-            (n + PointsPerTask - 1) / PointsPerTask,
-            [&](std::size_t task)
-            {
-              for (std::size_t v = task * PointsPerTask; v < std::min(n, (task + 1) * PointsPerTask); ++v)
-              {
-                geometry.Apply(&mesh.points[3 * v], &physical[3 * v]);
-              }
-            });
+    ToPhysical(mesh.points.data(), physical.data(), n, threader);
     const unsigned threads = threader ? std::max(1u, unsigned(threader->GetNumberOfWorkUnits())) : 1u;
     // Every query of the facet programme is a triangle of one grid cube: only the facets that fit
     // in a cube's physical bounding box are indexed.
-    const auto extent = geometry.CubeExtent();
+    const auto extent = m_Parameters.geometry.CubeExtent();
     mesh.delaunay = DelaunayTriangulation::Build(physical.data(), n, true, threads, extent.data());
     physical = {};
     mesh.triangulationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -387,18 +379,18 @@ private:
     mesh.delaunaySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
-  /** The points, index coordinates until now, become physical: the doubles the triangulation holds. */
-  void ToPhysical(IsoSurfaceMesh & mesh, itk::MultiThreaderBase * threader) const
+  /** Index coordinates to physical ones with the one IndexToPhysical::Apply, in parallel; `index`
+   * and `physical` may be the same array (each point is copied before it is converted). */
+  void ToPhysical(const double * index, double * physical, std::size_t n, itk::MultiThreaderBase * threader) const
   {
-    const std::size_t n = mesh.NumberOfPoints();
     ForEach(threader,
             (n + PointsPerTask - 1) / PointsPerTask,
             [&](std::size_t task)
             {
               for (std::size_t v = task * PointsPerTask; v < std::min(n, (task + 1) * PointsPerTask); ++v)
               {
-                const std::array<double, 3> index{ mesh.points[3 * v], mesh.points[3 * v + 1], mesh.points[3 * v + 2] };
-                m_Parameters.geometry.Apply(index.data(), &mesh.points[3 * v]);
+                const std::array<double, 3> point{ index[3 * v], index[3 * v + 1], index[3 * v + 2] };
+                m_Parameters.geometry.Apply(point.data(), physical + 3 * v);
               }
             });
   }

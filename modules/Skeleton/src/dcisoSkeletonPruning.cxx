@@ -58,6 +58,7 @@ public:
     , m_PolygonEdges(BoundaryEdges(s))
     , m_EdgePolygons(s.NumberOfEdges(), Transpose(m_PolygonEdges))
     , m_VertexEdges(s.NumberOfVertices(), EdgeEnds(s))
+    , m_PolygonEdgeList(s.NumberOfPolygons(), m_PolygonEdges)
   {
     m_PolygonAlive.assign(s.NumberOfPolygons(), 1);
     m_EdgeAlive.assign(s.NumberOfEdges(), 1);
@@ -73,7 +74,6 @@ public:
       ++m_VertexDegree[e[0]];
       ++m_VertexDegree[e[1]];
     }
-    m_PolygonEdgeList = Incidence(s.NumberOfPolygons(), m_PolygonEdges);
   }
 
   VoronoiSkeleton Run(PruningStatistics & statistics)
@@ -294,7 +294,7 @@ private:
   std::vector<std::pair<std::uint32_t, std::uint32_t>> m_PolygonEdges;
   Incidence m_EdgePolygons;
   Incidence m_VertexEdges;
-  Incidence m_PolygonEdgeList{ 0, {} };
+  Incidence m_PolygonEdgeList;
   std::vector<char> m_PolygonAlive, m_EdgeAlive, m_VertexAlive;
   std::vector<std::uint32_t> m_EdgeUses, m_VertexDegree;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> m_Queue;
