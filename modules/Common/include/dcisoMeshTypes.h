@@ -17,6 +17,16 @@ namespace dciso
  * turned 6 of its 1,980 Delaunay facets into non-facets; so the toolkit uses double throughout. */
 using SurfaceMesh = itk::Mesh<double, 3, itk::DefaultStaticMeshTraits<double, 3, 3, double, double, double>>;
 
+/** Marks a filter's output mesh as holding what was asked of it. A mesh comes out of
+ * itk::PointSet::Initialize with no buffered region, so without this every downstream Update sees
+ * the request as not met and runs the filter again (and everything above it). Call it last in
+ * GenerateData. */
+template<typename TMesh>
+void MarkOutputBuffered(TMesh * output)
+{
+  output->SetBufferedRegion(output->GetRequestedRegion());
+}
+
 /** A mesh as flat arrays: x, y, z per point and the point ids of each cell, cell after cell. */
 struct MeshArrays
 {

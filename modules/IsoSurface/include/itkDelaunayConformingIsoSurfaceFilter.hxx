@@ -137,6 +137,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
   output->SetCellsAllocationMethod(MeshEnums::MeshClassCellsAllocationMethod::CellsAllocatedDynamicallyCellByCell);
   output->SetPoints(points);
   output->SetCells(cells);
+  dciso::MarkOutputBuffered(output);
 }
 
 template<typename TInputImage, typename TOutputMesh>

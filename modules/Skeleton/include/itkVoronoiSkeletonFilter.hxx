@@ -68,6 +68,7 @@ void SkeletonToMesh(const dciso::VoronoiSkeleton & s, TMesh * output)
   output->SetPointData(pointData);
   output->SetCells(cells);
   output->SetCellData(cellData);
+  dciso::MarkOutputBuffered(output);
 }
 } // namespace detail
 

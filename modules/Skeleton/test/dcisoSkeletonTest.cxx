@@ -8,6 +8,7 @@
 
 #include "dcisoPhantomCorpus.h"
 
+#include <itkCommand.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -242,16 +243,41 @@ TEST(SkeletonPruning, CollapsesKeepTheHomotopyTypeWhereThresholdingAloneDoesNot)
 template class itk::VoronoiSkeletonFilter<dciso::SurfaceMesh>;
 template class itk::SkeletonPruningFilter<dciso::SurfaceMesh>;
 
+/** Counts the runs of a filter (its StartEvents) from the moment it is attached. */
+class RunCounter : public itk::Command
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(RunCounter);
+  using Pointer = itk::SmartPointer<RunCounter>;
+  itkNewMacro(RunCounter);
+  int runs{ 0 };
+  void Execute(itk::Object *, const itk::EventObject &) override { ++runs; }
+  void Execute(const itk::Object *, const itk::EventObject &) override { ++runs; }
+
+protected:
+  RunCounter() = default;
+};
+
+RunCounter::Pointer CountRuns(itk::Object * filter)
+{
+  auto counter = RunCounter::New();
+  filter->AddObserver(itk::StartEvent(), counter);
+  return counter;
+}
+
 TEST(SkeletonFilters, RunAsAnItkPipelineFromTheSurfaceToThePrunedSkeleton)
 {
   const auto & entry =
     *std::find_if(Corpus().begin(), Corpus().end(), [](const auto & e) { return e.name == "torus"; });
   const Stages s = RunStages(entry, ConnectednessPair::Pair18_6);
+  // A filter runs again only when something upstream changed: the surface ran once already.
+  const auto surfaceRuns = CountRuns(s.surface.filter);
   auto volume = itk::InnerDelaunayTetrahedraFilter<dciso::SurfaceMesh>::New();
   volume->SetInput(s.surface.filter->GetOutput());
   volume->SetDelaunayTriangulation(s.surface.filter->GetDelaunayTriangulation());
   auto skeleton = itk::VoronoiSkeletonFilter<dciso::SurfaceMesh>::New();
   skeleton->SetInput(volume->GetOutput());
+  const auto volumeRuns = CountRuns(volume), skeletonRuns = CountRuns(skeleton);
   volume->Update();
   skeleton->SetInnerCells(volume->GetInnerCells());
   skeleton->Update();
@@ -280,6 +306,9 @@ TEST(SkeletonFilters, RunAsAnItkPipelineFromTheSurfaceToThePrunedSkeleton)
   pruning->Update();
   EXPECT_EQ(pruning->GetPrunedSkeleton()->EulerCharacteristic(), 0);
   EXPECT_DOUBLE_EQ(pruning->GetAppliedThreshold(), 45.0);
+  EXPECT_EQ(surfaceRuns->runs, 0) << "a downstream update ran the surface filter again";
+  EXPECT_EQ(volumeRuns->runs, 1);
+  EXPECT_EQ(skeletonRuns->runs, 1);
 }
 
 TEST(VoronoiSkeleton, MergesTheCircumcentresOfCosphericalCellsSoThatNoEdgeHasZeroLength)

@@ -86,6 +86,7 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
   output->SetCellsAllocationMethod(MeshEnums::MeshClassCellsAllocationMethod::CellsAllocatedDynamicallyCellByCell);
   output->SetPoints(points);
   output->SetCells(cells);
+  dciso::MarkOutputBuffered(output);
   progress.CompletedPixel();
 }
 
