@@ -24,18 +24,26 @@ struct DelaunayCells
 
   LargeArray<std::uint32_t> vertices;
   LargeArray<std::uint32_t> neighbours;
-  /** x, y, z of each cell's circumcentre (CGAL's construction, in double). */
+  /** x, y, z of each cell's circumcentre (CGAL's construction, in double); NaN for the cells
+   * ComputeCellGeometry was not asked about. */
   LargeArray<double> circumcentres;
   /** Bit k: the finite cell across facet k has the same circumsphere (its fourth vertex lies on
-   * this cell's sphere, decided with CGAL's exact predicate). Such cells have one Voronoi vertex. */
+   * this cell's sphere, decided with CGAL's exact predicate). Such cells have one Voronoi vertex.
+   * Only set between two cells that ComputeCellGeometry was asked about. */
   LargeArray<std::uint8_t> cospherical;
 
   std::size_t NumberOfCells() const { return vertices.size() / 4; }
 };
 
-/** Exports the finite cells of `delaunay`. Not thread-safe with other calls on the same
- * triangulation (it numbers the cells). Throws std::length_error if it would not fit in memory. */
+/** Exports the finite cells of `delaunay`: their vertices and neighbours. Not thread-safe with other
+ * calls on the same triangulation (it numbers the cells). Throws std::length_error if it would
+ * not fit in memory. */
 DelaunayCells ExportCells(const DelaunayTriangulation & delaunay);
+
+/** Fills `cells.circumcentres` and `cells.cospherical` for the cells c with selected[c] != 0 (the
+ * inner cells: the Voronoi skeleton needs no other). `cells` must be the export of `delaunay`,
+ * unchanged since. */
+void ComputeCellGeometry(const DelaunayTriangulation & delaunay, DelaunayCells & cells, const std::uint8_t * selected);
 } // namespace dciso
 
 #endif

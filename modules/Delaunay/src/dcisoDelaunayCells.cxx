@@ -3,7 +3,10 @@
 #include "dcisoDelaunayTriangulationImpl.h"
 #include "dcisoResourceChecks.h"
 
+#include <iterator>
+#include <limits>
 #include <vector>
+#include <stdexcept>
 
 namespace dciso
 {
@@ -16,37 +19,64 @@ DelaunayCells ExportCells(const DelaunayTriangulation & delaunay)
     return cells;
   }
   const std::size_t n = t.number_of_finite_cells();
-  // Per cell: 4 + 4 ids, 3 doubles, a mask; and a handle while exporting.
-  CheckAllocationFits(n * (8 * sizeof(std::uint32_t) + 3 * sizeof(double) + 1 + sizeof(void *)),
+  // Per cell: 4 + 4 ids, 3 doubles and a mask (the geometry comes later, for some cells).
+  CheckAllocationFits(n * (8 * sizeof(std::uint32_t) + 3 * sizeof(double) + 1),
                       "the cells of the Delaunay triangulation");
-  std::vector<CgalDelaunay::Cell_handle> handles;
-  handles.reserve(n);
-  for (auto c = t.all_cells_begin(); c != t.all_cells_end(); ++c)
+  std::vector<CgalDelaunay::Cell_handle> infinite;
+  t.incident_cells(t.infinite_vertex(), std::back_inserter(infinite));
+  for (const auto c : infinite)
   {
     c->info() = DelaunayCells::Infinite;
   }
+  std::uint32_t id = 0;
   for (const auto c : t.finite_cell_handles())
   {
-    c->info() = static_cast<std::uint32_t>(handles.size());
-    handles.push_back(c);
+    c->info() = id++;
   }
   cells.vertices.resize(4 * n);
   cells.neighbours.resize(4 * n);
-  cells.circumcentres.resize(3 * n);
-  cells.cospherical.assign(n, 0);
-  const auto sideOfSphere = t.geom_traits().side_of_oriented_sphere_3_object();
-  for (std::size_t i = 0; i < n; ++i)
+  std::size_t i = 0;
+  for (const auto c : t.finite_cell_handles())
   {
-    const auto c = handles[i];
     for (int k = 0; k < 4; ++k)
     {
       cells.vertices[4 * i + k] = c->vertex(k)->info();
-      const auto neighbour = c->neighbor(k);
-      const std::uint32_t m = neighbour->info();
-      cells.neighbours[4 * i + k] = m;
-      // Each pair of finite cells is tested once, from its smaller id, and both get the bit.
-      if (m != DelaunayCells::Infinite && m > i)
+      cells.neighbours[4 * i + k] = c->neighbor(k)->info();
+    }
+    ++i;
+  }
+  cells.circumcentres.assign(3 * n, std::numeric_limits<double>::quiet_NaN());
+  cells.cospherical.assign(n, 0);
+  return cells;
+}
+
+void ComputeCellGeometry(const DelaunayTriangulation & delaunay, DelaunayCells & cells, const std::uint8_t * selected)
+{
+  const CgalDelaunay & t = delaunay.Implementation().triangulation;
+  if (t.dimension() < 3)
+  {
+    return;
+  }
+  if (t.number_of_finite_cells() != cells.NumberOfCells())
+  {
+    throw std::invalid_argument("the cells are not the export of this triangulation");
+  }
+  const auto sideOfSphere = t.geom_traits().side_of_oriented_sphere_3_object();
+  std::uint32_t i = 0;
+  for (const auto c : t.finite_cell_handles())
+  {
+    if (!selected[i])
+    {
+      ++i;
+      continue;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      // Each pair of selected cells is tested once, from its smaller id, and both get the bit.
+      const std::uint32_t m = cells.neighbours[4 * i + k];
+      if (m != DelaunayCells::Infinite && m > i && selected[m])
       {
+        const auto neighbour = c->neighbor(k);
         const int back = neighbour->index(c);
         const bool same = sideOfSphere(c->vertex(0)->point(),
                                        c->vertex(1)->point(),
@@ -64,7 +94,7 @@ DelaunayCells ExportCells(const DelaunayTriangulation & delaunay)
     cells.circumcentres[3 * i] = centre.x();
     cells.circumcentres[3 * i + 1] = centre.y();
     cells.circumcentres[3 * i + 2] = centre.z();
+    ++i;
   }
-  return cells;
 }
 } // namespace dciso

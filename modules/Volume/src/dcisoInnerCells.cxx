@@ -206,6 +206,7 @@ std::shared_ptr<const InnerCells> ClassifyInnerCells(const DelaunayTriangulation
   {
     r.inner[c] = label[c] == Inner ? 1 : 0; // a region no facet and no hull facet reaches cannot exist
   }
+  ComputeCellGeometry(delaunay, r.cells, r.inner.data());
   // Every surface facet must separate an inner from an outer cell.
   for (std::size_t c = 0; c < n; ++c)
   {
