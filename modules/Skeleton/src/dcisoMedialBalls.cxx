@@ -1,7 +1,10 @@
 #include "dcisoMedialBalls.h"
 
+#include "dcisoUnpaintedVoxels.h"
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace dciso
@@ -41,22 +44,35 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
   MedialBallRaster raster;
   raster.thickness.assign(grid.NumberOfVoxels(), 0.0f);
   raster.covered.assign(grid.NumberOfVoxels(), 0);
-  const auto & spacing = grid.geometry.Spacing();
-  for (std::size_t v = 0; v < skeleton.NumberOfVertices(); ++v)
+  // The balls whose centre is an inner voxel, largest first: the first ball to reach a voxel is
+  // then the largest that holds it, and the voxel is done.
+  std::vector<std::uint32_t> balls;
+  for (std::uint32_t v = 0; v < skeleton.NumberOfVertices(); ++v)
   {
-    const std::array<double, 3> centre{ skeleton.points[3 * v],
-                                        skeleton.points[3 * v + 1],
-                                        skeleton.points[3 * v + 2] };
     std::array<std::size_t, 3> home;
-    if (!NearestVoxel(grid, centre, home) || !inner[Offset(grid, home[0], home[1], home[2])])
+    if (NearestVoxel(grid, { skeleton.points[3 * v], skeleton.points[3 * v + 1], skeleton.points[3 * v + 2] }, home) &&
+        inner[Offset(grid, home[0], home[1], home[2])])
     {
-      continue;
+      balls.push_back(v);
     }
-    ++raster.ballsUsed;
+  }
+  std::stable_sort(balls.begin(),
+                   balls.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return skeleton.radii[a] > skeleton.radii[b]; });
+  raster.ballsUsed = balls.size();
+  if (grid.size[0] >= std::numeric_limits<std::uint32_t>::max())
+  {
+    throw std::length_error("the image rows are too long to rasterise the medial balls");
+  }
+  UnpaintedVoxels unpainted(grid.size[0], grid.NumberOfVoxels());
+  const auto & spacing = grid.geometry.Spacing();
+  for (const std::uint32_t v : balls)
+  {
     const double r = skeleton.radii[v], r2 = r * r;
     const float diameter = static_cast<float>(2 * r);
     // The direction is a rotation: distances in index space times the spacing are physical.
-    const auto c = grid.geometry.Inverse(centre);
+    const auto c =
+      grid.geometry.Inverse({ skeleton.points[3 * v], skeleton.points[3 * v + 1], skeleton.points[3 * v + 2] });
     std::array<std::size_t, 3> low, high;
     for (int a = 0; a < 3; ++a)
     {
@@ -79,15 +95,21 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
         const double half = std::sqrt(rest) / spacing[0];
         const double x0 = std::max(double(low[0]), std::ceil(c[0] - half));
         const double x1 = std::min(double(high[0]), std::floor(c[0] + half));
-        for (double xf = x0; xf <= x1; ++xf)
+        if (x0 > x1)
         {
-          const std::size_t o = Offset(grid, static_cast<std::size_t>(xf), y, z);
-          raster.covered[o] = 1;
-          if (inner[o])
-          {
-            raster.thickness[o] = std::max(raster.thickness[o], diameter);
-          }
+          continue;
         }
+        unpainted.PaintSpan(Offset(grid, 0, y, z),
+                            static_cast<std::uint32_t>(x0),
+                            static_cast<std::uint32_t>(x1),
+                            [&](std::size_t o)
+                            {
+                              raster.covered[o] = 1;
+                              if (inner[o])
+                              {
+                                raster.thickness[o] = diameter;
+                              }
+                            });
       }
     }
   }
