@@ -36,6 +36,9 @@ struct VoronoiSkeleton
   /** Polygon f has the vertices polygonVertices[polygonOffsets[f] .. polygonOffsets[f + 1]). */
   std::vector<std::uint64_t> polygonOffsets{ 0 };
   std::vector<std::uint32_t> polygonVertices;
+  /** The edge id of each polygon side, parallel to polygonVertices: side k joins vertex k to the
+   * next one around the polygon. Filled by IndexPolygonSides. */
+  std::vector<std::uint32_t> polygonSides;
   std::vector<std::array<std::uint32_t, 2>> polygonGenerators;
   std::vector<double> polygonLambda, polygonAngle;
 
@@ -49,16 +52,17 @@ struct VoronoiSkeleton
   }
   /** The id of the edge joining vertices a and b (either order), or -1. */
   long long EdgeId(std::uint32_t a, std::uint32_t b) const;
-  /** Calls f(f, e) for each side of each polygon f, e being the side's edge id. */
+  /** Fills polygonSides from the edges; throws std::logic_error if a side is no edge. */
+  void IndexPolygonSides();
+  /** Calls f(f, e) for each side of each polygon f, e being the side's edge id (polygonSides). */
   template<typename F>
   void ForEachPolygonSide(F && f) const
   {
     for (std::uint32_t p = 0; p < NumberOfPolygons(); ++p)
     {
-      const std::uint64_t begin = polygonOffsets[p], end = polygonOffsets[p + 1];
-      for (std::uint64_t k = begin; k < end; ++k)
+      for (std::uint64_t k = polygonOffsets[p]; k < polygonOffsets[p + 1]; ++k)
       {
-        f(p, EdgeId(polygonVertices[k], polygonVertices[k + 1 < end ? k + 1 : begin]));
+        f(p, polygonSides[k]);
       }
     }
   }

@@ -55,17 +55,19 @@ public:
     , m_Threshold(threshold)
     , m_PolygonScore(score == PruningScore::Lambda ? s.polygonLambda : s.polygonAngle)
     , m_EdgeScore(score == PruningScore::Lambda ? s.edgeLambda : s.edgeAngle)
-    , m_PolygonEdges(BoundaryEdges(s))
-    , m_EdgePolygons(s.NumberOfEdges(), Transpose(m_PolygonEdges))
+    , m_EdgePolygons(s.NumberOfEdges(), SidePolygons(s))
     , m_VertexEdges(s.NumberOfVertices(), EdgeEnds(s))
-    , m_PolygonEdgeList(s.NumberOfPolygons(), m_PolygonEdges)
   {
+    if (s.polygonSides.size() != s.polygonVertices.size())
+    {
+      throw std::logic_error("the skeleton's polygon sides are not indexed (IndexPolygonSides)");
+    }
     m_PolygonAlive.assign(s.NumberOfPolygons(), 1);
     m_EdgeAlive.assign(s.NumberOfEdges(), 1);
     m_VertexAlive.assign(s.NumberOfVertices(), 1);
     m_EdgeUses.assign(s.NumberOfEdges(), 0);
     m_VertexDegree.assign(s.NumberOfVertices(), 0);
-    for (const auto & [polygon, edge] : m_PolygonEdges)
+    for (const std::uint32_t edge : s.polygonSides)
     {
       ++m_EdgeUses[edge];
     }
@@ -110,30 +112,12 @@ private:
   };
   using Entry = std::tuple<double, Kind, std::uint32_t>;
 
-  static std::vector<std::pair<std::uint32_t, std::uint32_t>> BoundaryEdges(const VoronoiSkeleton & s)
+  /** (edge, polygon) for each polygon side. */
+  static std::vector<std::pair<std::uint32_t, std::uint32_t>> SidePolygons(const VoronoiSkeleton & s)
   {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
-    s.ForEachPolygonSide(
-      [&](std::uint32_t f, long long e)
-      {
-        if (e < 0)
-        {
-          throw std::logic_error("a polygon side is not a skeleton edge");
-        }
-        out.emplace_back(f, static_cast<std::uint32_t>(e));
-      });
-    return out;
-  }
-
-  static std::vector<std::pair<std::uint32_t, std::uint32_t>> Transpose(
-    const std::vector<std::pair<std::uint32_t, std::uint32_t>> & pairs)
-  {
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
-    out.reserve(pairs.size());
-    for (const auto & [a, b] : pairs)
-    {
-      out.emplace_back(b, a);
-    }
+    out.reserve(s.polygonSides.size());
+    s.ForEachPolygonSide([&](std::uint32_t f, std::uint32_t e) { out.emplace_back(e, f); });
     return out;
   }
 
@@ -151,16 +135,14 @@ private:
   /** A side of polygon f that no other polygon bounds, or -1. */
   long long FreeEdge(std::uint32_t f) const
   {
-    long long found = -1;
-    m_PolygonEdgeList.ForEach(f,
-                              [&](std::uint32_t e)
-                              {
-                                if (found < 0 && m_EdgeUses[e] == 1)
-                                {
-                                  found = e;
-                                }
-                              });
-    return found;
+    for (std::uint64_t k = m_S.polygonOffsets[f]; k < m_S.polygonOffsets[f + 1]; ++k)
+    {
+      if (m_EdgeUses[m_S.polygonSides[k]] == 1)
+      {
+        return m_S.polygonSides[k];
+      }
+    }
+    return -1;
   }
 
   /** An end of dangling edge e that no other edge reaches, or -1. */
@@ -217,19 +199,22 @@ private:
     }
     m_PolygonAlive[f] = 0;
     ++statistics.removedPolygons;
-    m_PolygonEdgeList.ForEach(f, [&](std::uint32_t e) { --m_EdgeUses[e]; });
+    const std::uint64_t begin = m_S.polygonOffsets[f], end = m_S.polygonOffsets[f + 1];
+    for (std::uint64_t k = begin; k < end; ++k)
+    {
+      --m_EdgeUses[m_S.polygonSides[k]];
+    }
     RemoveEdge(static_cast<std::uint32_t>(free), statistics);
-    m_PolygonEdgeList.ForEach(f,
-                              [&](std::uint32_t e)
-                              {
-                                if (!m_EdgeAlive[e])
-                                {
-                                  return;
-                                }
-                                // The polygon left on a side that is free now, or the side dangles.
-                                m_EdgePolygons.ForEach(e, [&](std::uint32_t g) { OfferPolygon(g); });
-                                OfferEdge(e);
-                              });
+    for (std::uint64_t k = begin; k < end; ++k)
+    {
+      const std::uint32_t e = m_S.polygonSides[k];
+      if (m_EdgeAlive[e])
+      {
+        // The polygon left on a side that is free now, or the side dangles.
+        m_EdgePolygons.ForEach(e, [&](std::uint32_t g) { OfferPolygon(g); });
+        OfferEdge(e);
+      }
+    }
   }
 
   void CollapseEdge(std::uint32_t e, PruningStatistics & statistics)
@@ -284,6 +269,7 @@ private:
         out.polygonAngle.push_back(m_S.polygonAngle[f]);
       }
     }
+    out.IndexPolygonSides();
     return out;
   }
 
@@ -291,10 +277,8 @@ private:
   const double m_Threshold;
   const std::vector<double> & m_PolygonScore;
   const std::vector<double> & m_EdgeScore;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> m_PolygonEdges;
   Incidence m_EdgePolygons;
   Incidence m_VertexEdges;
-  Incidence m_PolygonEdgeList;
   std::vector<char> m_PolygonAlive, m_EdgeAlive, m_VertexAlive;
   std::vector<std::uint32_t> m_EdgeUses, m_VertexDegree;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> m_Queue;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 namespace dciso
 {
@@ -25,13 +26,32 @@ double Length(const Vector3 & v)
   return std::sqrt(Dot(v, v));
 }
 
-/** The angle a x b at x, in degrees. */
-double AngleAt(const Vector3 & x, const Vector3 & a, const Vector3 & b)
+/** The widest of the angles a x b offered: compared by their cosines, then measured once, with
+ * atan2 (acos loses half the digits near 0 and 180 degrees, where the skeleton's angles sit). */
+class WidestAngle
 {
-  const Vector3 u = Subtract(a, x), w = Subtract(b, x);
-  const double n = Length(u) * Length(w);
-  return n > 0 ? std::acos(std::clamp(Dot(u, w) / n, -1.0, 1.0)) * DegreesPerRadian : 0.0;
-}
+public:
+  void Offer(const Vector3 & x, const Vector3 & a, const Vector3 & b)
+  {
+    const Vector3 u = Subtract(a, x), w = Subtract(b, x);
+    const double n = std::sqrt(Dot(u, u) * Dot(w, w));
+    const double cosine = n > 0 ? Dot(u, w) / n : 1.0; // 0 degrees when x is a or b
+    if (cosine < m_Cosine)
+    {
+      m_Cosine = cosine;
+      m_U = u;
+      m_W = w;
+    }
+  }
+  double Degrees() const
+  {
+    return m_Cosine < 1.0 ? std::atan2(Length(Cross(m_U, m_W)), Dot(m_U, m_W)) * DegreesPerRadian : 0.0;
+  }
+
+private:
+  double m_Cosine{ 1.0 };
+  Vector3 m_U{}, m_W{};
+};
 
 /** The diameter of the smallest ball that holds the triangle: its longest edge when it is not
  * acute, else its circumdiameter. */
@@ -96,17 +116,49 @@ long long VoronoiSkeleton::EdgeId(std::uint32_t a, std::uint32_t b) const
   return it != edges.end() && *it == e ? it - edges.begin() : -1;
 }
 
+void VoronoiSkeleton::IndexPolygonSides()
+{
+  // The edges are sorted by their pair: those whose smaller vertex is a are
+  // edges[first[a] .. first[a + 1]).
+  std::vector<std::uint64_t> first(NumberOfVertices() + 1, 0);
+  for (const auto & e : edges)
+  {
+    ++first[e[0] + 1];
+  }
+  for (std::size_t v = 0; v < NumberOfVertices(); ++v)
+  {
+    first[v + 1] += first[v];
+  }
+  polygonSides.resize(polygonVertices.size());
+  for (std::uint32_t f = 0; f < NumberOfPolygons(); ++f)
+  {
+    const std::uint64_t begin = polygonOffsets[f], end = polygonOffsets[f + 1];
+    for (std::uint64_t k = begin; k < end; ++k)
+    {
+      const std::uint32_t a = polygonVertices[k], b = polygonVertices[k + 1 < end ? k + 1 : begin];
+      const std::uint32_t low = std::min(a, b), high = std::max(a, b);
+      std::uint64_t e = first[low];
+      while (e < first[low + 1] && edges[e][1] != high)
+      {
+        ++e;
+      }
+      if (e == first[low + 1])
+      {
+        throw std::logic_error("side " + std::to_string(k - begin) + " of skeleton polygon " + std::to_string(f) +
+                               " is not a skeleton edge");
+      }
+      polygonSides[k] = static_cast<std::uint32_t>(e);
+    }
+  }
+}
+
 std::vector<char> VoronoiSkeleton::BoundingEdges() const
 {
   std::vector<char> bounds(edges.size(), 0);
-  ForEachPolygonSide(
-    [&](std::uint32_t, long long e)
-    {
-      if (e >= 0)
-      {
-        bounds[e] = 1;
-      }
-    });
+  for (const std::uint32_t e : polygonSides)
+  {
+    bounds[e] = 1;
+  }
   return bounds;
 }
 
@@ -222,13 +274,15 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
     const Vector3 p = At(surfacePoints, r.facet[0]), q = At(surfacePoints, r.facet[1]),
                   w = At(surfacePoints, r.facet[2]);
     s.edgeLambda.push_back(SmallestBallDiameter(p, q, w));
-    double angle = 0.0;
+    WidestAngle angle;
     for (const std::uint32_t end : r.pair)
     {
       const Vector3 x = At(s.points.data(), end);
-      angle = std::max({ angle, AngleAt(x, p, q), AngleAt(x, q, w), AngleAt(x, p, w) });
+      angle.Offer(x, p, q);
+      angle.Offer(x, q, w);
+      angle.Offer(x, p, w);
     }
-    s.edgeAngle.push_back(angle);
+    s.edgeAngle.push_back(angle.Degrees());
   }
   // Polygons: dual to the Delaunay edges whose cells are all inner.
   std::vector<std::uint32_t> ring, polygon;
@@ -270,19 +324,20 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
         }
         const std::uint32_t a = std::min(v[i], v[j]), b = std::max(v[i], v[j]);
         const Vector3 p = At(surfacePoints, a), q = At(surfacePoints, b);
-        double angle = 0.0;
+        WidestAngle angle;
         for (const std::uint32_t x : polygon)
         {
-          angle = std::max(angle, AngleAt(At(s.points.data(), x), p, q));
+          angle.Offer(At(s.points.data(), x), p, q);
         }
         s.polygonVertices.insert(s.polygonVertices.end(), polygon.begin(), polygon.end());
         s.polygonOffsets.push_back(s.polygonVertices.size());
         s.polygonGenerators.push_back({ a, b });
         s.polygonLambda.push_back(Length(Subtract(q, p)));
-        s.polygonAngle.push_back(angle);
+        s.polygonAngle.push_back(angle.Degrees());
       }
     }
   }
+  s.IndexPolygonSides();
   return s;
 }
 } // namespace dciso

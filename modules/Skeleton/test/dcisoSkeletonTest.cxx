@@ -51,7 +51,9 @@ TEST(VoronoiSkeleton, HasTheHomotopyTypeOfTheSolidBeforeAndAfterPruning)
       for (const auto score : { dciso::PruningScore::Lambda, dciso::PruningScore::Angle })
       {
         dciso::PruningStatistics statistics;
-        const double threshold = score == dciso::PruningScore::Lambda ? 2.0 : 60.0;
+        // Not 60 degrees: binary data give many angles of exactly 60 (lattice triangles), where
+        // the last bit of the arithmetic would decide.
+        const double threshold = score == dciso::PruningScore::Lambda ? 2.0 : 65.0;
         const auto pruned = dciso::PruneSkeleton(s.skeleton, score, threshold, &statistics);
         EXPECT_EQ(pruned.EulerCharacteristic(), solid);
         EXPECT_GT(statistics.removedPolygons, 0u);
