@@ -41,9 +41,10 @@ struct DelaunayCells
 DelaunayCells ExportCells(const DelaunayTriangulation & delaunay);
 
 /** Fills `cells.circumcentres` and `cells.cospherical` for the cells c with selected[c] != 0 (the
- * inner cells: the Voronoi skeleton needs no other). `cells` must be the export of `delaunay`,
- * unchanged since. */
-void ComputeCellGeometry(const DelaunayTriangulation & delaunay, DelaunayCells & cells, const std::uint8_t * selected);
+ * inner cells: the Voronoi skeleton needs no other), from `points` (x, y, z per vertex id: the
+ * triangulation's own doubles), with the predicates and constructions of the triangulation's
+ * kernel. Needs no triangulation: it can be freed first. */
+void ComputeCellGeometry(DelaunayCells & cells, const double * points, const std::uint8_t * selected);
 } // namespace dciso
 
 #endif

@@ -3,10 +3,15 @@
 #include "dcisoDelaunayTriangulationImpl.h"
 #include "dcisoResourceChecks.h"
 
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <iterator>
 #include <limits>
 #include <vector>
-#include <stdexcept>
 
 namespace dciso
 {
@@ -50,51 +55,78 @@ DelaunayCells ExportCells(const DelaunayTriangulation & delaunay)
   return cells;
 }
 
-void ComputeCellGeometry(const DelaunayTriangulation & delaunay, DelaunayCells & cells, const std::uint8_t * selected)
+namespace
 {
-  const CgalDelaunay & t = delaunay.Implementation().triangulation;
-  if (t.dimension() < 3)
+/** How far apart (relative to the squared radius) the squared distances from a circumcentre
+ * computed in double to its cell's four vertices may be before it is computed again exactly. A
+ * nearly flat cell (determinant 1e-16 of its edge lengths cubed: four C-vertices of one lattice
+ * plane, as grey data give) puts the double construction several radii off; an accurate centre
+ * rounded to doubles agrees to about 1e-15. */
+constexpr double CircumcentreTolerance = 1e-10;
+
+/** The circumcentre of the tetrahedron, accurate to the last bits: CGAL's double construction,
+ * checked, and the exact one where the check fails. */
+std::array<double, 3> Circumcentre(const DelaunayKernel::Point_3 & p0,
+                                   const DelaunayKernel::Point_3 & p1,
+                                   const DelaunayKernel::Point_3 & p2,
+                                   const DelaunayKernel::Point_3 & p3)
+{
+  const auto c = CGAL::circumcenter(p0, p1, p2, p3);
+  const double r0 = CGAL::squared_distance(c, p0);
+  double spread = 0;
+  for (const auto * p : { &p1, &p2, &p3 })
   {
-    return;
+    spread = std::max(spread, std::abs(CGAL::squared_distance(c, *p) - r0));
   }
-  if (t.number_of_finite_cells() != cells.NumberOfCells())
+  if (std::isfinite(r0) && spread <= CircumcentreTolerance * r0)
   {
-    throw std::invalid_argument("the cells are not the export of this triangulation");
+    return { c.x(), c.y(), c.z() };
   }
-  const auto sideOfSphere = t.geom_traits().side_of_oriented_sphere_3_object();
-  std::uint32_t i = 0;
-  for (const auto c : t.finite_cell_handles())
+  using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
+  const CGAL::Cartesian_converter<DelaunayKernel, Exact> toExact;
+  const auto e = CGAL::circumcenter(toExact(p0), toExact(p1), toExact(p2), toExact(p3));
+  return { CGAL::to_double(e.x()), CGAL::to_double(e.y()), CGAL::to_double(e.z()) };
+}
+} // namespace
+
+void ComputeCellGeometry(DelaunayCells & cells, const double * points, const std::uint8_t * selected)
+{
+  using Point = DelaunayKernel::Point_3;
+  const DelaunayKernel kernel;
+  const auto sideOfSphere = kernel.side_of_oriented_sphere_3_object();
+  const auto at = [&](std::uint32_t id) { return Point(points[3 * id], points[3 * id + 1], points[3 * id + 2]); };
+  const std::size_t n = cells.NumberOfCells();
+  for (std::size_t i = 0; i < n; ++i)
   {
     if (!selected[i])
     {
-      ++i;
       continue;
     }
+    const std::uint32_t * v = &cells.vertices[4 * i];
+    const Point p0 = at(v[0]), p1 = at(v[1]), p2 = at(v[2]), p3 = at(v[3]);
     for (int k = 0; k < 4; ++k)
     {
       // Each pair of selected cells is tested once, from its smaller id, and both get the bit.
       const std::uint32_t m = cells.neighbours[4 * i + k];
-      if (m != DelaunayCells::Infinite && m > i && selected[m])
+      if (m == DelaunayCells::Infinite || m < i || !selected[m])
       {
-        const auto neighbour = c->neighbor(k);
-        const int back = neighbour->index(c);
-        const bool same = sideOfSphere(c->vertex(0)->point(),
-                                       c->vertex(1)->point(),
-                                       c->vertex(2)->point(),
-                                       c->vertex(3)->point(),
-                                       neighbour->vertex(back)->point()) == CGAL::ON_ORIENTED_BOUNDARY;
-        if (same)
-        {
-          cells.cospherical[i] |= std::uint8_t(1u << k);
-          cells.cospherical[m] |= std::uint8_t(1u << back);
-        }
+        continue;
+      }
+      int back = 0;
+      while (cells.neighbours[4 * m + back] != i)
+      {
+        ++back;
+      }
+      if (sideOfSphere(p0, p1, p2, p3, at(cells.vertices[4 * m + back])) == CGAL::ON_ORIENTED_BOUNDARY)
+      {
+        cells.cospherical[i] |= std::uint8_t(1u << k);
+        cells.cospherical[m] |= std::uint8_t(1u << back);
       }
     }
-    const auto centre = t.dual(c);
-    cells.circumcentres[3 * i] = centre.x();
-    cells.circumcentres[3 * i + 1] = centre.y();
-    cells.circumcentres[3 * i + 2] = centre.z();
-    ++i;
+    const std::array<double, 3> centre = Circumcentre(p0, p1, p2, p3);
+    cells.circumcentres[3 * i] = centre[0];
+    cells.circumcentres[3 * i + 1] = centre[1];
+    cells.circumcentres[3 * i + 2] = centre[2];
   }
 }
 } // namespace dciso

@@ -124,3 +124,61 @@ TEST(InnerDelaunayTetrahedra, RefuseASurfaceWhoseTrianglesAreNotAllFacetsNamingT
   none->SetInput(hull.filter->GetOutput());
   EXPECT_THROW(none->Update(), itk::ExceptionObject);
 }
+
+TEST(InnerDelaunayTetrahedra, FreeTheTriangulationBeforeBuildingTheTetrahedraWhenAsked)
+{
+  const auto & entry = Corpus().front();
+  const Surface surface = Extract(entry, ConnectednessPair::Pair6_18, TriangulationMode::Conforming);
+  for (const bool release : { false, true })
+  {
+    // A triangulation of our own, so that the filter holds the only other reference.
+    auto delaunay = dciso::DelaunayTriangulation::Build(surface.arrays.points.data(), surface.arrays.points.size() / 3);
+    const std::weak_ptr<const dciso::DelaunayTriangulation> watch = delaunay;
+    auto volume = VolumeFilter::New();
+    volume->SetInput(surface.filter->GetOutput());
+    volume->SetDelaunayTriangulation(std::move(delaunay));
+    volume->SetReleaseDelaunayTriangulation(release);
+    volume->Update();
+    EXPECT_EQ(watch.expired(), release);
+    EXPECT_EQ(volume->GetDelaunayTriangulation() == nullptr, release);
+    EXPECT_GT(volume->GetNumberOfInnerTetrahedra(), 0u);
+  }
+}
+
+TEST(InnerDelaunayTetrahedra, HaveCircumcentresEquidistantFromTheirFourVertices)
+{
+  // Cells of four nearly coplanar C-vertices (four points of lattice planes, determinant 4e-16 in
+  // the grey ellipsoid) put CGAL's double construction several radii off: a centre 2 mm away,
+  // "radii" from 0.67 to 0.90 mm. The skeleton's vertices and ball radii are these centres.
+  for (const auto & entry : Corpus())
+  {
+    SCOPED_TRACE(entry.name);
+    const Surface surface = Extract(entry, ConnectednessPair::Pair6_18, TriangulationMode::Conforming);
+    auto volume = VolumeFilter::New();
+    volume->SetInput(surface.filter->GetOutput());
+    volume->SetDelaunayTriangulation(surface.filter->GetDelaunayTriangulation());
+    volume->Update();
+    const dciso::InnerCells & inner = *volume->GetInnerCells();
+    const auto & points = surface.arrays.points;
+    for (std::size_t c = 0; c < inner.cells.NumberOfCells(); ++c)
+    {
+      const double * x = &inner.cells.circumcentres[3 * c];
+      if (!inner.inner[c])
+      {
+        ASSERT_TRUE(std::isnan(x[0])) << "only the inner cells' geometry is computed";
+        continue;
+      }
+      double r[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        const double * p = &points[3 * inner.cells.vertices[4 * c + k]];
+        r[k] = std::hypot(p[0] - x[0], p[1] - x[1], p[2] - x[2]);
+      }
+      const double tolerance = 1e-9 * (1 + r[0] + std::abs(x[0]) + std::abs(x[1]) + std::abs(x[2]));
+      for (int k = 1; k < 4; ++k)
+      {
+        ASSERT_NEAR(r[k], r[0], tolerance) << "cell " << c << " corner " << k;
+      }
+    }
+  }
+}
