@@ -26,18 +26,22 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 
 namespace dciso::cli
 {
 namespace
 {
-/** The inner tetrahedra of the stage's surface, on its own triangulation. */
-itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::Pointer InnerTetrahedra(const SurfaceStage & stage)
+/** The inner tetrahedra of the stage's surface, on its own triangulation, which the filter frees
+ * once the cells are classified (the stages after it read the cells' flat arrays). */
+itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::Pointer InnerTetrahedra(SurfaceStage & stage)
 {
   auto volume = itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::New();
   volume->SetInput(stage.mesh);
-  volume->SetDelaunayTriangulation(stage.delaunay);
+  volume->SetDelaunayTriangulation(std::move(stage.delaunay));
+  stage.delaunay.reset();
+  volume->ReleaseDelaunayTriangulationOn();
   volume->Update();
   return volume;
 }
@@ -181,17 +185,28 @@ void WriteThicknessImage(const SurfaceStage & stage, const MedialBallRaster & ra
 /** What each stage measured, for the report and the summary lines. */
 struct MedialResults
 {
-  itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::Pointer volume;
   SurfaceMeshReport surface;
   double tetrahedraVolume{ 0 };
   std::size_t tetrahedra{ 0 };
-  VoronoiSkeleton skeleton, pruned;
+  /** The skeleton's counts before pruning (the skeleton itself is released once pruned). */
+  nlohmann::json skeletonCounts;
+  VoronoiSkeleton pruned;
+  std::size_t unprunedPolygons{ 0 };
   PruningStatistics pruning;
   MedialBallRaster raster;
   ThicknessStatistics thickness;
   ReconstructionAgreement reconstruction;
-  nlohmann::json timings;
+  StageLog log;
 };
+
+nlohmann::json SkeletonCounts(const VoronoiSkeleton & s)
+{
+  return nlohmann::json{ { "vertices", s.NumberOfVertices() },
+                         { "edges", s.NumberOfEdges() },
+                         { "polygons", s.NumberOfPolygons() },
+                         { "dangling_edges", s.NumberOfDanglingEdges() },
+                         { "euler_characteristic", s.EulerCharacteristic() } };
+}
 
 void ReportVolume(const MedialResults & r, nlohmann::json & j)
 {
@@ -203,16 +218,8 @@ void ReportVolume(const MedialResults & r, nlohmann::json & j)
 
 void ReportSkeleton(const MedialResults & r, const Pruning & pruning, nlohmann::json & j)
 {
-  const auto counts = [](const VoronoiSkeleton & s)
-  {
-    return nlohmann::json{ { "vertices", s.NumberOfVertices() },
-                           { "edges", s.NumberOfEdges() },
-                           { "polygons", s.NumberOfPolygons() },
-                           { "dangling_edges", s.NumberOfDanglingEdges() },
-                           { "euler_characteristic", s.EulerCharacteristic() } };
-  };
-  j["skeleton"] = counts(r.skeleton);
-  j["pruned_skeleton"] = counts(r.pruned);
+  j["skeleton"] = r.skeletonCounts;
+  j["pruned_skeleton"] = SkeletonCounts(r.pruned);
   j["pruning"] = pruning.Describe();
   j["pruning_removed"] = { { "polygons", r.pruning.removedPolygons },
                            { "edges", r.pruning.removedEdges },
@@ -236,54 +243,80 @@ void ReportThickness(const MedialResults & r, nlohmann::json & j)
                           { "agreement", r.reconstruction.Share() } };
 }
 
-/** What a command computes beyond the surface. */
+/** What a command computes beyond the surface, and where the tetrahedra go as soon as they exist
+ * (they are released before the skeleton is built). */
 struct Wanted
 {
-  bool volume{ false }, skeleton{ false }, thickness{ false };
+  bool skeleton{ false }, thickness{ false };
+  std::function<void(const SurfaceMesh *)> writeVolume;
 };
 
-MedialResults RunMedialStages(const SurfaceStage & stage, Pruning & pruning, Wanted wanted)
+/** The tetrahedra, written as soon as they exist and released before the skeleton. */
+std::shared_ptr<const InnerCells> RunVolumeStage(SurfaceStage & stage, MedialResults & r, const Wanted & wanted)
 {
-  MedialResults r;
   auto start = std::chrono::steady_clock::now();
-  const MeshArrays arrays = ToArrays(stage.mesh);
-  const std::vector<double> & points = arrays.points;
-  r.surface = AnalyzeSurfaceMesh(points, arrays.triangles);
-  r.volume = InnerTetrahedra(stage);
-  const auto & volume = r.volume;
+  auto volume = InnerTetrahedra(stage);
   r.tetrahedra = volume->GetNumberOfInnerTetrahedra();
   r.tetrahedraVolume = volume->GetVolume();
-  r.timings["volume"] = SecondsSince(start);
+  auto inner = volume->GetInnerCells();
+  r.log.Mark("volume", start);
+  if (wanted.writeVolume)
+  {
+    start = std::chrono::steady_clock::now();
+    wanted.writeVolume(volume->GetOutput());
+    r.log.Mark("write_volume", start);
+  }
+  return inner;
+}
+
+MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wanted & wanted)
+{
+  MedialResults r;
+  r.log = stage.log;
+  std::shared_ptr<const InnerCells> inner;
+  std::vector<double> points;
+  {
+    const MeshArrays arrays = ToArrays(stage.mesh);
+    r.surface = AnalyzeSurfaceMesh(arrays.points, arrays.triangles);
+    points = arrays.points;
+  }
+  inner = RunVolumeStage(stage, r, wanted);
   if (!wanted.skeleton && !wanted.thickness)
   {
     return r;
   }
-  start = std::chrono::steady_clock::now();
-  r.skeleton = BuildVoronoiSkeleton(*volume->GetInnerCells(), points.data());
-  r.timings["skeleton"] = SecondsSince(start);
+  auto start = std::chrono::steady_clock::now();
+  VoronoiSkeleton skeleton = BuildVoronoiSkeleton(*inner, points.data());
+  inner.reset();
+  points = {};
+  r.skeletonCounts = SkeletonCounts(skeleton);
+  r.unprunedPolygons = skeleton.NumberOfPolygons();
+  r.log.Mark("skeleton", start);
   // Local thickness needs the largest inscribed balls: those of the whole skeleton centred in the
   // object (a lambda above a structure's thickness would peel the structure off). Its mean caps
   // the default pruning.
   if (wanted.thickness || (pruning.enabled && pruning.byDefault))
   {
     start = std::chrono::steady_clock::now();
-    r.raster = RasterizeMedialBalls(r.skeleton, stage.grid, stage.inner);
+    r.raster = RasterizeMedialBalls(skeleton, stage.grid, stage.inner);
     r.thickness = SummarizeThickness(r.raster, stage.inner);
-    r.timings["thickness"] = SecondsSince(start);
+    r.log.Mark("thickness", start);
     if (pruning.byDefault && r.thickness.voxels > 0)
     {
       pruning.threshold = DefaultPruningLambda(stage.voxelSize, r.thickness.mean);
     }
   }
   start = std::chrono::steady_clock::now();
-  r.pruned = pruning.enabled ? PruneSkeleton(r.skeleton, pruning.score, pruning.threshold, &r.pruning) : r.skeleton;
-  r.timings["pruning"] = SecondsSince(start);
+  r.pruned =
+    pruning.enabled ? PruneSkeleton(skeleton, pruning.score, pruning.threshold, &r.pruning) : std::move(skeleton);
+  skeleton = {};
+  r.log.Mark("pruning", start);
   if (wanted.thickness)
   {
     // The reconstruction is the pruned skeleton's.
     start = std::chrono::steady_clock::now();
     r.reconstruction = CompareReconstruction(RasterizeMedialBalls(r.pruned, stage.grid, stage.inner), stage.inner);
-    r.timings["reconstruction"] = SecondsSince(start);
+    r.log.Mark("reconstruction", start);
   }
   return r;
 }
@@ -347,17 +380,19 @@ int RunVolume(const std::vector<std::string> & argv)
     return 0;
   const std::string output = RequireOutput(args, "volume", "an output volume mesh");
   CheckExtension("output volume mesh", output, { ".vtu" });
-  const SurfaceStage stage = RunSurfaceStage(args, "volume", true);
+  SurfaceStage stage = RunSurfaceStage(args, "volume", true);
   Pruning none;
   none.enabled = false;
-  const MedialResults r = RunMedialStages(stage, none, { true, false, false });
-  WriteMesh(r.volume->GetOutput(), output);
+  Wanted wanted;
+  wanted.writeVolume = [&](const SurfaceMesh * mesh) { WriteMesh(mesh, output); };
+  const MedialResults r = RunMedialStages(stage, none, wanted);
   std::cout << "wrote " << output << ": " << r.tetrahedra << " tetrahedra, volume " << r.tetrahedraVolume
             << " mm^3 (the surface encloses " << r.surface.volume << " mm^3)\n";
   nlohmann::json j;
   ReportSurfaceStage(stage, j);
   j["output"] = output;
   ReportVolume(r, j);
+  r.log.Report(j);
   WriteReport(args, j);
   return 0;
 }
@@ -376,18 +411,21 @@ int RunSkeleton(const std::vector<std::string> & argv)
   const std::string output = RequireOutput(args, "skeleton", "an output skeleton");
   CheckExtension("output skeleton", output, { ".vtp", ".vtk" });
   ParsePruning(args, 1.0); // usage errors before the image is read
-  const SurfaceStage stage = RunSurfaceStage(args, "skeleton", true);
+  SurfaceStage stage = RunSurfaceStage(args, "skeleton", true);
   Pruning pruning = ParsePruning(args, stage.voxelSize);
-  const MedialResults r = RunMedialStages(stage, pruning, { true, true, false });
+  Wanted wanted;
+  wanted.skeleton = true;
+  const MedialResults r = RunMedialStages(stage, pruning, wanted);
   WriteSkeleton(r.pruned, output);
   std::cout << "wrote " << output << ": " << r.pruned.NumberOfVertices() << " vertices, " << r.pruned.NumberOfEdges()
             << " edges, " << r.pruned.NumberOfPolygons() << " polygons (pruning " << pruning.Describe() << " removed "
-            << r.pruning.removedPolygons << " of " << r.skeleton.NumberOfPolygons() << "); Euler "
+            << r.pruning.removedPolygons << " of " << r.unprunedPolygons << "); Euler "
             << r.pruned.EulerCharacteristic() << ", the object's " << r.surface.eulerCharacteristic / 2 << "\n";
   nlohmann::json j;
   ReportSurfaceStage(stage, j);
   j["output"] = output;
   ReportSkeleton(r, pruning, j);
+  r.log.Report(j);
   WriteReport(args, j);
   return 0;
 }
@@ -410,9 +448,11 @@ int RunThickness(const std::vector<std::string> & argv)
   if (args.Has("--surface-out"))
     CheckExtension("surface mesh", args.Get("--surface-out"), SupportedMeshExtensions());
   ParsePruning(args, 1.0); // usage errors before the image is read
-  const SurfaceStage stage = RunSurfaceStage(args, "thickness", true);
+  SurfaceStage stage = RunSurfaceStage(args, "thickness", true);
   Pruning pruning = ParsePruning(args, stage.voxelSize);
-  const MedialResults r = RunMedialStages(stage, pruning, { true, true, true });
+  Wanted wanted;
+  wanted.skeleton = wanted.thickness = true;
+  const MedialResults r = RunMedialStages(stage, pruning, wanted);
   WriteThicknessImage(stage, r.raster, output);
   std::cout << "wrote " << output << ": mean thickness " << r.thickness.mean << " mm (sd "
             << r.thickness.standardDeviation << ", " << r.thickness.voxels << " voxels)\n";
@@ -433,6 +473,7 @@ int RunThickness(const std::vector<std::string> & argv)
   ReportSurfaceStage(stage, j);
   j["output"] = output;
   ReportThickness(r, j);
+  r.log.Report(j);
   WriteReport(args, j);
   return 0;
 }
@@ -449,13 +490,17 @@ int RunAll(const std::vector<std::string> & argv)
   if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir))
     throw UsageError("output folder '" + dir.string() + "' is a file");
   ParsePruning(args, 1.0); // usage errors before the image is read
-  const SurfaceStage stage = RunSurfaceStage(args, "run", true);
+  SurfaceStage stage = RunSurfaceStage(args, "run", true);
   Pruning pruning = ParsePruning(args, stage.voxelSize);
-  const MedialResults r = RunMedialStages(stage, pruning, { true, true, true });
   std::filesystem::create_directories(dir);
   auto start = std::chrono::steady_clock::now();
   WriteMesh(stage.mesh, (dir / "surface.vtp").string());
-  WriteMesh(r.volume->GetOutput(), (dir / "volume.vtu").string());
+  stage.log.Mark("write_surface", start);
+  Wanted wanted;
+  wanted.skeleton = wanted.thickness = true;
+  wanted.writeVolume = [&](const SurfaceMesh * mesh) { WriteMesh(mesh, (dir / "volume.vtu").string()); };
+  MedialResults r = RunMedialStages(stage, pruning, wanted);
+  start = std::chrono::steady_clock::now();
   WriteSkeleton(r.pruned, (dir / "skeleton.vtp").string());
   WriteThicknessImage(stage, r.raster, (dir / "thickness.nrrd").string());
   nlohmann::json j;
@@ -468,11 +513,8 @@ int RunAll(const std::vector<std::string> & argv)
   ReportVolume(r, j);
   ReportSkeleton(r, pruning, j);
   ReportThickness(r, j);
-  nlohmann::json timings = r.timings;
-  timings["read"] = stage.readSeconds;
-  timings["surface"] = stage.surfaceSeconds;
-  timings["write"] = SecondsSince(start);
-  j["timings_s"] = timings;
+  r.log.Mark("write", start);
+  r.log.Report(j);
   WriteTextFileAtomically((dir / "report.json").string(), j.dump(2) + "\n");
   std::cout << "wrote " << dir.string() << ": surface.vtp (" << r.surface.numberOfTriangles
             << " triangles), volume.vtu (" << r.tetrahedra << " tetrahedra), skeleton.vtp ("

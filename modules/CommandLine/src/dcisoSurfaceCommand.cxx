@@ -193,11 +193,12 @@ int RunSurface(const std::vector<std::string> & argv)
     j["delaunay_measured_on"] = measuredOn;
     j["delaunay_edges"] = conformity.delaunayEdges;
     j["delaunay_edge_share"] = conformity.EdgeShare();
-    j["timings_s"] = { { "read", stage.readSeconds },
-                       { "surface", stage.surfaceSeconds },
+    j["timings_s"] = { { "read", stage.log.Seconds("read") },
+                       { "surface", stage.log.Seconds("surface") },
                        { "delaunay_within_surface", counts.delaunaySeconds },
                        { "analysis", analysisSeconds },
                        { "write", writeSeconds } };
+    j["peak_memory_mb"] = PeakResidentMegabytes();
     dciso::WriteTextFileAtomically(args.Get("--report"), j.dump(2) + "\n");
     std::cout << "wrote " << args.Get("--report") << "\n";
   }

@@ -7,6 +7,7 @@
 #include "itkDelaunayConformingIsoSurfaceFilter.h"
 
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -29,7 +30,7 @@ struct SurfaceJob
     auto start = std::chrono::steady_clock::now();
     const auto image = ReadScalarImage<TPixel>(stage.input);
     const auto stats = ComputeValueStatistics<TPixel>(image);
-    stage.readSeconds = SecondsSince(start);
+    stage.log.Mark("read", start);
     if (stats.nanVoxels > 0)
     {
       throw std::runtime_error("image '" + stage.input + "' has " + std::to_string(stats.nanVoxels) +
@@ -58,7 +59,7 @@ struct SurfaceJob
     }
     auto progress = ProgressBar::Attach(filter, "surface", args.Has("--quiet"));
     filter->Update();
-    stage.surfaceSeconds = SecondsSince(start);
+    stage.log.Mark("surface", start);
     stage.mesh = filter->GetOutput();
     stage.delaunay = filter->GetDelaunayTriangulation();
     if (stage.mesh->GetNumberOfCells() == 0)
@@ -179,6 +180,39 @@ SurfaceStage RunSurfaceStage(const Arguments & args, const std::string & command
                              " triangles): the inner cells are not defined; nothing written");
   }
   return stage;
+}
+
+double PeakResidentMegabytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024.0; // kB on Linux
+}
+
+void StageLog::Mark(const std::string & stage, std::chrono::steady_clock::time_point start)
+{
+  m_Entries.push_back({ stage, SecondsSince(start), PeakResidentMegabytes() });
+}
+
+double StageLog::Seconds(const std::string & stage) const
+{
+  for (const Entry & e : m_Entries)
+  {
+    if (e.stage == stage)
+    {
+      return e.seconds;
+    }
+  }
+  return 0.0;
+}
+
+void StageLog::Report(nlohmann::json & report) const
+{
+  for (const Entry & e : m_Entries)
+  {
+    report["timings_s"][e.stage] = e.seconds;
+    report["peak_memory_mb"][e.stage] = e.peakMegabytes;
+  }
 }
 
 void ReportSurfaceStage(const SurfaceStage & stage, nlohmann::json & j)

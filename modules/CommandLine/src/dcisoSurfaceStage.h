@@ -24,6 +24,29 @@ inline double SecondsSince(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/** The process's peak resident memory so far, in MB (getrusage). */
+double PeakResidentMegabytes();
+
+/** \brief The seconds each stage took and the process's peak resident memory once it ended, in
+ * the order of the stages: the reports' timings_s and peak_memory_mb. The peak never falls, so
+ * the stage after which it grows is the one that holds the most. */
+class StageLog
+{
+public:
+  void Mark(const std::string & stage, std::chrono::steady_clock::time_point start);
+  double Seconds(const std::string & stage) const;
+  /** Writes timings_s and peak_memory_mb into `report`. */
+  void Report(nlohmann::json & report) const;
+
+private:
+  struct Entry
+  {
+    std::string stage;
+    double seconds, peakMegabytes;
+  };
+  std::vector<Entry> m_Entries;
+};
+
 /** The options of every command that starts from an iso-surface (surface, volume, skeleton,
  * thickness, run), after its own. */
 std::vector<OptionSpec> SurfaceOptions(std::vector<OptionSpec> own);
@@ -53,7 +76,8 @@ struct SurfaceStage
   std::vector<std::uint8_t> inner;
   /** The largest spacing (mm). */
   double voxelSize{ 1 };
-  double readSeconds{ 0 }, surfaceSeconds{ 0 };
+  /** "read" and "surface". */
+  StageLog log;
 };
 
 /** Checks the options of SurfaceOptions (level or label, pair, mode, threads), reads the image,

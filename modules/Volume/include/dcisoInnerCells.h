@@ -42,12 +42,13 @@ struct InnerCells
 };
 
 /** Classifies the cells of `delaunay` (the triangulation of the surface's points, point i being
- * vertex i) against the surface `triangles` (three point ids each). Throws
- * SurfaceNotConformingError if some triangle is not a facet, std::invalid_argument if a triangle
- * repeats a vertex or the surface does not separate (a facet with the same side on both sides). */
-std::shared_ptr<const InnerCells> ClassifyInnerCells(const DelaunayTriangulation & delaunay,
-                                                     const std::uint32_t * triangles,
-                                                     std::size_t numberOfTriangles);
+ * vertex i) against the surface `triangles` (three point ids each). The cells' geometry is left
+ * to ComputeCellGeometry (it needs no triangulation). Throws SurfaceNotConformingError if some
+ * triangle is not a facet, std::invalid_argument if a triangle repeats a vertex or the surface
+ * does not separate (a facet with the same side on both sides). */
+std::shared_ptr<InnerCells> ClassifyInnerCells(const DelaunayTriangulation & delaunay,
+                                               const std::uint32_t * triangles,
+                                               std::size_t numberOfTriangles);
 } // namespace dciso
 
 #endif

@@ -58,6 +58,13 @@ public:
     return m_DelaunayTriangulation;
   }
 
+  /** Drop the reference to the triangulation once the cells are classified (default off): the
+   * triangulation, most of the memory at this stage, is then freed before the tetrahedra are built
+   * if nothing else holds it. A later update needs SetDelaunayTriangulation again. */
+  itkSetMacro(ReleaseDelaunayTriangulation, bool);
+  itkGetConstMacro(ReleaseDelaunayTriangulation, bool);
+  itkBooleanMacro(ReleaseDelaunayTriangulation);
+
   /** The classified cells of the last update, for VoronoiSkeletonFilter. */
   std::shared_ptr<const dciso::InnerCells> GetInnerCells() const { return m_InnerCells; }
 
@@ -75,6 +82,7 @@ protected:
 
 private:
   std::shared_ptr<const dciso::DelaunayTriangulation> m_DelaunayTriangulation;
+  bool m_ReleaseDelaunayTriangulation{ false };
   std::shared_ptr<const dciso::InnerCells> m_InnerCells;
   SizeValueType m_NumberOfInnerTetrahedra{ 0 };
   SizeValueType m_NumberOfOuterTetrahedra{ 0 };

@@ -39,14 +39,33 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
       triangles.push_back(static_cast<std::uint32_t>(*id));
     }
   }
+  std::shared_ptr<dciso::InnerCells> classified;
   try
   {
-    m_InnerCells = dciso::ClassifyInnerCells(*m_DelaunayTriangulation, triangles.data(), triangles.size() / 3);
+    classified = dciso::ClassifyInnerCells(*m_DelaunayTriangulation, triangles.data(), triangles.size() / 3);
   }
   catch (const std::exception & e)
   {
     itkExceptionMacro(<< e.what());
   }
+  triangles = {};
+  if (m_ReleaseDelaunayTriangulation)
+  {
+    m_DelaunayTriangulation.reset();
+  }
+  {
+    std::vector<double> flat;
+    flat.reserve(3 * input->GetNumberOfPoints());
+    for (auto it = input->GetPoints()->Begin(); it != input->GetPoints()->End(); ++it)
+    {
+      for (unsigned a = 0; a < 3; ++a)
+      {
+        flat.push_back(it.Value()[a]);
+      }
+    }
+    dciso::ComputeCellGeometry(classified->cells, flat.data(), classified->inner.data());
+  }
+  m_InnerCells = classified;
   progress.CompletedPixel();
   const dciso::InnerCells & inner = *m_InnerCells;
   using CellType = typename MeshType::CellType;
@@ -95,6 +114,7 @@ void InnerDelaunayTetrahedraFilter<TMesh>::PrintSelf(std::ostream & os, Indent i
 {
   Superclass::PrintSelf(os, indent);
   os << indent << "DelaunayTriangulation: " << (m_DelaunayTriangulation ? "set" : "none") << std::endl;
+  os << indent << "ReleaseDelaunayTriangulation: " << m_ReleaseDelaunayTriangulation << std::endl;
   os << indent << "NumberOfInnerTetrahedra: " << m_NumberOfInnerTetrahedra << std::endl;
   os << indent << "NumberOfOuterTetrahedra: " << m_NumberOfOuterTetrahedra << std::endl;
   os << indent << "Volume: " << m_Volume << std::endl;

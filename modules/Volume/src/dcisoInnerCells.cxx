@@ -79,9 +79,9 @@ SurfaceNotConformingError::SurfaceNotConformingError(std::size_t nonFacets, std:
 {
 }
 
-std::shared_ptr<const InnerCells> ClassifyInnerCells(const DelaunayTriangulation & delaunay,
-                                                     const std::uint32_t * triangles,
-                                                     std::size_t numberOfTriangles)
+std::shared_ptr<InnerCells> ClassifyInnerCells(const DelaunayTriangulation & delaunay,
+                                               const std::uint32_t * triangles,
+                                               std::size_t numberOfTriangles)
 {
   auto result = std::make_shared<InnerCells>();
   InnerCells & r = *result;
@@ -206,7 +206,6 @@ std::shared_ptr<const InnerCells> ClassifyInnerCells(const DelaunayTriangulation
   {
     r.inner[c] = label[c] == Inner ? 1 : 0; // a region no facet and no hull facet reaches cannot exist
   }
-  ComputeCellGeometry(delaunay, r.cells, r.inner.data());
   // Every surface facet must separate an inner from an outer cell.
   for (std::size_t c = 0; c < n; ++c)
   {
