@@ -11,6 +11,14 @@ namespace dciso
 {
 namespace
 {
+/** Balls of at least this radius (in voxels of the smallest spacing) are painted largest first,
+ * skipping the voxels a larger ball has settled; smaller ones simply take the maximum. A small
+ * ball's volume (268 voxels at 4) costs little in the skeleton's order, where its neighbours sit
+ * in the cache; sorted by radius among all the balls, each of its rows is a cache miss (bone 256^3,
+ * balls of 1 to 3 voxels: 3.2 s in the skeleton's order, 16.4 s all sorted). Large balls overlap by
+ * most of their volume, and skipping wins there (ellipsoid 64^3: 0.40 s filled, 0.12 s skipping). */
+constexpr double SkippingBallRadiusInVoxels = 4.0;
+
 std::size_t Offset(const VoxelGrid & grid, std::size_t x, std::size_t y, std::size_t z)
 {
   return x + grid.size[0] * (y + grid.size[1] * z);
@@ -31,6 +39,45 @@ bool NearestVoxel(const VoxelGrid & grid, const std::array<double, 3> & p, std::
   }
   return true;
 }
+
+/** Calls f(rowOffset, x0, x1) for each row of voxels whose centres from x0 to x1 lie in ball v. */
+template<typename F>
+void ForEachBallRow(const VoronoiSkeleton & skeleton, const VoxelGrid & grid, std::uint32_t v, F && f)
+{
+  const auto & spacing = grid.geometry.Spacing();
+  const double r = skeleton.radii[v], r2 = r * r;
+  // The direction is a rotation: distances in index space times the spacing are physical.
+  const auto c =
+    grid.geometry.Inverse({ skeleton.points[3 * v], skeleton.points[3 * v + 1], skeleton.points[3 * v + 2] });
+  std::array<std::size_t, 3> low, high;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double extent = r / spacing[a];
+    low[a] = static_cast<std::size_t>(std::max(0.0, std::ceil(c[a] - extent)));
+    high[a] = static_cast<std::size_t>(std::max(0.0, std::min(double(grid.size[a] - 1), std::floor(c[a] + extent))));
+  }
+  for (std::size_t z = low[2]; z <= high[2]; ++z)
+  {
+    const double dz = (double(z) - c[2]) * spacing[2];
+    for (std::size_t y = low[1]; y <= high[1]; ++y)
+    {
+      const double dy = (double(y) - c[1]) * spacing[1];
+      const double rest = r2 - dz * dz - dy * dy;
+      if (rest < 0)
+      {
+        continue;
+      }
+      // The row's voxels inside the ball, from the half-width in x.
+      const double half = std::sqrt(rest) / spacing[0];
+      const double x0 = std::max(double(low[0]), std::ceil(c[0] - half));
+      const double x1 = std::min(double(high[0]), std::floor(c[0] + half));
+      if (x0 <= x1)
+      {
+        f(Offset(grid, 0, y, z), static_cast<std::uint32_t>(x0), static_cast<std::uint32_t>(x1));
+      }
+    }
+  }
+}
 } // namespace
 
 MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
@@ -41,77 +88,74 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
   {
     throw std::invalid_argument("the inner flags do not match the voxel grid");
   }
+  if (grid.size[0] >= std::numeric_limits<std::uint32_t>::max())
+  {
+    throw std::length_error("the image rows are too long to rasterise the medial balls");
+  }
   MedialBallRaster raster;
   raster.thickness.assign(grid.NumberOfVoxels(), 0.0f);
   raster.covered.assign(grid.NumberOfVoxels(), 0);
-  // The balls whose centre is an inner voxel, largest first: the first ball to reach a voxel is
-  // then the largest that holds it, and the voxel is done.
-  std::vector<std::uint32_t> balls;
+  // The balls whose centre is an inner voxel. The large ones go largest first: the first to reach
+  // a voxel is the largest that holds it, and later ones skip the voxel. The small ones then take
+  // the maximum, in the skeleton's order (neighbours in memory are neighbours in space). Together:
+  // the largest ball of all at every voxel.
+  const double smallestSpacing = *std::min_element(grid.geometry.Spacing().begin(), grid.geometry.Spacing().end());
+  std::vector<std::uint32_t> large, small;
   for (std::uint32_t v = 0; v < skeleton.NumberOfVertices(); ++v)
   {
     std::array<std::size_t, 3> home;
     if (NearestVoxel(grid, { skeleton.points[3 * v], skeleton.points[3 * v + 1], skeleton.points[3 * v + 2] }, home) &&
         inner[Offset(grid, home[0], home[1], home[2])])
     {
-      balls.push_back(v);
+      (skeleton.radii[v] >= SkippingBallRadiusInVoxels * smallestSpacing ? large : small).push_back(v);
     }
   }
-  std::stable_sort(balls.begin(),
-                   balls.end(),
+  raster.ballsUsed = large.size() + small.size();
+  std::stable_sort(large.begin(),
+                   large.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return skeleton.radii[a] > skeleton.radii[b]; });
-  raster.ballsUsed = balls.size();
-  if (grid.size[0] >= std::numeric_limits<std::uint32_t>::max())
+  if (!large.empty())
   {
-    throw std::length_error("the image rows are too long to rasterise the medial balls");
+    UnpaintedVoxels unpainted(grid.size[0], grid.NumberOfVoxels());
+    for (const std::uint32_t v : large)
+    {
+      const float diameter = static_cast<float>(2 * skeleton.radii[v]);
+      ForEachBallRow(skeleton,
+                     grid,
+                     v,
+                     [&](std::size_t row, std::uint32_t x0, std::uint32_t x1)
+                     {
+                       unpainted.PaintSpan(row,
+                                           x0,
+                                           x1,
+                                           [&](std::size_t o)
+                                           {
+                                             raster.covered[o] = 1;
+                                             if (inner[o])
+                                             {
+                                               raster.thickness[o] = diameter;
+                                             }
+                                           });
+                     });
+    }
   }
-  UnpaintedVoxels unpainted(grid.size[0], grid.NumberOfVoxels());
-  const auto & spacing = grid.geometry.Spacing();
-  for (const std::uint32_t v : balls)
+  for (const std::uint32_t v : small)
   {
-    const double r = skeleton.radii[v], r2 = r * r;
-    const float diameter = static_cast<float>(2 * r);
-    // The direction is a rotation: distances in index space times the spacing are physical.
-    const auto c =
-      grid.geometry.Inverse({ skeleton.points[3 * v], skeleton.points[3 * v + 1], skeleton.points[3 * v + 2] });
-    std::array<std::size_t, 3> low, high;
-    for (int a = 0; a < 3; ++a)
-    {
-      const double extent = r / spacing[a];
-      low[a] = static_cast<std::size_t>(std::max(0.0, std::ceil(c[a] - extent)));
-      high[a] = static_cast<std::size_t>(std::max(0.0, std::min(double(grid.size[a] - 1), std::floor(c[a] + extent))));
-    }
-    for (std::size_t z = low[2]; z <= high[2]; ++z)
-    {
-      const double dz = (double(z) - c[2]) * spacing[2];
-      for (std::size_t y = low[1]; y <= high[1]; ++y)
-      {
-        const double dy = (double(y) - c[1]) * spacing[1];
-        const double rest = r2 - dz * dz - dy * dy;
-        if (rest < 0)
-        {
-          continue;
-        }
-        // The row's voxels inside the ball, from the half-width in x.
-        const double half = std::sqrt(rest) / spacing[0];
-        const double x0 = std::max(double(low[0]), std::ceil(c[0] - half));
-        const double x1 = std::min(double(high[0]), std::floor(c[0] + half));
-        if (x0 > x1)
-        {
-          continue;
-        }
-        unpainted.PaintSpan(Offset(grid, 0, y, z),
-                            static_cast<std::uint32_t>(x0),
-                            static_cast<std::uint32_t>(x1),
-                            [&](std::size_t o)
-                            {
-                              raster.covered[o] = 1;
-                              if (inner[o])
-                              {
-                                raster.thickness[o] = diameter;
-                              }
-                            });
-      }
-    }
+    const float diameter = static_cast<float>(2 * skeleton.radii[v]);
+    ForEachBallRow(skeleton,
+                   grid,
+                   v,
+                   [&](std::size_t row, std::uint32_t x0, std::uint32_t x1)
+                   {
+                     for (std::size_t o = row + x0; o <= row + x1; ++o)
+                     {
+                       raster.covered[o] = 1;
+                       if (inner[o])
+                       {
+                         raster.thickness[o] = std::max(raster.thickness[o], diameter);
+                       }
+                     }
+                   });
   }
   return raster;
 }
