@@ -39,8 +39,7 @@ itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::Pointer InnerTetrahedra(Surface
 {
   auto volume = itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::New();
   volume->SetInput(stage.mesh);
-  volume->SetDelaunayTriangulation(std::move(stage.delaunay));
-  stage.delaunay.reset();
+  volume->SetDelaunayTriangulation(std::move(stage.delaunay)); // the stage keeps no reference
   volume->ReleaseDelaunayTriangulationOn();
   volume->Update();
   return volume;
@@ -273,14 +272,13 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
 {
   MedialResults r;
   r.log = stage.log;
-  std::shared_ptr<const InnerCells> inner;
   std::vector<double> points;
   {
-    const MeshArrays arrays = ToArrays(stage.mesh);
+    MeshArrays arrays = ToArrays(stage.mesh);
     r.surface = AnalyzeSurfaceMesh(arrays.points, arrays.triangles);
-    points = arrays.points;
+    points = std::move(arrays.points);
   }
-  inner = RunVolumeStage(stage, r, wanted);
+  std::shared_ptr<const InnerCells> inner = RunVolumeStage(stage, r, wanted);
   if (!wanted.skeleton && !wanted.thickness)
   {
     return r;
@@ -321,13 +319,25 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
   return r;
 }
 
-void WriteReport(const Arguments & args, const nlohmann::json & j)
+/** With --report: the surface stage's part, the output, what `stage` adds, the timings and the
+ * peak memory. */
+void WriteReport(const Arguments & args,
+                 const SurfaceStage & stage,
+                 const MedialResults & r,
+                 const std::string & output,
+                 const std::function<void(nlohmann::json &)> & stageReport)
 {
-  if (args.Has("--report"))
+  if (!args.Has("--report"))
   {
-    WriteTextFileAtomically(args.Get("--report"), j.dump(2) + "\n");
-    std::cout << "wrote " << args.Get("--report") << "\n";
+    return;
   }
+  nlohmann::json j;
+  ReportSurfaceStage(stage, j);
+  j["output"] = output;
+  stageReport(j);
+  r.log.Report(j);
+  WriteTextFileAtomically(args.Get("--report"), j.dump(2) + "\n");
+  std::cout << "wrote " << args.Get("--report") << "\n";
 }
 
 const std::vector<OptionSpec> PruningOptions{
@@ -388,12 +398,7 @@ int RunVolume(const std::vector<std::string> & argv)
   const MedialResults r = RunMedialStages(stage, none, wanted);
   std::cout << "wrote " << output << ": " << r.tetrahedra << " tetrahedra, volume " << r.tetrahedraVolume
             << " mm^3 (the surface encloses " << r.surface.volume << " mm^3)\n";
-  nlohmann::json j;
-  ReportSurfaceStage(stage, j);
-  j["output"] = output;
-  ReportVolume(r, j);
-  r.log.Report(j);
-  WriteReport(args, j);
+  WriteReport(args, stage, r, output, [&](nlohmann::json & j) { ReportVolume(r, j); });
   return 0;
 }
 
@@ -421,12 +426,7 @@ int RunSkeleton(const std::vector<std::string> & argv)
             << " edges, " << r.pruned.NumberOfPolygons() << " polygons (pruning " << pruning.Describe() << " removed "
             << r.pruning.removedPolygons << " of " << r.unprunedPolygons << "); Euler "
             << r.pruned.EulerCharacteristic() << ", the object's " << r.surface.eulerCharacteristic / 2 << "\n";
-  nlohmann::json j;
-  ReportSurfaceStage(stage, j);
-  j["output"] = output;
-  ReportSkeleton(r, pruning, j);
-  r.log.Report(j);
-  WriteReport(args, j);
+  WriteReport(args, stage, r, output, [&](nlohmann::json & j) { ReportSkeleton(r, pruning, j); });
   return 0;
 }
 
@@ -469,12 +469,7 @@ int RunThickness(const std::vector<std::string> & argv)
     WriteMesh(mesh, args.Get("--surface-out"), "thickness");
     std::cout << "wrote " << args.Get("--surface-out") << "\n";
   }
-  nlohmann::json j;
-  ReportSurfaceStage(stage, j);
-  j["output"] = output;
-  ReportThickness(r, j);
-  r.log.Report(j);
-  WriteReport(args, j);
+  WriteReport(args, stage, r, output, [&](nlohmann::json & j) { ReportThickness(r, j); });
   return 0;
 }
 
