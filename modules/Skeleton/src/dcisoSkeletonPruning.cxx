@@ -65,6 +65,8 @@ public:
     m_PolygonAlive.assign(s.NumberOfPolygons(), 1);
     m_EdgeAlive.assign(s.NumberOfEdges(), 1);
     m_VertexAlive.assign(s.NumberOfVertices(), 1);
+    m_PolygonQueued.assign(s.NumberOfPolygons(), 0);
+    m_EdgeQueued.assign(s.NumberOfEdges(), 0);
     m_EdgeUses.assign(s.NumberOfEdges(), 0);
     m_VertexDegree.assign(s.NumberOfVertices(), 0);
     for (const std::uint32_t edge : s.polygonSides)
@@ -80,6 +82,9 @@ public:
 
   VoronoiSkeleton Run(PruningStatistics & statistics)
   {
+    // The first candidates go into one heap build, not one push each.
+    std::vector<Entry> seeds;
+    m_Seeds = &seeds;
     for (std::uint32_t f = 0; f < m_S.NumberOfPolygons(); ++f)
     {
       OfferPolygon(f);
@@ -88,16 +93,20 @@ public:
     {
       OfferEdge(e);
     }
+    m_Seeds = nullptr;
+    m_Queue = Queue(std::greater<Entry>(), std::move(seeds));
     while (!m_Queue.empty())
     {
       const auto [score, kind, id] = m_Queue.top();
       m_Queue.pop();
       if (kind == Kind::Polygon)
       {
+        m_PolygonQueued[id] = 0;
         CollapsePolygon(id, statistics);
       }
       else
       {
+        m_EdgeQueued[id] = 0;
         CollapseEdge(id, statistics);
       }
     }
@@ -158,19 +167,35 @@ private:
     return -1;
   }
 
+  /** Queues a candidate once: its score never changes, so a second entry would only be popped
+   * after the first and find the same state or a later one. */
+  void Push(double score, Kind kind, std::uint32_t id)
+  {
+    if (m_Seeds)
+    {
+      m_Seeds->emplace_back(score, kind, id);
+    }
+    else
+    {
+      m_Queue.emplace(score, kind, id);
+    }
+  }
+
   void OfferPolygon(std::uint32_t f)
   {
-    if (m_PolygonAlive[f] && m_PolygonScore[f] < m_Threshold && FreeEdge(f) >= 0)
+    if (!m_PolygonQueued[f] && m_PolygonAlive[f] && m_PolygonScore[f] < m_Threshold && FreeEdge(f) >= 0)
     {
-      m_Queue.emplace(m_PolygonScore[f], Kind::Polygon, f);
+      m_PolygonQueued[f] = 1;
+      Push(m_PolygonScore[f], Kind::Polygon, f);
     }
   }
 
   void OfferEdge(std::uint32_t e)
   {
-    if (m_EdgeAlive[e] && m_EdgeUses[e] == 0 && m_EdgeScore[e] < m_Threshold && FreeEnd(e) >= 0)
+    if (!m_EdgeQueued[e] && m_EdgeAlive[e] && m_EdgeUses[e] == 0 && m_EdgeScore[e] < m_Threshold && FreeEnd(e) >= 0)
     {
-      m_Queue.emplace(m_EdgeScore[e], Kind::Edge, e);
+      m_EdgeQueued[e] = 1;
+      Push(m_EdgeScore[e], Kind::Edge, e);
     }
   }
 
@@ -280,8 +305,11 @@ private:
   Incidence m_EdgePolygons;
   Incidence m_VertexEdges;
   std::vector<char> m_PolygonAlive, m_EdgeAlive, m_VertexAlive;
+  std::vector<char> m_PolygonQueued, m_EdgeQueued;
   std::vector<std::uint32_t> m_EdgeUses, m_VertexDegree;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> m_Queue;
+  using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+  Queue m_Queue;
+  std::vector<Entry> * m_Seeds{ nullptr };
 };
 } // namespace
 
