@@ -68,14 +68,24 @@ double SmallestBallDiameter(const Vector3 & p, const Vector3 & q, const Vector3 
   return area2 > 0 ? a * b * c / area2 : longest;                     // 2R = abc / (2 area)
 }
 
-/** The cells around the Delaunay edge (a, b) of cell c0, in order, if all of them are inner and
- * c0 has the smallest id among them (so that each edge is taken once). */
-bool InnerRingFrom(const InnerCells & inner,
+/** The local index (0 to 5) of the edge joining corners i and j of a cell. */
+int LocalEdge(int i, int j)
+{
+  static constexpr int Table[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 }, { 2, 4, 5, -1 } };
+  return Table[i][j];
+}
+
+/** The cells around the Delaunay edge (a, b) of cell c0, in order, starting across the facet
+ * opposite vertex `first`; true if all of them are inner. Every cell the walk reaches gets the
+ * edge's bit in `walked`, so that each ring is walked once (from its smallest cell, the first the
+ * caller reaches) or, if it is not all inner, at most once from each side of its outer cells. */
+bool WalkInnerRing(const InnerCells & inner,
                    std::uint32_t c0,
                    std::uint32_t a,
                    std::uint32_t b,
                    std::uint32_t first,
-                   std::vector<std::uint32_t> & ring)
+                   std::vector<std::uint32_t> & ring,
+                   std::vector<std::uint8_t> & walked)
 {
   const auto & v = inner.cells.vertices;
   const auto & n = inner.cells.neighbours;
@@ -84,10 +94,12 @@ bool InnerRingFrom(const InnerCells & inner,
   do
   {
     ring.push_back(cell);
-    int local = 0, other = -1;
+    int local = 0, other = -1, ia = 0, ib = 0;
     for (int k = 0; k < 4; ++k)
     {
       const std::uint32_t w = v[4 * cell + k];
+      ia = w == a ? k : ia;
+      ib = w == b ? k : ib;
       if (w == opposite)
       {
         local = k;
@@ -97,8 +109,9 @@ bool InnerRingFrom(const InnerCells & inner,
         other = k;
       }
     }
+    walked[cell] |= std::uint8_t(1u << LocalEdge(ia, ib));
     const std::uint32_t next = n[4 * cell + local];
-    if (!inner.IsInner(next) || next < c0)
+    if (!inner.IsInner(next))
     {
       return false;
     }
@@ -286,6 +299,7 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
   }
   // Polygons: dual to the Delaunay edges whose cells are all inner.
   std::vector<std::uint32_t> ring, polygon;
+  std::vector<std::uint8_t> walked(n, 0); // by cell: bit e, its local edge e has been walked
   for (std::uint32_t c = 0; c < n; ++c)
   {
     if (!inner.inner[c])
@@ -302,7 +316,7 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
         {
           ++k;
         }
-        if (!InnerRingFrom(inner, c, v[i], v[j], v[k], ring))
+        if ((walked[c] >> LocalEdge(i, j) & 1u) || !WalkInnerRing(inner, c, v[i], v[j], v[k], ring, walked))
         {
           continue;
         }
