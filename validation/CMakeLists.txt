@@ -1,12 +1,31 @@
 # The validation suite: results against marching cubes on analytic phantoms.
+
+# The surface peers (VTK's marching cubes and flying edges, ITK's BinaryMask3DMeshSource) on the
+# toolkit's voxels, for the programs below.
+add_library(DcisoValidationPeers STATIC dcisoValidationPeers.cxx)
+target_include_directories(DcisoValidationPeers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(DcisoValidationPeers PUBLIC DcisoCommon ${ITK_LIBRARIES} ${VTK_LIBRARIES} PRIVATE dciso_warnings)
 add_executable(dciso-validate-conformity dcisoValidateConformity.cxx)
 target_link_libraries(dciso-validate-conformity PRIVATE
-  DcisoIsoSurface DcisoDelaunay DcisoSyntheticDatasets DcisoMeshAnalysis ${VTK_LIBRARIES} dciso_warnings)
+  DcisoIsoSurface DcisoDelaunay DcisoSyntheticDatasets DcisoMeshAnalysis DcisoValidationPeers dciso_warnings)
 vtk_module_autoinit(TARGETS dciso-validate-conformity MODULES ${VTK_LIBRARIES})
 if(DCISO_BUILD_TESTING)
   # A small run keeps it working; docs/conformity.md comes from the full one (see validation/README.md).
   add_test(NAME validation.conformity.small COMMAND dciso-validate-conformity --scale 0.5)
   set_tests_properties(validation.conformity.small PROPERTIES LABELS validation TIMEOUT 900)
+endif()
+
+# Every surface case against its analytic truth, through the toolkit and its peers (marching
+# cubes, flying edges, ITK's BinaryMask3DMeshSource): docs/validation/REPORT.md.
+add_executable(dciso-validate-surfaces dcisoValidateSurfaces.cxx dcisoValidationCases.cxx)
+target_link_libraries(dciso-validate-surfaces PRIVATE
+  DcisoIsoSurface DcisoDelaunay DcisoDigitalTopology DcisoSyntheticDatasets DcisoMeshAnalysis DcisoValidationPeers
+  dciso_warnings)
+vtk_module_autoinit(TARGETS dciso-validate-surfaces MODULES ${VTK_LIBRARIES})
+if(DCISO_BUILD_TESTING)
+  # The checks at 24 voxels across (every case, all pairs, both modes; about a minute).
+  add_test(NAME validation.surfaces.small COMMAND dciso-validate-surfaces --resolutions 24 --check)
+  set_tests_properties(validation.surfaces.small PROPERTIES LABELS validation TIMEOUT 900)
 endif()
 
 # The independent check of a written surface: CGAL's or VTK's reader, a fresh CGAL triangulation,

@@ -7,20 +7,14 @@
 #include "dcisoDelaunayTriangulation.h"
 #include "dcisoIsoSurfaceExtractor.h"
 #include "dcisoSurfaceMeshAnalysis.h"
+#include "dcisoValidationPeers.h"
 #include "itkImplicitShapeImageSource.h"
 
-#include <vtkCellArray.h>
-#include <vtkFlyingEdges3D.h>
-#include <vtkFloatArray.h>
-#include <vtkImageData.h>
-#include <vtkPointData.h>
-#include <vtkPolyData.h>
 #include <vtkSMPTools.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <map>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -103,54 +97,18 @@ std::string Percent(double share)
   return buffer;
 }
 
-/** Marching cubes on the same volume: its vertices and triangles, in index * spacing coordinates. */
+/** Flying edges on the same volume (padded, physical points, coincident points merged). */
 dciso::DelaunayConformity MarchingCubesConformity(const Phantom & phantom)
 {
   const auto size = phantom.image->GetLargestPossibleRegion().GetSize();
-  auto data = vtkSmartPointer<vtkImageData>::New();
-  data->SetDimensions(int(size[0]), int(size[1]), int(size[2]));
-  data->SetSpacing(phantom.image->GetSpacing()[0], phantom.image->GetSpacing()[1], phantom.image->GetSpacing()[2]);
-  auto scalars = vtkSmartPointer<vtkFloatArray>::New();
-  scalars->SetArray(phantom.image->GetBufferPointer(), vtkIdType(size[0] * size[1] * size[2]), 1);
-  data->GetPointData()->SetScalars(scalars);
-  auto mc = vtkSmartPointer<vtkFlyingEdges3D>::New();
-  mc->SetInputData(data);
-  mc->SetValue(0, phantom.level);
-  mc->ComputeNormalsOff();
-  mc->Update();
-  vtkPolyData * poly = mc->GetOutput();
-  std::vector<double> points(3 * poly->GetNumberOfPoints());
-  std::vector<std::uint32_t> triangles;
-  for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i)
-  {
-    poly->GetPoint(i, &points[3 * i]);
-  }
-  // Marching cubes puts coincident vertices where a voxel equals the level: merge them, and drop
-  // the triangles that collapse (the Delaunay triangulation needs distinct points).
-  std::map<std::array<double, 3>, std::uint32_t> unique;
-  std::vector<std::uint32_t> remap(poly->GetNumberOfPoints());
-  std::vector<double> merged;
-  for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i)
-  {
-    const std::array<double, 3> key{ points[3 * i], points[3 * i + 1], points[3 * i + 2] };
-    const auto [it, inserted] = unique.emplace(key, static_cast<std::uint32_t>(merged.size() / 3));
-    if (inserted)
-    {
-      merged.insert(merged.end(), key.begin(), key.end());
-    }
-    remap[i] = it->second;
-  }
-  auto ids = vtkSmartPointer<vtkIdList>::New();
-  poly->GetPolys()->InitTraversal();
-  while (poly->GetPolys()->GetNextCell(ids))
-  {
-    const std::uint32_t a = remap[ids->GetId(0)], b = remap[ids->GetId(1)], c = remap[ids->GetId(2)];
-    if (a != b && b != c && a != c)
-    {
-      triangles.insert(triangles.end(), { a, b, c });
-    }
-  }
-  return dciso::MeasureDelaunayConformity(merged, triangles);
+  const auto & spacing = phantom.image->GetSpacing();
+  const auto surface =
+    dciso::validation::ExtractPeerSurface(dciso::validation::Peer::FlyingEdges,
+                                          phantom.image->GetBufferPointer(),
+                                          { size[0], size[1], size[2] },
+                                          phantom.level,
+                                          dciso::IndexToPhysical::FromSpacing({ spacing[0], spacing[1], spacing[2] }));
+  return dciso::MeasureDelaunayConformity(surface.points, surface.triangles);
 }
 } // namespace
 
