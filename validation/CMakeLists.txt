@@ -37,7 +37,8 @@ vtk_module_autoinit(TARGETS dciso-check-written-mesh MODULES ${VTK_LIBRARIES})
 # The skeleton against the analytic medial sheet of an ellipsoid, as the resolution grows.
 add_executable(dciso-validate-skeleton dcisoValidateSkeleton.cxx)
 target_link_libraries(dciso-validate-skeleton PRIVATE
-  DcisoIsoSurface DcisoVolume DcisoSkeleton DcisoSyntheticDatasets dciso_warnings)
+  DcisoIsoSurface DcisoVolume DcisoSkeleton DcisoDelaunay DcisoSyntheticDatasets DcisoValidationPeers dciso_warnings)
+vtk_module_autoinit(TARGETS dciso-validate-skeleton MODULES ${VTK_LIBRARIES})
 if(DCISO_BUILD_TESTING)
   # The convergence goals at 24, 48 and 96 voxels across (about 5 s); docs/skeleton.md has 192.
   add_test(NAME validation.skeleton.ellipsoid COMMAND dciso-validate-skeleton --check --resolutions 24,48,96)

@@ -6,9 +6,18 @@
 // the skeleton, prunes it, and measures both one-sided Hausdorff distances between the skeleton
 // (its polygons and edges sampled, not only its vertices) and the elliptic disc z = 0,
 // x^2/A^2 + y^2/B^2 <= 1, A = (a^2 - c^2)/a, B = (b^2 - c^2)/b. Distances are in voxels.
+//
+// With --method circumcentre-inside, the peer the way VMTK builds a skeleton: the Delaunay
+// triangulation of the marching-cubes vertices (vtkFlyingEdges3D), a tetrahedron being inner when
+// its circumcentre lies inside the surface (here: the image, trilinearly interpolated, at or above
+// the level), then the same Voronoi dual and pruning. It shows what the Delaunay constraint buys.
+#include "dcisoDelaunayCells.h"
+#include "dcisoDelaunayTriangulation.h"
+#include "dcisoInnerCells.h"
 #include "dcisoMedialAxis.h"
 #include "dcisoMedialBalls.h"
 #include "dcisoSkeletonSampling.h"
+#include "dcisoValidationPeers.h"
 #include "dcisoVoronoiSkeleton.h"
 #include "itkDelaunayConformingIsoSurfaceFilter.h"
 #include "itkImplicitShapeImageSource.h"
@@ -51,8 +60,89 @@ struct Row
   double reconstruction;
 };
 
+enum class Method
+{
+  Ours,              // the conforming surface's own triangulation, cells inner by the surface
+  CircumcentreInside // the peer: marching-cubes vertices, cells inner by their circumcentre
+};
+
+/** The image, trilinearly interpolated at index coordinates x, or -infinity outside the grid. */
+double Interpolate(const ImageType * image, const std::array<double, 3> & x)
+{
+  const auto size = image->GetLargestPossibleRegion().GetSize();
+  std::array<std::size_t, 3> low;
+  std::array<double, 3> t;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(x[a] >= 0 && x[a] <= double(size[a] - 1)))
+    {
+      return -HUGE_VAL;
+    }
+    low[a] = std::min(static_cast<std::size_t>(x[a]), std::size_t(size[a] - 2));
+    t[a] = x[a] - double(low[a]);
+  }
+  double value = 0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    double w = 1;
+    std::size_t offset = 0, stride = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      const int bit = corner >> a & 1;
+      w *= bit ? t[a] : 1 - t[a];
+      offset += (low[a] + bit) * stride;
+      stride *= size[a];
+    }
+    value += w * image->GetBufferPointer()[offset];
+  }
+  return value;
+}
+
+/** The toolkit's skeleton: the conforming surface, its inner cells, their Voronoi dual. */
+dciso::VoronoiSkeleton OurSkeleton(const ImageType * image, std::size_t & surfaceVertices)
+{
+  auto surface = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
+  surface->SetInput(image);
+  surface->SetLevel(100);
+  surface->Update();
+  auto volume = itk::InnerDelaunayTetrahedraFilter<dciso::SurfaceMesh>::New();
+  volume->SetInput(surface->GetOutput());
+  volume->SetDelaunayTriangulation(surface->GetDelaunayTriangulation());
+  volume->Update();
+  const std::vector<double> points = dciso::ToArrays(surface->GetOutput()).points;
+  surfaceVertices = points.size() / 3;
+  return dciso::BuildVoronoiSkeleton(*volume->GetInnerCells(), points.data());
+}
+
+/** The peer's skeleton (see the file's comment). */
+dciso::VoronoiSkeleton PeerSkeleton(const ImageType * image, double h, std::size_t & surfaceVertices)
+{
+  const auto region = image->GetLargestPossibleRegion().GetSize();
+  const auto surface = dciso::validation::ExtractPeerSurface(dciso::validation::Peer::FlyingEdges,
+                                                             image->GetBufferPointer(),
+                                                             { region[0], region[1], region[2] },
+                                                             100,
+                                                             dciso::IndexToPhysical::FromSpacing({ h, h, h }));
+  surfaceVertices = surface.points.size() / 3;
+  const auto delaunay = dciso::DelaunayTriangulation::Build(surface.points.data(), surfaceVertices);
+  dciso::InnerCells inner;
+  inner.cells = dciso::ExportCells(*delaunay);
+  const std::size_t n = inner.cells.NumberOfCells();
+  const std::vector<std::uint8_t> all(n, 1);
+  dciso::ComputeCellGeometry(inner.cells, surface.points.data(), all.data());
+  inner.inner.resize(n);
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    const double * x = &inner.cells.circumcentres[3 * c];
+    inner.inner[c] = Interpolate(image, { x[0] / h, x[1] / h, x[2] / h }) >= 100 ? 1 : 0;
+    inner.numberOfInnerCells += inner.inner[c];
+  }
+  return dciso::BuildVoronoiSkeleton(inner, surface.points.data());
+}
+
 Row Measure(const dciso::Vector3 & semiAxes,
             int across,
+            Method method,
             dciso::PruningScore score,
             double threshold,
             bool thresholdInVoxels)
@@ -72,16 +162,9 @@ Row Measure(const dciso::Vector3 & semiAxes,
   source->SetSemiAxes(semiAxes);
   source->SetCenter(center);
   const auto image = dciso::RenderPhantom(source.GetPointer(), size, { h, h, h });
-  auto surface = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
-  surface->SetInput(image);
-  surface->SetLevel(100);
-  surface->Update();
-  auto volume = itk::InnerDelaunayTetrahedraFilter<dciso::SurfaceMesh>::New();
-  volume->SetInput(surface->GetOutput());
-  volume->SetDelaunayTriangulation(surface->GetDelaunayTriangulation());
-  volume->Update();
-  const std::vector<double> points = dciso::ToArrays(surface->GetOutput()).points;
-  const auto skeleton = dciso::BuildVoronoiSkeleton(*volume->GetInnerCells(), points.data());
+  std::size_t surfaceVertices = 0;
+  const auto skeleton =
+    method == Method::Ours ? OurSkeleton(image, surfaceVertices) : PeerSkeleton(image, h, surfaceVertices);
   const double t = threshold == 0 ? dciso::DefaultPruningLambda(h) : thresholdInVoxels ? threshold * h : threshold;
   const auto pruned = dciso::PruneSkeleton(skeleton, score, t);
   // Both ways, sampled at a tenth of a voxel on the skeleton and a quarter on the sheet.
@@ -103,7 +186,7 @@ Row Measure(const dciso::Vector3 & semiAxes,
   Row r;
   r.across = across;
   r.voxel = h;
-  r.surfaceVertices = points.size() / 3;
+  r.surfaceVertices = surfaceVertices;
   r.vertices = skeleton.NumberOfVertices();
   r.edges = skeleton.NumberOfEdges();
   r.polygons = skeleton.NumberOfPolygons();
@@ -171,12 +254,23 @@ int main(int argc, char * argv[])
   dciso::Vector3 semiAxes{ 12, 8, 5 };
   dciso::PruningScore score = dciso::PruningScore::Lambda;
   bool check = false;
+  Method method = Method::Ours;
   std::string csvPath;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
     if (arg == "--check")
       check = true;
+    else if (arg == "--method" && i + 1 < argc)
+    {
+      const std::string m = argv[++i];
+      if (m != "ours" && m != "circumcentre-inside")
+      {
+        std::cerr << "--method is ours or circumcentre-inside\n";
+        return 2;
+      }
+      method = m == "ours" ? Method::Ours : Method::CircumcentreInside;
+    }
     else if (arg == "--csv" && i + 1 < argc)
       csvPath = argv[++i];
     else if (arg == "--resolutions" && i + 1 < argc)
@@ -208,7 +302,7 @@ int main(int argc, char * argv[])
       std::cerr
         << "usage: dciso-validate-skeleton [--check] [--csv FILE] [--resolutions 24,48,96] [--score lambda|angle]\n"
            "         [--thresholds 0 (0: the default lambda; else lambda in voxels, angle in degrees)]\n"
-           "         [--semi-axes 12,8,5]\n";
+           "         [--semi-axes 12,8,5] [--method ours|circumcentre-inside]\n";
       return 2;
     }
   }
@@ -233,7 +327,7 @@ int main(int argc, char * argv[])
     std::vector<Row> rows;
     for (const double across : resolutions)
     {
-      const Row r = Measure(semiAxes, int(across), score, threshold, score == dciso::PruningScore::Lambda);
+      const Row r = Measure(semiAxes, int(across), method, score, threshold, score == dciso::PruningScore::Lambda);
       rows.push_back(r);
       std::printf(
         "| %d | %.4g | %.3g %s | %zu | %zu / %zu / %zu | %lld | %zu | %lld | %.3f | %.3f | %.3f | %.2f %% | %.1f |\n",

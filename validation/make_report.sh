@@ -10,11 +10,13 @@ out=docs/validation
 mkdir -p "$out/figures"
 tables=$(mktemp)
 skeleton=$(mktemp)
-trap 'rm -f "$tables" "$skeleton"' EXIT
+peer=$(mktemp)
+trap 'rm -f "$tables" "$skeleton" "$peer"' EXIT
 echo "surfaces at $resolutions voxels across (progress below)" >&2
 "$build/bin/dciso-validate-surfaces" --resolutions "$resolutions" --csv "$out/surfaces.csv" > "$tables"
 echo "skeleton convergence" >&2
 "$build/bin/dciso-validate-skeleton" --resolutions "$resolutions" --csv "$out/skeleton.csv" > "$skeleton"
+"$build/bin/dciso-validate-skeleton" --resolutions "$resolutions" --method circumcentre-inside > "$peer"
 {
   cat <<HEADER
 # Validation report
@@ -49,7 +51,36 @@ HEADER
   echo
   echo "## The skeleton against the analytic medial sheet"
   echo
+  cat <<TEXT
+The grey ellipsoid 12 x 8 x 5 mm (\`dciso-validate-skeleton\`): the pruned skeleton (default
+lambda) against the disc z = 0, x^2/A^2 + y^2/B^2 <= 1, both one-sided Hausdorff distances in
+voxels, its Euler characteristic (the ball's is 1) and the share of the object's voxels on which
+the union of its balls agrees with the object.
+
+The toolkit (the conforming surface's own triangulation, its inner cells):
+
+TEXT
   cat "$skeleton"
+  cat <<TEXT
+
+The peer, built the way VMTK builds a skeleton: the Delaunay triangulation of the marching-cubes
+vertices (\`vtkFlyingEdges3D\`), a tetrahedron inner when its circumcentre lies inside the surface
+(the image, trilinearly interpolated, at or above the level), then the same Voronoi dual and
+pruning:
+
+TEXT
+  cat "$peer"
+  cat <<TEXT
+
+On this smooth ellipsoid the two agree once pruned: the same distances to within a few
+thousandths of a voxel and the ball's Euler characteristic for both; the peer's unpruned skeleton
+has fewer polygons (cells whose centre falls outside are dropped). What the Delaunay constraint
+guarantees, a solid bounded by the surface itself and hence the surface's homotopy type, is not
+exercised by a convex shape; thin and noisy structures would, and are not in this table yet.
+
+No voxel-thinning peer: ITK's 3D thinning (BinaryThinningImageFilter3D) is a remote module that
+Debian's ITK 5.2 does not package, and its BinaryThinningImageFilter is two-dimensional.
+TEXT
   echo
   cat "$tables"
 } > "$out/REPORT.md"
