@@ -46,3 +46,7 @@ if(DCISO_BUILD_TESTING)
            COMMAND dciso-validate-skeleton --check --resolutions 24,48,96 --semi-axes 12,6,6)
   set_tests_properties(validation.skeleton.ellipsoid validation.skeleton.prolate PROPERTIES LABELS validation TIMEOUT 600)
 endif()
+
+# The local thickness of a slab, a cylinder and a sphere against their analytic thickness.
+add_executable(dciso-validate-thickness dcisoValidateThickness.cxx)
+target_link_libraries(dciso-validate-thickness PRIVATE DcisoIsoSurface DcisoVolume DcisoSkeleton dciso_warnings)

@@ -11,12 +11,15 @@ mkdir -p "$out/figures"
 tables=$(mktemp)
 skeleton=$(mktemp)
 peer=$(mktemp)
-trap 'rm -f "$tables" "$skeleton" "$peer"' EXIT
+thickness=$(mktemp)
+trap 'rm -f "$tables" "$skeleton" "$peer" "$thickness"' EXIT
 echo "surfaces at $resolutions voxels across (progress below)" >&2
 "$build/bin/dciso-validate-surfaces" --resolutions "$resolutions" --csv "$out/surfaces.csv" > "$tables"
 echo "skeleton convergence" >&2
 "$build/bin/dciso-validate-skeleton" --resolutions "$resolutions" --csv "$out/skeleton.csv" > "$skeleton"
 "$build/bin/dciso-validate-skeleton" --resolutions "$resolutions" --method circumcentre-inside > "$peer"
+echo "thickness" >&2
+"$build/bin/dciso-validate-thickness" > "$thickness"
 {
   cat <<HEADER
 # Validation report
@@ -81,6 +84,17 @@ exercised by a convex shape; thin and noisy structures would, and are not in thi
 No voxel-thinning peer: ITK's 3D thinning (BinaryThinningImageFilter3D) is a remote module that
 Debian's ITK 5.2 does not package, and its BinaryThinningImageFilter is two-dimensional.
 TEXT
+  cat <<TEXT
+
+## Local thickness against analytic truth
+
+\`dciso-validate-thickness\`: the diameter of the largest ball of the (unpruned) skeleton that holds
+each inner voxel, against the solid's thickness: a slab on the middle 80 % of its extent, a
+cylinder on the middle 80 % of its length, a sphere everywhere. The largest errors are voxels just
+inside the polygonal surface that only a smaller ball reaches.
+
+TEXT
+  cat "$thickness"
   echo
   cat "$tables"
 } > "$out/REPORT.md"
