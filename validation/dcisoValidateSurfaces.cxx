@@ -292,6 +292,55 @@ void WriteCsvRows(std::ostream & csv, const ValidationCase & c, const std::vecto
   }
 }
 
+/** One line on stderr, redrawn: a bar of the cases done, the count and the case's name. */
+void ShowProgress(std::size_t done, std::size_t total, const std::string & name)
+{
+  constexpr int Width = 30;
+  const int filled = total ? int(Width * done / total) : Width;
+  std::cerr << "\r[" << std::string(filled, '#') << std::string(Width - filled, '.') << "] " << done << "/" << total
+            << " " << name << "\033[K" << std::flush;
+}
+
+/** The cases whose name contains one of the comma-separated `filters` (all if empty); throws if a
+ * filter matches no case. */
+std::vector<ValidationCase> SelectCases(std::vector<ValidationCase> cases, const std::string & filters)
+{
+  if (filters.empty())
+  {
+    return cases;
+  }
+  std::vector<std::string> wanted;
+  std::stringstream in(filters);
+  for (std::string item; std::getline(in, item, ',');)
+  {
+    wanted.push_back(item);
+  }
+  std::vector<ValidationCase> out;
+  for (const std::string & w : wanted)
+  {
+    bool found = false;
+    for (const ValidationCase & c : cases)
+    {
+      if (c.name.find(w) != std::string::npos)
+      {
+        found = true;
+        if (std::none_of(out.begin(), out.end(), [&](const ValidationCase & o) { return o.name == c.name; }))
+        {
+          out.push_back(c);
+        }
+      }
+    }
+    if (!found)
+    {
+      throw std::invalid_argument("no case named like '" + w +
+                                  "' (the cases: grey ellipsoid, binary ellipsoid, "
+                                  "partial-volume ellipsoid, prolate spheroid, oblate spheroid, torus, double torus, "
+                                  "label map, bone, uniform noise)");
+    }
+  }
+  return out;
+}
+
 std::vector<unsigned> ParseResolutions(const std::string & text)
 {
   std::vector<unsigned> out;
@@ -312,7 +361,7 @@ std::vector<unsigned> ParseResolutions(const std::string & text)
 int main(int argc, char * argv[])
 {
   std::vector<unsigned> resolutions{ 24, 48, 96 };
-  std::string csvPath;
+  std::string csvPath, caseFilter;
   bool check = false;
   try
   {
@@ -324,9 +373,12 @@ int main(int argc, char * argv[])
         csvPath = argv[++i];
       else if (std::strcmp(argv[i], "--check") == 0)
         check = true;
+      else if (std::strcmp(argv[i], "--cases") == 0 && i + 1 < argc)
+        caseFilter = argv[++i];
       else
       {
-        std::cerr << "usage: dciso-validate-surfaces [--resolutions N,N,...] [--csv FILE] [--check]\n";
+        std::cerr << "usage: dciso-validate-surfaces [--resolutions N,N,...] [--cases NAME,NAME,...] [--csv FILE] "
+                     "[--check]\n";
         return 2;
       }
     }
@@ -348,12 +400,21 @@ int main(int argc, char * argv[])
     }
     WriteCsvHeader(csv);
   }
-  const std::vector<ValidationCase> cases = MakeValidationCases(resolutions);
+  std::vector<ValidationCase> cases;
+  try
+  {
+    cases = SelectCases(MakeValidationCases(resolutions), caseFilter);
+  }
+  catch (const std::exception & e)
+  {
+    std::cerr << "dciso-validate-surfaces: " << e.what() << "\n";
+    return 2;
+  }
   std::cout << "## The surface tables\n";
   int failures = 0;
   for (std::size_t k = 0; k < cases.size(); ++k)
   {
-    std::cerr << "[" << k + 1 << "/" << cases.size() << "] " << cases[k].name << std::endl;
+    ShowProgress(k, cases.size(), cases[k].name);
     const std::vector<Measures> rows = RunCase(cases[k]);
     PrintTable(cases[k], rows);
     if (csv.is_open())
@@ -366,10 +427,12 @@ int main(int argc, char * argv[])
       if (!failure.empty())
       {
         ++failures;
-        std::cerr << cases[k].name << ", " << m.method.mode << " " << m.method.pair << ":" << failure << "\n";
+        std::cerr << "\n" << cases[k].name << ", " << m.method.mode << " " << m.method.pair << ":" << failure << "\n";
       }
     }
   }
+  ShowProgress(cases.size(), cases.size(), "done");
+  std::cerr << "\n";
   if (failures > 0)
   {
     std::cerr << failures << " surfaces of the toolkit failed the checks\n";
