@@ -1,13 +1,16 @@
 # The validation suite: results against marching cubes on analytic phantoms.
 
-# The surface peers (VTK's marching cubes and flying edges, ITK's BinaryMask3DMeshSource) on the
-# toolkit's voxels, for the programs below.
-add_library(DcisoValidationPeers STATIC dcisoValidationPeers.cxx)
-target_include_directories(DcisoValidationPeers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(DcisoValidationPeers PUBLIC DcisoCommon ${ITK_LIBRARIES} ${VTK_LIBRARIES} PRIVATE dciso_warnings)
+# What the programs below share: the surface peers (VTK's marching cubes and flying edges, ITK's
+# BinaryMask3DMeshSource) on the toolkit's voxels, the cases, and the two skeletons compared.
+add_library(DcisoValidationSupport STATIC dcisoValidationPeers.cxx dcisoValidationCases.cxx dcisoValidationSkeletons.cxx)
+target_include_directories(DcisoValidationSupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(DcisoValidationSupport
+  PUBLIC DcisoIsoSurface DcisoDelaunay DcisoVolume DcisoSkeleton DcisoMeshAnalysis DcisoSyntheticDatasets
+         ${ITK_LIBRARIES} ${VTK_LIBRARIES}
+  PRIVATE dciso_warnings)
 add_executable(dciso-validate-conformity dcisoValidateConformity.cxx)
 target_link_libraries(dciso-validate-conformity PRIVATE
-  DcisoIsoSurface DcisoDelaunay DcisoSyntheticDatasets DcisoMeshAnalysis DcisoValidationPeers dciso_warnings)
+  DcisoIsoSurface DcisoDelaunay DcisoSyntheticDatasets DcisoMeshAnalysis DcisoValidationSupport dciso_warnings)
 vtk_module_autoinit(TARGETS dciso-validate-conformity MODULES ${VTK_LIBRARIES})
 if(DCISO_BUILD_TESTING)
   # A small run keeps it working; docs/conformity.md comes from the full one (see validation/README.md).
@@ -17,9 +20,9 @@ endif()
 
 # Every surface case against its analytic truth, through the toolkit and its peers (marching
 # cubes, flying edges, ITK's BinaryMask3DMeshSource): docs/validation/REPORT.md.
-add_executable(dciso-validate-surfaces dcisoValidateSurfaces.cxx dcisoValidationCases.cxx)
+add_executable(dciso-validate-surfaces dcisoValidateSurfaces.cxx)
 target_link_libraries(dciso-validate-surfaces PRIVATE
-  DcisoIsoSurface DcisoDelaunay DcisoDigitalTopology DcisoSyntheticDatasets DcisoMeshAnalysis DcisoValidationPeers
+  DcisoIsoSurface DcisoDelaunay DcisoDigitalTopology DcisoSyntheticDatasets DcisoMeshAnalysis DcisoValidationSupport
   dciso_warnings)
 vtk_module_autoinit(TARGETS dciso-validate-surfaces MODULES ${VTK_LIBRARIES})
 if(DCISO_BUILD_TESTING)
@@ -37,16 +40,21 @@ vtk_module_autoinit(TARGETS dciso-check-written-mesh MODULES ${VTK_LIBRARIES})
 # The skeleton against the analytic medial sheet of an ellipsoid, as the resolution grows.
 add_executable(dciso-validate-skeleton dcisoValidateSkeleton.cxx)
 target_link_libraries(dciso-validate-skeleton PRIVATE
-  DcisoIsoSurface DcisoVolume DcisoSkeleton DcisoDelaunay DcisoSyntheticDatasets DcisoValidationPeers dciso_warnings)
+  DcisoIsoSurface DcisoVolume DcisoSkeleton DcisoDelaunay DcisoSyntheticDatasets DcisoValidationSupport dciso_warnings)
 vtk_module_autoinit(TARGETS dciso-validate-skeleton MODULES ${VTK_LIBRARIES})
 if(DCISO_BUILD_TESTING)
   # The convergence goals at 24, 48 and 96 voxels across (about 5 s); docs/skeleton.md has 192.
   add_test(NAME validation.skeleton.ellipsoid COMMAND dciso-validate-skeleton --check --resolutions 24,48,96)
   add_test(NAME validation.skeleton.prolate
            COMMAND dciso-validate-skeleton --check --resolutions 24,48,96 --semi-axes 12,6,6)
-  set_tests_properties(validation.skeleton.ellipsoid validation.skeleton.prolate PROPERTIES LABELS validation TIMEOUT 600)
+  # The toolkit's skeleton has the solid's Euler characteristic on the torus, the double torus, the
+  # bone phantoms and noise (the VMTK-style peer does not on bone and noise; about 15 s).
+  add_test(NAME validation.skeleton.homotopy COMMAND dciso-validate-skeleton --homotopy)
+  set_tests_properties(validation.skeleton.ellipsoid validation.skeleton.prolate validation.skeleton.homotopy
+                       PROPERTIES LABELS validation TIMEOUT 600)
 endif()
 
 # The local thickness of a slab, a cylinder and a sphere against their analytic thickness.
 add_executable(dciso-validate-thickness dcisoValidateThickness.cxx)
-target_link_libraries(dciso-validate-thickness PRIVATE DcisoIsoSurface DcisoVolume DcisoSkeleton dciso_warnings)
+target_link_libraries(dciso-validate-thickness PRIVATE DcisoValidationSupport dciso_warnings)
+vtk_module_autoinit(TARGETS dciso-validate-thickness MODULES ${VTK_LIBRARIES})

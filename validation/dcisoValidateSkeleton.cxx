@@ -11,17 +11,13 @@
 // triangulation of the marching-cubes vertices (vtkFlyingEdges3D), a tetrahedron being inner when
 // its circumcentre lies inside the surface (here: the image, trilinearly interpolated, at or above
 // the level), then the same Voronoi dual and pruning. It shows what the Delaunay constraint buys.
-#include "dcisoDelaunayCells.h"
-#include "dcisoDelaunayTriangulation.h"
-#include "dcisoInnerCells.h"
 #include "dcisoMedialAxis.h"
 #include "dcisoMedialBalls.h"
 #include "dcisoSkeletonSampling.h"
-#include "dcisoValidationPeers.h"
+#include "dcisoValidationCases.h"
+#include "dcisoValidationSkeletons.h"
 #include "dcisoVoronoiSkeleton.h"
-#include "itkDelaunayConformingIsoSurfaceFilter.h"
 #include "itkImplicitShapeImageSource.h"
-#include "itkInnerDelaunayTetrahedraFilter.h"
 
 #include <algorithm>
 #include <chrono>
@@ -66,80 +62,6 @@ enum class Method
   CircumcentreInside // the peer: marching-cubes vertices, cells inner by their circumcentre
 };
 
-/** The image, trilinearly interpolated at index coordinates x, or -infinity outside the grid. */
-double Interpolate(const ImageType * image, const std::array<double, 3> & x)
-{
-  const auto size = image->GetLargestPossibleRegion().GetSize();
-  std::array<std::size_t, 3> low;
-  std::array<double, 3> t;
-  for (int a = 0; a < 3; ++a)
-  {
-    if (!(x[a] >= 0 && x[a] <= double(size[a] - 1)))
-    {
-      return -HUGE_VAL;
-    }
-    low[a] = std::min(static_cast<std::size_t>(x[a]), std::size_t(size[a] - 2));
-    t[a] = x[a] - double(low[a]);
-  }
-  double value = 0;
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    double w = 1;
-    std::size_t offset = 0, stride = 1;
-    for (int a = 0; a < 3; ++a)
-    {
-      const int bit = corner >> a & 1;
-      w *= bit ? t[a] : 1 - t[a];
-      offset += (low[a] + bit) * stride;
-      stride *= size[a];
-    }
-    value += w * image->GetBufferPointer()[offset];
-  }
-  return value;
-}
-
-/** The toolkit's skeleton: the conforming surface, its inner cells, their Voronoi dual. */
-dciso::VoronoiSkeleton OurSkeleton(const ImageType * image, std::size_t & surfaceVertices)
-{
-  auto surface = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
-  surface->SetInput(image);
-  surface->SetLevel(100);
-  surface->Update();
-  auto volume = itk::InnerDelaunayTetrahedraFilter<dciso::SurfaceMesh>::New();
-  volume->SetInput(surface->GetOutput());
-  volume->SetDelaunayTriangulation(surface->GetDelaunayTriangulation());
-  volume->Update();
-  const std::vector<double> points = dciso::ToArrays(surface->GetOutput()).points;
-  surfaceVertices = points.size() / 3;
-  return dciso::BuildVoronoiSkeleton(*volume->GetInnerCells(), points.data());
-}
-
-/** The peer's skeleton (see the file's comment). */
-dciso::VoronoiSkeleton PeerSkeleton(const ImageType * image, double h, std::size_t & surfaceVertices)
-{
-  const auto region = image->GetLargestPossibleRegion().GetSize();
-  const auto surface = dciso::validation::ExtractPeerSurface(dciso::validation::Peer::FlyingEdges,
-                                                             image->GetBufferPointer(),
-                                                             { region[0], region[1], region[2] },
-                                                             100,
-                                                             dciso::IndexToPhysical::FromSpacing({ h, h, h }));
-  surfaceVertices = surface.points.size() / 3;
-  const auto delaunay = dciso::DelaunayTriangulation::Build(surface.points.data(), surfaceVertices);
-  dciso::InnerCells inner;
-  inner.cells = dciso::ExportCells(*delaunay);
-  const std::size_t n = inner.cells.NumberOfCells();
-  const std::vector<std::uint8_t> all(n, 1);
-  dciso::ComputeCellGeometry(inner.cells, surface.points.data(), all.data());
-  inner.inner.resize(n);
-  for (std::size_t c = 0; c < n; ++c)
-  {
-    const double * x = &inner.cells.circumcentres[3 * c];
-    inner.inner[c] = Interpolate(image, { x[0] / h, x[1] / h, x[2] / h }) >= 100 ? 1 : 0;
-    inner.numberOfInnerCells += inner.inner[c];
-  }
-  return dciso::BuildVoronoiSkeleton(inner, surface.points.data());
-}
-
 Row Measure(const dciso::Vector3 & semiAxes,
             int across,
             Method method,
@@ -162,9 +84,10 @@ Row Measure(const dciso::Vector3 & semiAxes,
   source->SetSemiAxes(semiAxes);
   source->SetCenter(center);
   const auto image = dciso::RenderPhantom(source.GetPointer(), size, { h, h, h });
-  std::size_t surfaceVertices = 0;
-  const auto skeleton =
-    method == Method::Ours ? OurSkeleton(image, surfaceVertices) : PeerSkeleton(image, h, surfaceVertices);
+  const dciso::validation::SkeletonRun run = method == Method::Ours
+                                               ? dciso::validation::ToolkitSkeleton(image, 100)
+                                               : dciso::validation::CircumcentreInsideSkeleton(image, 100);
+  const dciso::VoronoiSkeleton & skeleton = run.skeleton;
   const double t = threshold == 0 ? dciso::DefaultPruningLambda(h) : thresholdInVoxels ? threshold * h : threshold;
   const auto pruned = dciso::PruneSkeleton(skeleton, score, t);
   // Both ways, sampled at a tenth of a voxel on the skeleton and a quarter on the sheet.
@@ -186,7 +109,7 @@ Row Measure(const dciso::Vector3 & semiAxes,
   Row r;
   r.across = across;
   r.voxel = h;
-  r.surfaceVertices = surfaceVertices;
+  r.surfaceVertices = run.surfaceVertices;
   r.vertices = skeleton.NumberOfVertices();
   r.edges = skeleton.NumberOfEdges();
   r.polygons = skeleton.NumberOfPolygons();
@@ -211,6 +134,49 @@ Row Measure(const dciso::Vector3 & semiAxes,
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
+/** The homotopy check on shapes with holes, thin plates and noise (the torus, the double torus, the
+ * bone phantoms, noise, at 48 voxels across): the Euler characteristic of each skeleton against
+ * the solid's (half the surface's), and the volume of the inner cells against the volume the
+ * surface encloses, for the toolkit and the peer. Returns the toolkit's failures. */
+int CompareHomotopy()
+{
+  std::cout << "| case | method | surface vertices | solid chi (surface / 2) | skeleton chi | pruned chi | inner cells "
+               "volume / enclosed volume |\n|---|---|---|---|---|---|---|\n";
+  int failures = 0;
+  for (const auto & c : dciso::validation::MakeValidationCases({ 48 }))
+  {
+    if (c.family != "torus" && c.family != "double torus" && c.family != "bone" && c.family != "noise")
+    {
+      continue;
+    }
+    const double h = *std::max_element(c.image->GetSpacing().Begin(), c.image->GetSpacing().End());
+    for (const bool ours : { true, false })
+    {
+      const auto run = ours ? dciso::validation::ToolkitSkeleton(c.image, c.level)
+                            : dciso::validation::CircumcentreInsideSkeleton(c.image, c.level);
+      const auto pruned =
+        dciso::PruneSkeleton(run.skeleton, dciso::PruningScore::Lambda, dciso::DefaultPruningLambda(h));
+      const long long solid = run.surfaceEuler / 2;
+      const bool same = run.skeleton.EulerCharacteristic() == solid && pruned.EulerCharacteristic() == solid;
+      failures += ours && !same ? 1 : 0;
+      std::printf("| %s | %s | %zu | %lld | %s%lld%s | %s%lld%s | %.6f |\n",
+                  c.name.c_str(),
+                  ours ? "toolkit" : "circumcentre inside (VMTK-style)",
+                  run.surfaceVertices,
+                  solid,
+                  run.skeleton.EulerCharacteristic() == solid ? "" : "**",
+                  run.skeleton.EulerCharacteristic(),
+                  run.skeleton.EulerCharacteristic() == solid ? "" : "**",
+                  pruned.EulerCharacteristic() == solid ? "" : "**",
+                  pruned.EulerCharacteristic(),
+                  pruned.EulerCharacteristic() == solid ? "" : "**",
+                  run.innerCellsVolume / run.enclosedVolume);
+      std::fflush(stdout);
+    }
+  }
+  return failures;
+}
+
 /** The goals of the skeleton (issue 13), on the rows of one threshold; prints each failure. */
 int CheckGoals(const std::vector<Row> & rows, const dciso::Vector3 & semiAxes)
 {
@@ -261,6 +227,8 @@ int main(int argc, char * argv[])
     const std::string arg = argv[i];
     if (arg == "--check")
       check = true;
+    else if (arg == "--homotopy")
+      return CompareHomotopy() == 0 ? 0 : 1;
     else if (arg == "--method" && i + 1 < argc)
     {
       const std::string m = argv[++i];
@@ -302,7 +270,8 @@ int main(int argc, char * argv[])
       std::cerr
         << "usage: dciso-validate-skeleton [--check] [--csv FILE] [--resolutions 24,48,96] [--score lambda|angle]\n"
            "         [--thresholds 0 (0: the default lambda; else lambda in voxels, angle in degrees)]\n"
-           "         [--semi-axes 12,8,5] [--method ours|circumcentre-inside]\n";
+           "         [--semi-axes 12,8,5] [--method ours|circumcentre-inside]\n"
+           "       dciso-validate-skeleton --homotopy   (torus, double torus, bone, noise: ours and the peer)\n";
       return 2;
     }
   }

@@ -6,8 +6,7 @@
 #include "dcisoMedialBalls.h"
 #include "dcisoVector3.h"
 #include "dcisoVoronoiSkeleton.h"
-#include "itkDelaunayConformingIsoSurfaceFilter.h"
-#include "itkInnerDelaunayTetrahedraFilter.h"
+#include "dcisoValidationSkeletons.h"
 
 #include <algorithm>
 #include <cmath>
@@ -89,17 +88,7 @@ Result Measure(const Solid & solid, double h)
         image->GetBufferPointer()[o] = value;
         inner[o] = value >= 100.0f;
       }
-  auto surface = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
-  surface->SetInput(image);
-  surface->SetLevel(100);
-  surface->Update();
-  auto volume = itk::InnerDelaunayTetrahedraFilter<dciso::SurfaceMesh>::New();
-  volume->SetInput(surface->GetOutput());
-  volume->SetDelaunayTriangulation(surface->GetDelaunayTriangulation());
-  volume->Update();
-  const std::vector<double> points = dciso::ToArrays(surface->GetOutput()).points;
-  const auto skeleton = dciso::BuildVoronoiSkeleton(*volume->GetInnerCells(), points.data());
-  const auto raster = dciso::RasterizeMedialBalls(skeleton, grid, inner);
+  const auto raster = dciso::RasterizeMedialBalls(dciso::validation::ToolkitSkeleton(image, 100).skeleton, grid, inner);
   Result r{ 0, 0, 0, 0 };
   std::size_t within = 0;
   for (std::size_t z = 0; z < size[2]; ++z)

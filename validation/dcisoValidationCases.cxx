@@ -189,13 +189,13 @@ ValidationCase Bone(double porosity)
 {
   TrabecularParameters p;
   p.containerRadius = 10;
-  p.period = 5;
+  p.period = 8; // plates 2 to 3 voxels thick: at 5 mm and porosity 0.8 the blur left 54 vertices
   p.porosity = porosity;
   const double h = 0.25;
   const Grid g = MakeGrid({ 20, 20, 20 }, { h, h, h }, Identity);
   p.center = g.centre;
   ValidationCase c;
-  c.name = "bone, porosity " + std::to_string(porosity).substr(0, 4) + ", blur 0.35 mm, noise 2";
+  c.name = "bone, porosity " + std::to_string(porosity).substr(0, 4) + ", period 8 mm, blur 0.35 mm, noise 2";
   c.family = "bone";
   c.resolution = 80;
   c.image = Render(MakeTrabecularBone(p), g, PhantomRendering::Grey, &c.level, 0.35, 2.0);
@@ -371,7 +371,7 @@ std::vector<ValidationCase> MakeValidationCases(const std::vector<unsigned> & re
     }
   }
   cases.push_back(Bone(0.6));
-  cases.push_back(Bone(0.8));
+  cases.push_back(Bone(0.7));
   {
     auto noise = itk::NoiseImageSource<ImageType>::New();
     ValidationCase c;

@@ -19,13 +19,16 @@ tables=$(mktemp)
 skeleton=$(mktemp)
 peer=$(mktemp)
 thickness=$(mktemp)
-trap 'rm -f "$tables" "$skeleton" "$peer" "$thickness"' EXIT
+homotopy=$(mktemp)
+trap 'rm -f "$tables" "$skeleton" "$peer" "$thickness" "$homotopy"' EXIT
 echo "surfaces at $resolutions voxels across (progress below)" >&2
 "$build/bin/dciso-validate-surfaces" --resolutions "$resolutions" --csv "$out/surfaces.csv" > "$tables"
 echo "skeleton convergence" >&2
 "$build/bin/dciso-validate-skeleton" --resolutions "$resolutions" --csv "$out/skeleton.csv" > "$skeleton"
 "$build/bin/dciso-validate-skeleton" --resolutions "$resolutions" --method circumcentre-inside > "$peer"
 /usr/bin/python3 validation/plot_skeleton_convergence.py "$out/skeleton.csv" "$out/figures/skeleton-convergence.png" >&2
+echo "homotopy" >&2
+"$build/bin/dciso-validate-skeleton" --homotopy > "$homotopy"
 echo "thickness" >&2
 "$build/bin/dciso-validate-thickness" > "$thickness"
 {
@@ -42,8 +45,8 @@ Every case is rendered from an analytic solid (\`validation/dcisoValidationCases
 with semi-axes 12, 8, 5 mm (grey, binary and partial-volume voxels; voxels h x h x 4h; rotated by
 Euler angles 20, 30, 40 degrees under the identity, a y-flipped and an oblique direction matrix),
 spheroids 12 x 6 x 6 and 10 x 10 x 5 mm, a torus (R 9, r 3.5 mm) and a double torus, two disjoint
-balls of a label map extracted by label, at each resolution; and two bone phantoms (porosity 0.6
-and 0.8, blur and noise) and uniform noise, once. Each shape sits a fraction of a voxel off the
+balls of a label map extracted by label, at each resolution; and two bone phantoms (gyroid
+plates, period 8 mm, porosity 0.6 and 0.7, blur and noise, 0.25 mm voxels) and uniform noise, once. Each shape sits a fraction of a voxel off the
 grid's symmetry, under an origin far from 0.
 
 Methods: the toolkit (\`DelaunayConformingIsoSurfaceFilter\`, hull and conforming mode, all four
@@ -90,9 +93,20 @@ TEXT
 
 On this smooth ellipsoid the two agree once pruned: the same distances to within a few
 thousandths of a voxel and the ball's Euler characteristic for both; the peer's unpruned skeleton
-has fewer polygons (cells whose centre falls outside are dropped). What the Delaunay constraint
-guarantees, a solid bounded by the surface itself and hence the surface's homotopy type, is not
-exercised by a convex shape; thin and noisy structures would, and are not in this table yet.
+has fewer polygons (cells whose centre falls outside are dropped). A convex shape does not
+exercise what the Delaunay constraint guarantees: a solid bounded by the surface itself, hence
+the surface's homotopy type. Shapes with holes, plates and noise do
+(\`dciso-validate-skeleton --homotopy\`, 48 voxels across; bold: not the solid's):
+
+TEXT
+  cat "$homotopy"
+  cat <<TEXT
+
+The toolkit's inner cells fill exactly the solid its surface bounds (volume ratio 1 to rounding)
+and its skeleton, pruned or not, has that solid's Euler characteristic on every case. The peer's
+circumcentre test keeps cells that reach outside the surface or leaves holes in it where the
+surface is not made of Delaunay facets: on the noisy bone and on noise its skeleton has another
+Euler characteristic than the solid, and on noise its cells hold 14 % more volume than the surface.
 
 No voxel-thinning peer: ITK's 3D thinning (BinaryThinningImageFilter3D) is a remote module that
 Debian's ITK 5.2 does not package, and its BinaryThinningImageFilter is two-dimensional.

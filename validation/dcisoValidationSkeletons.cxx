@@ -1,0 +1,149 @@
+#include "dcisoValidationSkeletons.h"
+
+#include "dcisoDelaunayCells.h"
+#include "dcisoDelaunayTriangulation.h"
+#include "dcisoInnerCells.h"
+#include "dcisoSurfaceMeshAnalysis.h"
+#include "dcisoValidationPeers.h"
+#include "itkDelaunayConformingIsoSurfaceFilter.h"
+#include "itkInnerDelaunayTetrahedraFilter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace dciso::validation
+{
+namespace
+{
+using ImageType = itk::Image<float, 3>;
+
+IndexToPhysical GeometryOf(const ImageType * image)
+{
+  IndexToPhysical::Vector origin, spacing;
+  IndexToPhysical::Matrix direction;
+  for (unsigned a = 0; a < 3; ++a)
+  {
+    origin[a] = image->GetOrigin()[a];
+    spacing[a] = image->GetSpacing()[a];
+    for (unsigned b = 0; b < 3; ++b)
+    {
+      direction[a][b] = image->GetDirection()[a][b];
+    }
+  }
+  return IndexToPhysical(origin, spacing, direction);
+}
+
+/** The image, trilinearly interpolated at index coordinates x, or -infinity outside the grid. */
+double Interpolate(const ImageType * image, const std::array<double, 3> & x)
+{
+  const auto size = image->GetLargestPossibleRegion().GetSize();
+  std::array<std::size_t, 3> low;
+  std::array<double, 3> t;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(x[a] >= 0 && x[a] <= double(size[a] - 1)))
+    {
+      return -HUGE_VAL;
+    }
+    low[a] = std::min(static_cast<std::size_t>(x[a]), std::size_t(size[a] - 2));
+    t[a] = x[a] - double(low[a]);
+  }
+  double value = 0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    double w = 1;
+    std::size_t offset = 0, stride = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      const int bit = corner >> a & 1;
+      w *= bit ? t[a] : 1 - t[a];
+      offset += (low[a] + bit) * stride;
+      stride *= size[a];
+    }
+    value += w * image->GetBufferPointer()[offset];
+  }
+  return value;
+}
+
+double InnerCellsVolume(const InnerCells & inner, const double * points)
+{
+  double sum = 0;
+  for (std::size_t c = 0; c < inner.cells.NumberOfCells(); ++c)
+  {
+    if (!inner.inner[c])
+    {
+      continue;
+    }
+    const std::uint32_t * v = &inner.cells.vertices[4 * c];
+    const double * p = &points[3 * v[0]];
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        e[k][a] = points[3 * v[k + 1] + a] - p[a];
+      }
+    }
+    sum += (e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) - e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+            e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0])) /
+           6.0;
+  }
+  return sum;
+}
+
+void DescribeSurface(SkeletonRun & run,
+                     const std::vector<double> & points,
+                     const std::vector<std::uint32_t> & triangles)
+{
+  const SurfaceMeshReport report = AnalyzeSurfaceMesh(points, triangles);
+  run.surfaceVertices = points.size() / 3;
+  run.surfaceEuler = report.eulerCharacteristic;
+  run.enclosedVolume = std::abs(report.volume);
+}
+} // namespace
+
+SkeletonRun ToolkitSkeleton(const ImageType * image, double level)
+{
+  auto surface = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
+  surface->SetInput(image);
+  surface->SetLevel(level);
+  surface->Update();
+  auto volume = itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::New();
+  volume->SetInput(surface->GetOutput());
+  volume->SetDelaunayTriangulation(surface->GetDelaunayTriangulation());
+  volume->Update();
+  const MeshArrays arrays = ToArrays(surface->GetOutput());
+  SkeletonRun run;
+  DescribeSurface(run, arrays.points, arrays.triangles);
+  run.innerCellsVolume = InnerCellsVolume(*volume->GetInnerCells(), arrays.points.data());
+  run.skeleton = BuildVoronoiSkeleton(*volume->GetInnerCells(), arrays.points.data());
+  return run;
+}
+
+SkeletonRun CircumcentreInsideSkeleton(const ImageType * image, double level)
+{
+  const auto region = image->GetLargestPossibleRegion().GetSize();
+  const IndexToPhysical geometry = GeometryOf(image);
+  const PeerSurface surface = ExtractPeerSurface(
+    Peer::FlyingEdges, image->GetBufferPointer(), { region[0], region[1], region[2] }, level, geometry);
+  SkeletonRun run;
+  DescribeSurface(run, surface.points, surface.triangles);
+  const auto delaunay = DelaunayTriangulation::Build(surface.points.data(), surface.points.size() / 3);
+  InnerCells inner;
+  inner.cells = ExportCells(*delaunay);
+  const std::size_t n = inner.cells.NumberOfCells();
+  const std::vector<std::uint8_t> all(n, 1);
+  ComputeCellGeometry(inner.cells, surface.points.data(), all.data());
+  inner.inner.resize(n);
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    const double * x = &inner.cells.circumcentres[3 * c];
+    inner.inner[c] = Interpolate(image, geometry.Inverse({ x[0], x[1], x[2] })) >= level ? 1 : 0;
+    inner.numberOfInnerCells += inner.inner[c];
+  }
+  run.innerCellsVolume = InnerCellsVolume(inner, surface.points.data());
+  run.skeleton = BuildVoronoiSkeleton(inner, surface.points.data());
+  return run;
+}
+} // namespace dciso::validation

@@ -1,0 +1,34 @@
+#ifndef dcisoValidationSkeletons_h
+#define dcisoValidationSkeletons_h
+
+// The two skeletons the validation compares, from one grey image:
+// - the toolkit's: the conforming surface, its own Delaunay triangulation, the cells inside the
+//   surface, their Voronoi dual;
+// - the peer, built the way VMTK builds one: the Delaunay triangulation of the marching-cubes
+//   vertices (vtkFlyingEdges3D), a cell inner when its circumcentre is inside (the image,
+//   trilinearly interpolated, at or above the level), the same Voronoi dual.
+
+#include "dcisoVoronoiSkeleton.h"
+
+#include <itkImage.h>
+
+#include <cstddef>
+
+namespace dciso::validation
+{
+struct SkeletonRun
+{
+  VoronoiSkeleton skeleton;
+  std::size_t surfaceVertices{ 0 };
+  /** The surface's Euler characteristic; the solid it bounds has half of it. */
+  long long surfaceEuler{ 0 };
+  /** The volume the surface encloses, and the sum of the inner cells' volumes (equal when the inner
+   * cells are the solid the surface bounds). */
+  double enclosedVolume{ 0 }, innerCellsVolume{ 0 };
+};
+
+SkeletonRun ToolkitSkeleton(const itk::Image<float, 3> * image, double level);
+SkeletonRun CircumcentreInsideSkeleton(const itk::Image<float, 3> * image, double level);
+} // namespace dciso::validation
+
+#endif
