@@ -126,22 +126,6 @@ std::vector<std::uint8_t> InnerVoxels(const ValidationCase & c)
   return inner;
 }
 
-IndexToPhysical GeometryOf(const ImageType * image)
-{
-  IndexToPhysical::Vector origin, spacing;
-  IndexToPhysical::Matrix direction;
-  for (unsigned a = 0; a < 3; ++a)
-  {
-    origin[a] = image->GetOrigin()[a];
-    spacing[a] = image->GetSpacing()[a];
-    for (unsigned b = 0; b < 3; ++b)
-    {
-      direction[a][b] = image->GetDirection()[a][b];
-    }
-  }
-  return IndexToPhysical(origin, spacing, direction);
-}
-
 std::vector<Measures> RunCase(const ValidationCase & c)
 {
   std::vector<Measures> out;

@@ -254,6 +254,22 @@ std::vector<ValidationCase> LabelMap(unsigned resolution)
 }
 } // namespace
 
+IndexToPhysical GeometryOf(const ImageType * image)
+{
+  IndexToPhysical::Vector origin, spacing;
+  IndexToPhysical::Matrix direction;
+  for (unsigned a = 0; a < 3; ++a)
+  {
+    origin[a] = image->GetOrigin()[a];
+    spacing[a] = image->GetSpacing()[a];
+    for (unsigned b = 0; b < 3; ++b)
+    {
+      direction[a][b] = image->GetDirection()[a][b];
+    }
+  }
+  return IndexToPhysical(origin, spacing, direction);
+}
+
 double DistanceToEllipsoid(const Vector3 & local, const Vector3 & semiAxes)
 {
   // The nearest point x of the boundary satisfies x_i = a_i^2 q_i / (t + a_i^2) with

@@ -5,6 +5,7 @@
 // analytically (area, volume, Euler characteristic, the distance of a point to the boundary).
 
 #include "dcisoImplicitShapes.h"
+#include "dcisoIndexToPhysical.h"
 
 #include <itkImage.h>
 
@@ -35,6 +36,9 @@ struct ValidationCase
   /** Distance (mm) of a physical point to the analytic boundary; empty if unknown. */
   std::function<double(const Vector3 &)> distance;
 };
+
+/** The image's index-to-physical map (origin, spacing, direction). */
+IndexToPhysical GeometryOf(const ImageType * image);
 
 /** The exact distance from a point to the boundary of an axis-aligned ellipsoid centred at 0 (its
  * local frame): the root of the Lagrange condition, by bisection. */

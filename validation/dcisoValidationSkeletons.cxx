@@ -4,6 +4,7 @@
 #include "dcisoDelaunayTriangulation.h"
 #include "dcisoInnerCells.h"
 #include "dcisoSurfaceMeshAnalysis.h"
+#include "dcisoValidationCases.h"
 #include "dcisoValidationPeers.h"
 #include "itkDelaunayConformingIsoSurfaceFilter.h"
 #include "itkInnerDelaunayTetrahedraFilter.h"
@@ -17,22 +18,6 @@ namespace dciso::validation
 namespace
 {
 using ImageType = itk::Image<float, 3>;
-
-IndexToPhysical GeometryOf(const ImageType * image)
-{
-  IndexToPhysical::Vector origin, spacing;
-  IndexToPhysical::Matrix direction;
-  for (unsigned a = 0; a < 3; ++a)
-  {
-    origin[a] = image->GetOrigin()[a];
-    spacing[a] = image->GetSpacing()[a];
-    for (unsigned b = 0; b < 3; ++b)
-    {
-      direction[a][b] = image->GetDirection()[a][b];
-    }
-  }
-  return IndexToPhysical(origin, spacing, direction);
-}
 
 /** The image, trilinearly interpolated at index coordinates x, or -infinity outside the grid. */
 double Interpolate(const ImageType * image, const std::array<double, 3> & x)
