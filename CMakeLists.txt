@@ -23,8 +23,17 @@ include(${ITK_USE_FILE})
 find_package(CGAL 5.5 REQUIRED)
 find_package(TBB REQUIRED)
 include(CGAL_TBB_support)
+# The validation report's off-screen renders need VTK's rendering modules, whose Debian config
+# names X11::X11 and GLEW::GLEW without finding them (libx11-dev, libglew-dev). Off by default.
+option(DCISO_RENDER_FIGURES "Build dciso-render-figures (VTK rendering; libglew-dev, libx11-dev, xvfb)" OFF)
+set(DCISO_VTK_RENDERING)
+if(DCISO_RENDER_FIGURES)
+  find_package(X11 REQUIRED)
+  find_package(GLEW REQUIRED)
+  set(DCISO_VTK_RENDERING RenderingCore RenderingOpenGL2 RenderingFreeType IOImage InteractionStyle)
+endif()
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel IOXML IOLegacy IOGeometry IOPLY FiltersCore)
+  CommonCore CommonDataModel IOXML IOLegacy IOGeometry IOPLY FiltersCore ${DCISO_VTK_RENDERING})
 find_package(nlohmann_json 3 REQUIRED)
 
 # Warnings on our own code only (dependencies come in as SYSTEM includes).

@@ -58,3 +58,14 @@ endif()
 add_executable(dciso-validate-thickness dcisoValidateThickness.cxx)
 target_link_libraries(dciso-validate-thickness PRIVATE DcisoValidationSupport dciso_warnings)
 vtk_module_autoinit(TARGETS dciso-validate-thickness MODULES ${VTK_LIBRARIES})
+
+# Off-screen renders of real output for the report (needs a display: xvfb-run); with
+# -DDCISO_RENDER_FIGURES=ON (see the top-level CMakeLists.txt).
+if(DCISO_RENDER_FIGURES)
+  add_executable(dciso-render-figures dcisoRenderFigures.cxx)
+  target_link_libraries(dciso-render-figures PRIVATE DcisoValidationSupport VTK::RenderingCore VTK::RenderingOpenGL2
+                                                     VTK::RenderingFreeType VTK::IOImage VTK::InteractionStyle dciso_warnings)
+  vtk_module_autoinit(TARGETS dciso-render-figures MODULES VTK::RenderingCore VTK::RenderingOpenGL2
+                      VTK::RenderingFreeType VTK::IOImage
+                      VTK::InteractionStyle)
+endif()

@@ -85,6 +85,8 @@ void DescribeSurface(SkeletonRun & run,
   run.surfaceVertices = points.size() / 3;
   run.surfaceEuler = report.eulerCharacteristic;
   run.enclosedVolume = std::abs(report.volume);
+  run.surfacePoints = points;
+  run.surfaceTriangles = triangles;
 }
 } // namespace
 

@@ -13,6 +13,8 @@
 #include <itkImage.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace dciso::validation
 {
@@ -25,6 +27,9 @@ struct SkeletonRun
   /** The volume the surface encloses, and the sum of the inner cells' volumes (equal when the inner
    * cells are the solid the surface bounds). */
   double enclosedVolume{ 0 }, innerCellsVolume{ 0 };
+  /** The surface itself (x, y, z per point; three point ids per triangle), for the renders. */
+  std::vector<double> surfacePoints;
+  std::vector<std::uint32_t> surfaceTriangles;
 };
 
 SkeletonRun ToolkitSkeleton(const itk::Image<float, 3> * image, double level);

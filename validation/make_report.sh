@@ -27,6 +27,11 @@ echo "skeleton convergence" >&2
 "$build/bin/dciso-validate-skeleton" --resolutions "$resolutions" --csv "$out/skeleton.csv" > "$skeleton"
 "$build/bin/dciso-validate-skeleton" --resolutions "$resolutions" --method circumcentre-inside > "$peer"
 /usr/bin/python3 validation/plot_skeleton_convergence.py "$out/skeleton.csv" "$out/figures/skeleton-convergence.png" >&2
+renders="no"
+if [ -x "$build/bin/dciso-render-figures" ] && command -v xvfb-run > /dev/null; then
+  echo "renders" >&2
+  xvfb-run -a "$build/bin/dciso-render-figures" "$out/figures" >&2 && renders="yes"
+fi
 echo "homotopy" >&2
 "$build/bin/dciso-validate-skeleton" --homotopy > "$homotopy"
 echo "thickness" >&2
@@ -100,6 +105,24 @@ the surface's homotopy type. Shapes with holes, plates and noise do
 
 TEXT
   cat "$homotopy"
+  if [ "$renders" = yes ]; then
+    cat <<TEXT
+
+Off-screen renders of the real output (\`dciso-render-figures\`, VTK under xvfb): each surface,
+translucent, with its skeleton pruned by the default lambda; the toolkit on the left, marching
+cubes with the VMTK-style skeleton on the right.
+
+![The grey ellipsoid, 48 voxels across](figures/ellipsoid-skeletons.png)
+
+![The bone phantom, porosity 0.6, 0.25 mm voxels](figures/bone-skeletons.png)
+TEXT
+  else
+    cat <<TEXT
+
+(No renders in this run: configure with \`-DDCISO_RENDER_FIGURES=ON\` after
+\`apt-get install libglew-dev libx11-dev xvfb\`, see validation/README.md.)
+TEXT
+  fi
   cat <<TEXT
 
 The toolkit's inner cells fill exactly the solid its surface bounds (volume ratio 1 to rounding)
