@@ -331,38 +331,32 @@ std::vector<ValidationCase> MakeValidationCases(const std::vector<unsigned> & re
                                 rendering,
                                 n));
     }
-    cases.push_back(Ellipsoid("grey ellipsoid" + at + ", voxels h x h x 4h",
-                              "ellipsoid anisotropic",
-                              axes,
-                              { h, h, 4 * h },
-                              Identity,
-                              Identity,
-                              PhantomRendering::Grey,
-                              n));
-    cases.push_back(Ellipsoid("grey ellipsoid" + at + ", rotated",
-                              "ellipsoid rotated",
-                              axes,
-                              { h, h, h },
-                              Identity,
-                              tilted,
-                              PhantomRendering::Grey,
-                              n));
-    cases.push_back(Ellipsoid("grey ellipsoid" + at + ", rotated, direction y flipped",
-                              "ellipsoid flipped",
-                              axes,
-                              { h, h, h },
-                              FlipY,
-                              tilted,
-                              PhantomRendering::Grey,
-                              n));
-    cases.push_back(Ellipsoid("grey ellipsoid" + at + ", rotated, oblique direction",
-                              "ellipsoid oblique",
-                              axes,
-                              { h, h, h },
-                              oblique,
-                              tilted,
-                              PhantomRendering::Grey,
-                              n));
+    // The grey ellipsoid under other voxels and orientations: name, family, voxel height in h,
+    // direction matrix, rotation of the solid.
+    const struct
+    {
+      const char * name;
+      const char * family;
+      double height;
+      const Matrix & direction;
+      const Matrix & rotation;
+    } variants[] = {
+      { ", voxels h x h x 4h", "ellipsoid anisotropic", 4, Identity, Identity },
+      { ", rotated", "ellipsoid rotated", 1, Identity, tilted },
+      { ", rotated, direction y flipped", "ellipsoid flipped", 1, FlipY, tilted },
+      { ", rotated, oblique direction", "ellipsoid oblique", 1, oblique, tilted },
+    };
+    for (const auto & v : variants)
+    {
+      cases.push_back(Ellipsoid("grey ellipsoid" + at + v.name,
+                                v.family,
+                                axes,
+                                { h, h, v.height * h },
+                                v.direction,
+                                v.rotation,
+                                PhantomRendering::Grey,
+                                n));
+    }
     cases.push_back(Ellipsoid("prolate spheroid 12 x 6 x 6" + at,
                               "prolate spheroid",
                               { 12, 6, 6 },
