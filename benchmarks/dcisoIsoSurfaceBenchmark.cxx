@@ -96,14 +96,20 @@ vtkSmartPointer<vtkImageData> AsVtk(const ImageType * image)
   return data;
 }
 
-void SetCounters(benchmark::State & state, const ImageType * image, double triangles)
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/** Counters of a surface benchmark whose timed loop took `loopSeconds` in all. ns_per_cube is a
+ * plain number of nanoseconds: as an inverted rate Google Benchmark printed 4.66 ns as "4.66s". */
+void SetCounters(benchmark::State & state, const ImageType * image, double triangles, double loopSeconds)
 {
   const auto n = image->GetLargestPossibleRegion().GetSize();
   const double voxels = double(n[0]) * n[1] * n[2];
   const double cubes = double(n[0] - 1) * (n[1] - 1) * (n[2] - 1);
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * voxels));
-  state.counters["ns_per_cube"] =
-    benchmark::Counter(cubes * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_cube"] = loopSeconds * 1e9 / (double(state.iterations()) * cubes);
   state.counters["triangles"] = triangles;
   state.SetComplexityN(static_cast<int64_t>(voxels));
 }
@@ -117,6 +123,7 @@ void BM_HullSurfaceCore(benchmark::State & state, Phantom phantom)
   p.level = 100.0;
   p.pair = dciso::ConnectednessPair::Pair6_18;
   std::size_t triangles = 0;
+  const auto loopStart = std::chrono::steady_clock::now();
   for (auto _ : state)
   {
     const auto mesh =
@@ -124,7 +131,7 @@ void BM_HullSurfaceCore(benchmark::State & state, Phantom phantom)
     triangles = mesh.NumberOfTriangles();
     benchmark::DoNotOptimize(mesh.triangles.data());
   }
-  SetCounters(state, image, double(triangles));
+  SetCounters(state, image, double(triangles), SecondsSince(loopStart));
 }
 
 /** The conforming mode: hull surface, Delaunay triangulation of all C-vertices, facet programme,
@@ -150,6 +157,7 @@ void BM_ConformingSurfaceCore(benchmark::State & state, Phantom phantom)
     threader->SetNumberOfWorkUnits(threads);
   }
   StartFromFreshPages();
+  const auto loopStart = std::chrono::steady_clock::now();
   for (auto _ : state)
   {
     const auto mesh = dciso::ExtractIsoSurface<float>(
@@ -161,7 +169,7 @@ void BM_ConformingSurfaceCore(benchmark::State & state, Phantom phantom)
     triangulation = mesh.triangulationSeconds;
     refinement = mesh.refinementSeconds;
   }
-  SetCounters(state, image, double(triangles));
+  SetCounters(state, image, double(triangles), SecondsSince(loopStart));
   state.counters["steiner_points"] = double(steiner);
   state.counters["facet_share"] = share;
   state.counters["residual_loops"] = double(residual);
@@ -181,12 +189,13 @@ void BM_DelaunayOfSurfaceVertices(benchmark::State & state, Phantom phantom)
   std::vector<double> points(mesh.points.begin(), mesh.points.end());
   std::size_t cells = 0;
   StartFromFreshPages();
+  const auto loopStart = std::chrono::steady_clock::now();
   for (auto _ : state)
   {
     cells = dciso::DelaunayTriangulation::Build(points.data(), points.size() / 3, false, unsigned(state.range(1)))
               ->NumberOfFiniteCells();
   }
-  SetCounters(state, image, double(mesh.NumberOfTriangles()));
+  SetCounters(state, image, double(mesh.NumberOfTriangles()), SecondsSince(loopStart));
   state.counters["vertices"] = double(points.size() / 3);
   state.counters["cells_per_vertex"] = double(cells) / double(points.size() / 3);
 }
@@ -196,6 +205,7 @@ void BM_HullSurfaceFilter(benchmark::State & state, Phantom phantom)
 {
   const auto * image = PhantomImage(Phantom(phantom), unsigned(state.range(0)));
   std::size_t triangles = 0;
+  const auto loopStart = std::chrono::steady_clock::now();
   for (auto _ : state)
   {
     auto filter = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
@@ -206,12 +216,7 @@ void BM_HullSurfaceFilter(benchmark::State & state, Phantom phantom)
     filter->Update();
     triangles = filter->GetOutput()->GetNumberOfCells();
   }
-  SetCounters(state, image, double(triangles));
-}
-
-double SecondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  SetCounters(state, image, double(triangles), SecondsSince(loopStart));
 }
 
 /** The stages after the surface (section 4), each timed, against CGAL's build of the triangulation
@@ -238,6 +243,7 @@ void BM_MedialStages(benchmark::State & state, Phantom phantom)
   double triangulation = 0, volume = 0, skeleton = 0, pruning = 0, thickness = 0, reconstruction = 0;
   std::size_t polygons = 0;
   StartFromFreshPages();
+  const auto loopStart = std::chrono::steady_clock::now();
   for (auto _ : state)
   {
     auto start = std::chrono::steady_clock::now();
@@ -265,7 +271,7 @@ void BM_MedialStages(benchmark::State & state, Phantom phantom)
     reconstruction = SecondsSince(start);
     polygons = pruned.NumberOfPolygons();
   }
-  SetCounters(state, image, double(surface->GetOutput()->GetNumberOfCells()));
+  SetCounters(state, image, double(surface->GetOutput()->GetNumberOfCells()), SecondsSince(loopStart));
   state.counters["vertices"] = double(points.size() / 3);
   state.counters["triangulation_s"] = triangulation;
   state.counters["volume_s"] = volume;
@@ -285,6 +291,7 @@ void BM_Vtk(benchmark::State & state, Phantom phantom)
   const auto * image = PhantomImage(Phantom(phantom), unsigned(state.range(0)));
   auto data = AsVtk(image);
   vtkIdType triangles = 0;
+  const auto loopStart = std::chrono::steady_clock::now();
   for (auto _ : state)
   {
     auto filter = vtkSmartPointer<TVtkFilter>::New();
@@ -295,7 +302,7 @@ void BM_Vtk(benchmark::State & state, Phantom phantom)
     filter->Update();
     triangles = filter->GetOutput()->GetNumberOfPolys();
   }
-  SetCounters(state, image, double(triangles));
+  SetCounters(state, image, double(triangles), SecondsSince(loopStart));
 }
 
 } // namespace
