@@ -23,8 +23,9 @@ class ConflictZone;
  *
  * Vertex i of the triangulation is point i of the input. The CGAL types stay in the .cxx; the
  * later stages (volume, skeleton) reach them through Impl in their own .cxx files, so that the
- * triangulation built for the surface is handed over, never rebuilt. Queries are const and
- * thread-safe. */
+ * triangulation built for the surface is handed over, never rebuilt. IsFacet, IsEdge,
+ * IsFacetInIndexedExtent, Neighbours and VertexPoint may run on several threads at once (CGAL's
+ * own walks around a vertex mark cells in place and may not); Conflicts and the changes may not. */
 class DelaunayTriangulation final : public FacetQuery
 {
 public:

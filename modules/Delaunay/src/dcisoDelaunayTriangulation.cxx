@@ -355,13 +355,19 @@ void DelaunayTriangulation::Renumber(const std::vector<std::uint32_t> & newId)
 
 std::vector<std::uint32_t> DelaunayTriangulation::Neighbours(std::uint32_t id) const
 {
+  // CGAL's finite_adjacent_vertices marks the vertices it visits; its thread-safe variant keeps
+  // them in a local set (the ids are sorted below, so the order it finds them in does not matter).
+  const CgalDelaunay & t = m_Impl->triangulation;
   std::vector<CgalDelaunay::Vertex_handle> adjacent;
-  m_Impl->triangulation.finite_adjacent_vertices(m_Impl->vertex[id], std::back_inserter(adjacent));
+  t.tds().adjacent_vertices_threadsafe(m_Impl->vertex[id], std::back_inserter(adjacent));
   std::vector<std::uint32_t> ids;
   ids.reserve(adjacent.size());
   for (const auto & v : adjacent)
   {
-    ids.push_back(v->info());
+    if (v != t.infinite_vertex())
+    {
+      ids.push_back(v->info());
+    }
   }
   // In id order: CGAL's order follows its cells' memory, which a parallel build leaves to the
   // thread schedule, and the refinement must not depend on it.
@@ -394,11 +400,55 @@ int DelaunayTriangulation::Dimension() const
   return m_Impl->triangulation.dimension();
 }
 
+namespace
+{
+/** Does a cell around vertex u also hold v (and w, unless it is null)? CGAL's is_edge and
+ * is_facet walk the cells around u by marking them, in the cells themselves: two threads around
+ * one vertex clear each other's marks and miss cells (a facet then reads as none). This walk keeps
+ * its visited cells in a local list, so that queries may run on several threads. */
+bool SomeCellAroundHolds(const CgalDelaunay & t,
+                         CgalDelaunay::Vertex_handle u,
+                         CgalDelaunay::Vertex_handle v,
+                         CgalDelaunay::Vertex_handle w)
+{
+  if (u == v || u == w || v == w)
+  {
+    return false;
+  }
+  if (t.dimension() < 3)
+  {
+    CgalDelaunay::Cell_handle cell;
+    int i, j, k;
+    return w == CgalDelaunay::Vertex_handle() ? t.is_edge(u, v, cell, i, j) : t.is_facet(u, v, w, cell, i, j, k);
+  }
+  // About 27 cells around a vertex: a linear search of the list beats a hash set.
+  std::vector<CgalDelaunay::Cell_handle> cells;
+  cells.reserve(64);
+  cells.push_back(u->cell());
+  for (std::size_t head = 0; head < cells.size(); ++head)
+  {
+    const CgalDelaunay::Cell_handle c = cells[head];
+    if (c->has_vertex(v) && (w == CgalDelaunay::Vertex_handle() || c->has_vertex(w)))
+    {
+      return true;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const CgalDelaunay::Cell_handle next = c->neighbor(i);
+      if (c->vertex(i) != u && std::find(cells.begin(), cells.end(), next) == cells.end())
+      {
+        cells.push_back(next);
+      }
+    }
+  }
+  return false;
+}
+} // namespace
+
 bool DelaunayTriangulation::IsEdge(std::uint32_t a, std::uint32_t b) const
 {
-  CgalDelaunay::Cell_handle cell;
-  int i, j;
-  return m_Impl->triangulation.is_edge(m_Impl->vertex[a], m_Impl->vertex[b], cell, i, j);
+  return SomeCellAroundHolds(
+    m_Impl->triangulation, m_Impl->vertex[a], m_Impl->vertex[b], CgalDelaunay::Vertex_handle());
 }
 
 namespace
@@ -426,9 +476,7 @@ IndexAnswer AskIndex(const DelaunayTriangulation::Impl & impl, std::uint32_t a, 
 
 bool CgalIsFacet(const DelaunayTriangulation::Impl & impl, std::uint32_t a, std::uint32_t b, std::uint32_t c)
 {
-  CgalDelaunay::Cell_handle cell;
-  int i, j, k;
-  return impl.triangulation.is_facet(impl.vertex[a], impl.vertex[b], impl.vertex[c], cell, i, j, k);
+  return SomeCellAroundHolds(impl.triangulation, impl.vertex[a], impl.vertex[b], impl.vertex[c]);
 }
 } // namespace
 

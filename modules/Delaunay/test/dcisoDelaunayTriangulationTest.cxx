@@ -277,3 +277,36 @@ TEST(DelaunayTriangulation, AConflictZoneHasTheFacetsOfTheInsertion)
   const std::vector<double> flat{ 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0 };
   EXPECT_THROW(dciso::DelaunayTriangulation::Build(flat.data(), 4)->Conflicts(0.5, 0.5, 1), std::logic_error);
 }
+
+TEST(DelaunayTriangulation, ConcurrentFacetQueriesAnswerLikeSequentialOnes)
+{
+  // Without a facet index every IsFacet walks CGAL's cells around a vertex. CGAL's own walk marks
+  // the cells it visits, in the cells themselves, so two threads around one vertex clear each
+  // other's marks and miss cells: a facet then reads as none. MeasureDelaunayConformity asks in
+  // parallel; its count must be the sequential one, on every run.
+  const std::size_t n = 20000;
+  const std::vector<double> points = RandomPoints(n, 11);
+  const auto dt = dciso::DelaunayTriangulation::Build(points.data(), n, false);
+  // Triangles of a vertex and two of its neighbours in turn: facets and non-facets mixed, and many
+  // triangles per vertex, so that the queries around one vertex meet.
+  std::vector<std::uint32_t> triangles;
+  for (std::uint32_t a = 0; a < n; ++a)
+  {
+    const std::vector<std::uint32_t> around = dt->Neighbours(a);
+    for (std::size_t k = 0; k + 1 < around.size(); ++k)
+    {
+      triangles.insert(triangles.end(), { a, around[k], around[k + 1] });
+    }
+  }
+  std::size_t sequential = 0;
+  for (std::size_t t = 0; t < triangles.size(); t += 3)
+  {
+    sequential += dt->IsFacet(triangles[t], triangles[t + 1], triangles[t + 2]) ? 1 : 0;
+  }
+  ASSERT_GT(sequential, triangles.size() / 3 / 10);
+  ASSERT_LT(sequential, triangles.size() / 3);
+  for (int run = 0; run < 5; ++run)
+  {
+    EXPECT_EQ(dciso::MeasureDelaunayConformity(*dt, triangles).facets, sequential) << "run " << run;
+  }
+}
