@@ -3,6 +3,7 @@
 
 #include "itkDelaunayConformingIsoSurfaceFilter.h"
 
+#include "dcisoCellBlock.h"
 #include "dcisoResourceChecks.h"
 
 #include <itkMultiThreaderBase.h>
@@ -109,34 +110,32 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
   const std::size_t numberOfTriangles = surface.NumberOfTriangles();
 
   auto points = OutputMeshType::PointsContainer::New();
-  points->Reserve(numberOfPoints);
+  // Written through the vector itself: SetElement marks the container modified on every call.
+  auto & pointVector = points->CastToSTLContainer();
+  pointVector.resize(numberOfPoints);
   for (std::size_t v = 0; v < numberOfPoints; ++v)
   {
     // Already physical: the very doubles the Delaunay triangulation holds.
     const double * q = &surface.points[3 * v];
-    PointType p;
+    PointType & p = pointVector[v];
     for (unsigned i = 0; i < 3; ++i)
     {
       p[i] = q[i];
     }
-    points->SetElement(v, p);
   }
   surface.points = {};
-  auto cells = OutputMeshType::CellsContainer::New();
-  cells->Reserve(numberOfTriangles);
+  const auto cells = dciso::CellBlockContainer<OutputMeshType, TriangleType>::New(numberOfTriangles);
   for (std::size_t t = 0; t < numberOfTriangles; ++t)
   {
-    auto * triangle = new TriangleType;
+    TriangleType & triangle = cells->Cell(t);
     const std::uint32_t * ids = &surface.triangles[3 * t];
-    triangle->SetPointId(0, ids[0]);
-    triangle->SetPointId(1, flipped ? ids[2] : ids[1]);
-    triangle->SetPointId(2, flipped ? ids[1] : ids[2]);
-    cells->SetElement(t, triangle);
+    triangle.SetPointId(0, ids[0]);
+    triangle.SetPointId(1, flipped ? ids[2] : ids[1]);
+    triangle.SetPointId(2, flipped ? ids[1] : ids[2]);
   }
   output->Initialize();
-  output->SetCellsAllocationMethod(MeshEnums::MeshClassCellsAllocationMethod::CellsAllocatedDynamicallyCellByCell);
   output->SetPoints(points);
-  output->SetCells(cells);
+  dciso::SetCellBlock(output, cells.GetPointer());
   dciso::MarkOutputBuffered(output);
 }
 

@@ -401,3 +401,38 @@ TEST(IsoSurfaceFilter, ConformsByDefault)
   EXPECT_EQ(filter->GetNumberOfDelaunayFacets(), filter->GetOutput()->GetNumberOfCells());
   EXPECT_TRUE(filter->GetDelaunayTriangulation());
 }
+
+TEST(IsoSurfaceFilter, TriangleCellsLiveAsLongAsTheirContainer)
+{
+  // The triangles sit in one block owned by the cells container (dciso::CellBlockContainer). A
+  // mesh that shares the container keeps them alive after the filter and its output are gone, and
+  // when that mesh goes last, nothing deletes them one by one (with the allocation method left at
+  // cell by cell, the mesh would free pointers into the block: glibc aborts).
+  using TriangleType = itk::TriangleCell<SurfaceMesh::CellType>;
+  auto copy = SurfaceMesh::New();
+  std::vector<std::array<SurfaceMesh::PointIdentifier, 3>> expected;
+  {
+    auto filter = itk::DelaunayConformingIsoSurfaceFilter<itk::Image<float, 3>>::New();
+    filter->SetInput(EllipsoidImage<itk::Image<float, 3>>({ 24, 24, 24 }, { 1, 1, 1 }, { 10, 7, 5 }));
+    filter->SetLevel(100.0);
+    filter->Update();
+    const SurfaceMesh::CellsContainer * cells = filter->GetOutput()->GetCells();
+    for (auto it = cells->Begin(); it != cells->End(); ++it)
+    {
+      ASSERT_EQ(it.Value()->GetType(), itk::CellGeometryEnum::TRIANGLE_CELL);
+      ASSERT_NE(dynamic_cast<const TriangleType *>(it.Value()), nullptr);
+      const auto * ids = it.Value()->PointIdsBegin();
+      expected.push_back({ ids[0], ids[1], ids[2] });
+    }
+    copy->SetCellsAllocationMethod(filter->GetOutput()->GetCellsAllocationMethod());
+    copy->SetCells(filter->GetOutput()->GetCells());
+  }
+  ASSERT_GT(expected.size(), 100u);
+  std::size_t i = 0;
+  for (auto it = copy->GetCells()->Begin(); it != copy->GetCells()->End(); ++it, ++i)
+  {
+    const auto * ids = it.Value()->PointIdsBegin();
+    EXPECT_EQ((std::array<SurfaceMesh::PointIdentifier, 3>{ ids[0], ids[1], ids[2] }), expected[i]);
+  }
+  copy = nullptr;
+}

@@ -3,6 +3,8 @@
 
 #include "itkInnerDelaunayTetrahedraFilter.h"
 
+#include "dcisoCellBlock.h"
+
 #include <itkProgressReporter.h>
 #include <itkTetrahedronCell.h>
 
@@ -76,8 +78,7 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
   {
     points->SetElement(it.Index(), it.Value());
   }
-  auto cells = MeshType::CellsContainer::New();
-  cells->Reserve(inner.numberOfInnerCells);
+  const auto cells = dciso::CellBlockContainer<MeshType, TetrahedronType>::New(inner.numberOfInnerCells);
   m_Volume = 0.0;
   typename MeshType::CellIdentifier id = 0;
   for (std::size_t c = 0; c < inner.cells.NumberOfCells(); ++c)
@@ -87,12 +88,11 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
       continue;
     }
     const std::uint32_t * v = &inner.cells.vertices[4 * c];
-    auto * tetrahedron = new TetrahedronType;
+    TetrahedronType & tetrahedron = cells->Cell(id++);
     for (int k = 0; k < 4; ++k)
     {
-      tetrahedron->SetPointId(k, v[k]);
+      tetrahedron.SetPointId(k, v[k]);
     }
-    cells->SetElement(id++, tetrahedron);
     const auto & p0 = points->ElementAt(v[0]);
     const auto a = points->ElementAt(v[1]) - p0, b = points->ElementAt(v[2]) - p0, d = points->ElementAt(v[3]) - p0;
     m_Volume +=
@@ -102,9 +102,8 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
   m_NumberOfInnerTetrahedra = inner.numberOfInnerCells;
   m_NumberOfOuterTetrahedra = inner.cells.NumberOfCells() - inner.numberOfInnerCells;
   output->Initialize();
-  output->SetCellsAllocationMethod(MeshEnums::MeshClassCellsAllocationMethod::CellsAllocatedDynamicallyCellByCell);
   output->SetPoints(points);
-  output->SetCells(cells);
+  dciso::SetCellBlock(output, cells.GetPointer());
   dciso::MarkOutputBuffered(output);
   progress.CompletedPixel();
 }
