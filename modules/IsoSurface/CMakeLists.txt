@@ -2,6 +2,7 @@ dciso_add_module(NAME DcisoIsoSurface
   SOURCES
     src/dcisoCubeConfigurationTable.cxx
     src/dcisoLoopTriangulation.cxx
+    src/dcisoHullCube.cxx
     src/dcisoIsoSurfaceExtractor.cxx
     src/dcisoConformingTriangulation.cxx
     src/dcisoSteinerRefinement.cxx

@@ -2,6 +2,7 @@
 
 #include "dcisoConformingTriangulation.h"
 #include "dcisoCubeConfigurationTable.h"
+#include "dcisoHullCube.h"
 #include "dcisoLoopTriangulation.h"
 #include "dcisoResourceChecks.h"
 
@@ -652,9 +653,7 @@ private:
     {
       return 0.5;
     }
-    const double ha = Value(x, y, z), hb = Value(xb, yb, zb);
-    const double t = (m_Parameters.level - ha) / (hb - ha);
-    return std::clamp(t, EdgeParameterEpsilon, 1.0 - EdgeParameterEpsilon);
+    return EdgeCrossing(Value(x, y, z), Value(xb, yb, zb), m_Parameters.level);
   }
 
   void FillInPlaneIds(Index p, const PlaneFlags & a, std::uint64_t base, PlaneVertexIds & plane, bool writePoints) const

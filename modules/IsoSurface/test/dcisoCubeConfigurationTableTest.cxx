@@ -2,6 +2,8 @@
 // brute-force convex hull (docs/construction.md: each fat component's hull with its C-vertices), for all 256
 // configurations x 4 pairs.
 #include "dcisoCubeConfigurationTable.h"
+#include "dcisoHullCube.h"
+#include "dcisoIsoSurfaceExtractor.h"
 #include "dcisoLoopTriangulation.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -273,4 +275,60 @@ TEST(LoopTriangulation, FilteredOrientationAgreesWithCgalIncludingTies)
     zeros += expected == 0;
   }
   EXPECT_GT(zeros, 1000) << "the ties must be exercised";
+}
+
+TEST(HullCube, GivesTheTrianglesThatTheExtractorMakesForTheSameCube)
+{
+  // The per-cube benchmarks time TriangulateCubeOfValues: it must be the extractor's work. For
+  // every configuration and pair, random corner values as a 2 x 2 x 2 image: the cube's triangles
+  // (as C-vertex positions, identity geometry) are among the extractor's, which also closes the
+  // surface against the outer voxels around the image.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> magnitude(1.0, 100.0);
+  for (const auto pair : dciso::AllConnectednessPairs)
+  {
+    const auto & table = CubeConfigurationTable::Get(pair);
+    for (unsigned c = 1; c < 255; ++c)
+    {
+      std::array<double, 8> values;
+      for (unsigned i = 0; i < 8; ++i)
+      {
+        values[i] = Inner(c, int(i)) ? magnitude(random) : -magnitude(random);
+      }
+      dciso::HullCube cube;
+      dciso::TriangulateCubeOfValues(values, 0.0, table, cube);
+      ASSERT_EQ(cube.configuration, c);
+      ASSERT_EQ(cube.outcome.numberOfTriangles, table[c].numberOfTriangles);
+      dciso::IsoSurfaceParameters p;
+      p.level = 0.0;
+      p.pair = pair;
+      const auto mesh = dciso::ExtractIsoSurface<double>(values.data(), { 2, 2, 2 }, p, nullptr, nullptr);
+      using Corner = std::array<double, 3>;
+      auto sorted = [](std::array<Corner, 3> t)
+      {
+        std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+        return t;
+      };
+      std::set<std::array<Corner, 3>> extracted;
+      for (std::size_t t = 0; t < mesh.NumberOfTriangles(); ++t)
+      {
+        std::array<Corner, 3> corners;
+        for (int k = 0; k < 3; ++k)
+        {
+          const double * q = &mesh.points[3 * mesh.triangles[3 * t + std::size_t(k)]];
+          corners[std::size_t(k)] = { q[0], q[1], q[2] };
+        }
+        extracted.insert(sorted(corners));
+      }
+      for (int t = 0; t < cube.outcome.numberOfTriangles; ++t)
+      {
+        std::array<Corner, 3> corners;
+        for (int k = 0; k < 3; ++k)
+        {
+          corners[std::size_t(k)] = cube.edgePoints[cube.triangles[std::size_t(t)][std::size_t(k)]];
+        }
+        EXPECT_EQ(extracted.count(sorted(corners)), 1u) << "configuration " << c << ", triangle " << t;
+      }
+    }
+  }
 }
