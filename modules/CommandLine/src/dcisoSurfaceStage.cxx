@@ -36,6 +36,12 @@ struct SurfaceJob
       throw std::runtime_error("image '" + stage.input + "' has " + std::to_string(stats.nanVoxels) +
                                " NaN voxels; replace them (e.g. by the background value) first");
     }
+    if (stats.infiniteVoxels > 0)
+    {
+      // No C-vertex can be interpolated towards an infinite value.
+      throw std::runtime_error("image '" + stage.input + "' has " + std::to_string(stats.infiniteVoxels) +
+                               " infinite voxels; replace them (e.g. by the largest finite value) first");
+    }
     const double level = stage.level;
     if (!(level >= stats.minimum && level <= stats.maximum))
     {

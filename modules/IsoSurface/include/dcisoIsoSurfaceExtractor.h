@@ -103,7 +103,7 @@ struct IsoSurfaceMesh
  * outer, so the surface is always closed; a C-vertex between a border voxel and the outside sits
  * half a voxel out. The work runs in slabs of z on `threader` (may be null: one thread); the
  * result is the same for any number of threads. `progress` (may be null) receives ITK progress
- * events. Throws std::invalid_argument on NaN voxels. */
+ * events. Throws std::invalid_argument on NaN or infinite voxels. */
 template<typename TPixel>
 IsoSurfaceMesh ExtractIsoSurface(const TPixel * buffer,
                                  const std::array<std::size_t, 3> & size,

@@ -3,12 +3,20 @@
 #include "dcisoIsoSurfaceExtractor.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace dciso
 {
 double EdgeCrossing(double ha, double hb, double level)
 {
-  return std::clamp((level - ha) / (hb - ha), EdgeParameterEpsilon, 1.0 - EdgeParameterEpsilon);
+  double t = (level - ha) / (hb - ha);
+  if (!std::isfinite(hb - ha) || !std::isfinite(level - ha))
+  {
+    // Values beyond half the double range (e.g. +-1.7e308): the differences overflow. Halved, the
+    // same quotient (exact: halving is exact away from the subnormals).
+    t = (level / 2 - ha / 2) / (hb / 2 - ha / 2);
+  }
+  return std::clamp(t, EdgeParameterEpsilon, 1.0 - EdgeParameterEpsilon);
 }
 
 void TriangulateCubeOfValues(const std::array<double, 8> & values,

@@ -143,11 +143,12 @@ public:
                                                       });
                                  });
             });
-    const std::uint64_t nanVoxels = std::accumulate(nans.begin(), nans.end(), std::uint64_t{ 0 });
-    if (nanVoxels > 0)
+    const std::uint64_t nonFinite = std::accumulate(nans.begin(), nans.end(), std::uint64_t{ 0 });
+    if (nonFinite > 0)
     {
       std::ostringstream message;
-      message << "the image has " << nanVoxels << " NaN voxels; replace them before extracting a surface";
+      message << "the image has " << nonFinite
+              << " non-finite voxels (NaN or infinite); replace them before extracting a surface";
       throw std::invalid_argument(message.str());
     }
     std::vector<std::uint64_t> vertexBase(slabs + 1, 0), triangleBase(slabs + 1, 0), cubeBase(slabs + 1, 0);
@@ -405,7 +406,7 @@ private:
 
   double Value(Index x, Index y, Index z) const { return static_cast<double>(m_Buffer[x + m_NX * (y + m_NY * z)]); }
 
-  /** Classifies padded plane z (z in [-1, nz]); counts its NaN voxels. */
+  /** Classifies padded plane z (z in [-1, nz]); counts its non-finite (NaN or infinite) voxels. */
   void ClassifyPlane(Index z, PlaneFlags & plane, std::uint64_t & nans) const
   {
     // The padding (x = -1, x = nx, rows y = -1 and y = ny) is written once, when the plane is
@@ -452,15 +453,13 @@ private:
       }
       if constexpr (std::is_floating_point_v<TPixel>)
       {
-        if (inner != unsigned(m_NX)) // a NaN voxel is never inner: only look where some voxel is not
+        // NaN and +-infinity: no C-vertex can be placed on an edge to such a voxel.
+        unsigned rowNonFinite = 0;
+        for (Index x = 0; x < m_NX; ++x)
         {
-          unsigned rowNans = 0;
-          for (Index x = 0; x < m_NX; ++x)
-          {
-            rowNans += row[x] != row[x];
-          }
-          nans += rowNans;
+          rowNonFinite += !(std::abs(row[x]) <= std::numeric_limits<TPixel>::max());
         }
+        nans += rowNonFinite;
       }
       plane.rowState[y + 1] = inner == 0 ? AllOuter : inner == unsigned(m_NX) ? AllInner : Mixed;
     }

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -345,6 +346,25 @@ TEST(IsoSurfaceFilter, RejectsBadInputWithClearErrors)
   {
     EXPECT_NE(std::string(e.GetDescription()).find("NaN"), std::string::npos) << e.GetDescription();
   }
+  // An infinite voxel inside the ball, and one outside next to its surface: no C-vertex can be
+  // interpolated towards them.
+  for (const std::size_t voxel : { std::size_t(555), std::size_t(552) })
+  {
+    image->GetBufferPointer()[123] = 0;
+    image->GetBufferPointer()[voxel] =
+      voxel == 555 ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity();
+    image->Modified();
+    try
+    {
+      filter->Update();
+      FAIL() << "infinite voxels must be rejected";
+    }
+    catch (const itk::ExceptionObject & e)
+    {
+      EXPECT_NE(std::string(e.GetDescription()).find("1 non-finite voxels"), std::string::npos) << e.GetDescription();
+    }
+    image->GetBufferPointer()[voxel] = 100;
+  }
   image->GetBufferPointer()[123] = 0;
   image->Modified();
   filter->SetLevel(1e9); // above every value: an empty mesh, not an error at this level
@@ -435,4 +455,32 @@ TEST(IsoSurfaceFilter, TriangleCellsLiveAsLongAsTheirContainer)
     EXPECT_EQ((std::array<SurfaceMesh::PointIdentifier, 3>{ ids[0], ids[1], ids[2] }), expected[i]);
   }
   copy = nullptr;
+}
+
+TEST(IsoSurfaceFilter, InterpolatesValuesNearTheEndsOfTheDoubleRangeWithoutOverflow)
+{
+  // The grey ellipsoid minus its level, steepened and clamped to [-100, 100] (so that many edges
+  // join -100 to 100), and the same scaled by 2^1017 (up to +-1.4e308, where the difference of two
+  // such values overflows). Scaling by a power of two is exact: the C-vertices must be the same.
+  using DoubleImage = itk::Image<double, 3>;
+  const auto grey = EllipsoidImage<itk::Image<float, 3>>({ 16, 16, 16 }, { 1, 1, 1 }, { 6, 5, 4 });
+  auto surfaceOf = [&](double scale)
+  {
+    auto image = DoubleImage::New();
+    image->SetRegions(grey->GetLargestPossibleRegion());
+    image->Allocate();
+    for (std::size_t i = 0; i < grey->GetLargestPossibleRegion().GetNumberOfPixels(); ++i)
+    {
+      image->GetBufferPointer()[i] = std::clamp(10.0 * (double(grey->GetBufferPointer()[i]) - 100.0), -100.0, 100.0) * scale;
+    }
+    auto filter = itk::DelaunayConformingIsoSurfaceFilter<DoubleImage>::New();
+    filter->SetInput(image);
+    filter->SetLevel(0.0);
+    filter->Update();
+    return dciso::ToArrays(filter->GetOutput());
+  };
+  const auto plain = surfaceOf(1.0), huge = surfaceOf(std::ldexp(1.0, 1017));
+  ASSERT_GT(plain.triangles.size(), 300u);
+  EXPECT_EQ(huge.triangles, plain.triangles);
+  EXPECT_EQ(huge.points, plain.points);
 }
