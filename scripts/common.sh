@@ -9,7 +9,7 @@ JOBS="${DCISO_JOBS:-$(nproc)}"
 DEBIAN_PACKAGES=(
   cmake g++ make ninja-build pkg-config
   libinsighttoolkit5-dev libcgal-dev libvtk9-dev libtbb-dev libgmp-dev libmpfr-dev libeigen3-dev
-  nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev libgtest-dev libbenchmark-dev zlib1g-dev
 )
 
 say() { printf '\033[1m[dciso]\033[0m %s\n' "$*" >&2; }

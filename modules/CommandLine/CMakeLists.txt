@@ -10,10 +10,14 @@ target_link_libraries(dciso PRIVATE
 
 dciso_add_test(NAME DcisoCommandLineTests SOURCES test/dcisoCommandLineTest.cxx
   DEPENDS nlohmann_json::nlohmann_json DcisoImageIO)
-if(TARGET DcisoCommandLineTests)
-  target_compile_definitions(DcisoCommandLineTests PRIVATE DCISO_EXECUTABLE="$<TARGET_FILE:dciso>")
-  add_dependencies(DcisoCommandLineTests dciso)
-endif()
+dciso_add_test(NAME DcisoBadInputTests SOURCES test/dcisoBadInputTest.cxx
+  DEPENDS nlohmann_json::nlohmann_json DcisoImageIO)
+foreach(test DcisoCommandLineTests DcisoBadInputTests)
+  if(TARGET ${test})
+    target_compile_definitions(${test} PRIVATE DCISO_EXECUTABLE="$<TARGET_FILE:dciso>")
+    add_dependencies(${test} dciso)
+  endif()
+endforeach()
 
 # The written file, checked from the outside: `dciso surface` under every direction matrix, each
 # output read back and triangulated again by dciso-check-written-mesh (CGAL and VTK only).

@@ -1,6 +1,7 @@
 #include "dcisoImageIO.h"
 
 #include "dcisoAtomicOutput.h"
+#include "dcisoHeaderChecks.h"
 #include "dcisoResourceChecks.h"
 
 #include <itkGDCMImageIO.h>
@@ -27,6 +28,24 @@ std::string FirstLine(const std::string & text)
 {
   const auto end = text.find('\n');
   return end == std::string::npos ? text : text.substr(0, end);
+}
+
+/** ITK's reason, on one line. Its NRRD reader puts the reason after an "Error reading FILE:" line,
+ * so a first line alone said nothing; the lines are joined, up to MaximumReasonLength characters. */
+std::string Reason(const itk::ExceptionObject & e)
+{
+  constexpr std::size_t MaximumReasonLength = 400; // a screen's worth of a terminal line or two
+  std::string joined;
+  std::istringstream lines(e.GetDescription());
+  for (std::string line; std::getline(lines, line);)
+  {
+    const auto first = line.find_first_not_of(" \t[]");
+    if (first != std::string::npos)
+    {
+      joined += (joined.empty() ? "" : " ") + line.substr(first);
+    }
+  }
+  return joined.size() > MaximumReasonLength ? joined.substr(0, MaximumReasonLength) + "..." : joined;
 }
 
 std::runtime_error ReadError(const std::string & path, const std::string & why)
@@ -208,6 +227,14 @@ ImageInformation ReadImageInformation(const std::string & path)
     }
     else
     {
+      try
+      {
+        CheckHeaderBeforeItkReadsIt(path);
+      }
+      catch (const std::runtime_error & e)
+      {
+        throw ReadError(path, e.what());
+      }
       auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::IOFileModeEnum::ReadMode);
       if (!io)
       {
@@ -237,7 +264,7 @@ ImageInformation ReadImageInformation(const std::string & path)
   }
   catch (const itk::ExceptionObject & e)
   {
-    throw ReadError(path, FirstLine(e.GetDescription()));
+    throw ReadError(path, Reason(e));
   }
   CheckUsable(info, path);
   return info;
@@ -272,7 +299,7 @@ typename itk::Image<TPixel, 3>::Pointer ReadScalarImage(const std::string & path
   }
   catch (const itk::ExceptionObject & e)
   {
-    throw ReadError(path, FirstLine(e.GetDescription()));
+    throw ReadError(path, Reason(e));
   }
 }
 
