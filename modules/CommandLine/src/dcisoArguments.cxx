@@ -48,6 +48,11 @@ void Arguments::Parse(const std::vector<std::string> & args)
         throw UsageError("unknown option '" + arg + "' for 'dciso " + m_Command + "' (see dciso " + m_Command +
                          " --help)");
       }
+      if (m_Values.count(arg) > 0)
+      {
+        // The last one winning silently hid typing mistakes ("--level 100 ... --level 10").
+        throw UsageError("option '" + arg + "' is given twice");
+      }
       if (spec->argument.empty())
       {
         if (hasValue)

@@ -148,6 +148,8 @@ TEST(CommandLine, ConformsWhereAMergeReachesAWholeComponentOfTheSurface)
 TEST(CommandLine, UsageErrorsExitTwoAndNameTheArgument)
 {
   ExpectRefused("frobnicate", 2, "unknown command 'frobnicate'");
+  ExpectRefused(
+    "surface x.nrrd --level 1 --level 2 -o " + P("u.vtp"), 2, "option '--level' is given twice", P("u.vtp"));
   ExpectRefused("phantom ellipsoid --size 64,64 -o " + P("u.nrrd"), 2, "'--size' expects 3", P("u.nrrd"));
   ExpectRefused("phantom ellipsoid --sise 4,4,4 -o " + P("u.nrrd"), 2, "unknown option '--sise'", P("u.nrrd"));
   ExpectRefused("phantom cube -o " + P("u.nrrd"), 2, "unknown phantom 'cube'", P("u.nrrd"));
