@@ -1,5 +1,6 @@
 // dciso: Delaunay-conforming iso-surfaces, volume meshes and skeletons from 3D images.
 #include "dcisoArguments.h"
+#include "dcisoAtomicOutput.h"
 #include "dcisoCommands.h"
 
 #include <itkMacro.h>
@@ -35,6 +36,7 @@ int main(int argc, char * argv[])
 {
   // ITK warnings go to stderr through our own messages, not ITK's window.
   itk::OutputWindow::SetGlobalWarningDisplay(false);
+  dciso::RemovePartialOutputsOnSignals();
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)
   {
     std::cout << Help;

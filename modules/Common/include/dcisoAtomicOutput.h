@@ -10,7 +10,11 @@ namespace dciso
  * The writer writes to TemporaryPath(), a file of the same name inside a private folder next to
  * the destination (so that multi-file formats such as .mhd + .raw keep their relative names).
  * Commit() renames every file of that folder into the destination folder; without Commit() the
- * destructor deletes them. Renames within one file system are atomic. */
+ * destructor deletes them. Renames within one file system are atomic.
+ *
+ * The folder is named `.dciso-partial-NAME-PID-XXXXXX`. A run killed outright (SIGKILL) leaves it
+ * behind; the next AtomicOutput for the same NAME removes such folders once their PID is gone.
+ * After RemovePartialOutputsOnSignals(), SIGINT, SIGTERM and SIGHUP remove them at once. */
 class AtomicOutput
 {
 public:
@@ -31,7 +35,13 @@ private:
   std::string m_TemporaryFolder;
   std::string m_TemporaryPath;
   bool m_Committed{ false };
+  int m_Slot{ -1 }; // in the signal handler's list of open folders
 };
+
+/** Installs handlers for SIGINT, SIGTERM and SIGHUP that delete the temporary folders of the
+ * outputs being written, then end the process by the same signal. For programs (the dciso command
+ * line); a library leaves its host's signals alone. */
+void RemovePartialOutputsOnSignals();
 
 /** Writes a small text file (JSON sidecar, report) atomically. */
 void WriteTextFileAtomically(const std::string & destination, const std::string & contents);

@@ -14,6 +14,10 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <csignal>
+#include <sys/wait.h>
+#include <unistd.h>
+
 namespace fs = std::filesystem;
 
 TEST(ConnectednessPair, ParsesExactlyTheFourValidPairs)
@@ -61,6 +65,73 @@ TEST(AtomicOutput, CommitMovesAllFilesAndAbandonLeavesNothing)
   }
   EXPECT_EQ(entries, 2u) << "no temporary folder may remain";
   EXPECT_THROW(dciso::AtomicOutput((folder / "missing-dir" / "c.vtp").string()), std::runtime_error);
+  fs::remove_all(folder);
+}
+
+namespace
+{
+std::size_t EntriesIn(const fs::path & folder)
+{
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto & e : fs::directory_iterator(folder))
+  {
+    ++entries;
+  }
+  return entries;
+}
+} // namespace
+
+TEST(AtomicOutput, ATerminatedWriterLeavesNoTemporaryFolder)
+{
+  // A child process writes half a file, then gets SIGTERM: the handler removes its temporary
+  // folder and ends it by that signal. Without RemovePartialOutputsOnSignals the folder stays.
+  const fs::path folder = fs::temp_directory_path() / "dciso-atomic-signal-test";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0)
+  {
+    dciso::RemovePartialOutputsOnSignals();
+    dciso::AtomicOutput output((folder / "s.vtp").string());
+    std::ofstream(output.TemporaryPath()) << "half written";
+    raise(SIGTERM);
+    _exit(0); // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+  EXPECT_EQ(EntriesIn(folder), 0u) << "the temporary folder of the terminated writer remains";
+  fs::remove_all(folder);
+}
+
+TEST(AtomicOutput, RemovesTheTemporariesThatKilledRunsLeftForTheSameFile)
+{
+  // SIGKILL cannot be caught: the folder stays until the next output of the same name, which
+  // removes it when its writer's pid is gone. Another file's folder, and a live writer's, stay.
+  const fs::path folder = fs::temp_directory_path() / "dciso-atomic-stale-test";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0)
+  {
+    dciso::AtomicOutput output((folder / "s.vtp").string());
+    std::ofstream(output.TemporaryPath()) << "half written";
+    raise(SIGKILL);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_EQ(EntriesIn(folder), 1u);
+  const fs::path live = folder / (".dciso-partial-s.vtp-" + std::to_string(getpid()) + "-live00");
+  const fs::path other = folder / (".dciso-partial-t.vtp-" + std::to_string(child) + "-other0");
+  fs::create_directories(live);
+  fs::create_directories(other);
+  dciso::WriteTextFileAtomically((folder / "s.vtp").string(), "done");
+  EXPECT_TRUE(fs::exists(folder / "s.vtp"));
+  EXPECT_TRUE(fs::exists(live)) << "a live writer's folder was removed";
+  EXPECT_TRUE(fs::exists(other)) << "another file's folder was removed";
+  EXPECT_EQ(EntriesIn(folder), 3u) << "the killed run's folder remains";
   fs::remove_all(folder);
 }
 
