@@ -58,17 +58,20 @@ public:
     m_Rendering.greyLevel = level;
     this->Modified();
   }
+  double GetGreyLevel() const { return m_Rendering.greyLevel; }
   void SetGreyScale(double scale)
   {
     m_Rendering.greyScale = scale;
     this->Modified();
   }
+  double GetGreyScale() const { return m_Rendering.greyScale; }
   /** Partial volume: subsamples per axis (default 4). */
   void SetSupersampling(unsigned s)
   {
     m_Rendering.supersampling = s;
     this->Modified();
   }
+  unsigned GetSupersampling() const { return m_Rendering.supersampling; }
   /** Partial volume: the value of a voxel wholly inside; 0 (default) picks 1 for real pixels,
    * 255 for 8-bit and 1000 for 16-bit ones. */
   void SetPartialVolumeScale(double scale)
@@ -76,21 +79,25 @@ public:
     m_PartialVolumeScale = scale;
     this->Modified();
   }
+  double GetPartialVolumeScale() const { return m_PartialVolumeScale; }
   void SetBlurSigma(double mm)
   {
     m_Rendering.blurSigma = mm;
     this->Modified();
   }
+  double GetBlurSigma() const { return m_Rendering.blurSigma; }
   void SetNoiseSigma(double sigma)
   {
     m_Rendering.noiseSigma = sigma;
     this->Modified();
   }
+  double GetNoiseSigma() const { return m_Rendering.noiseSigma; }
   void SetSeed(std::uint64_t seed)
   {
     m_Rendering.seed = seed;
     this->Modified();
   }
+  std::uint64_t GetSeed() const { return m_Rendering.seed; }
 
   /** Centre of the solid in physical space; by default the centre of the image grid. */
   void SetCenter(const dciso::Vector3 & center)
@@ -99,12 +106,15 @@ public:
     m_UseImageCenter = false;
     this->Modified();
   }
+  /** The centre in effect: the image grid's until SetCenter is called. */
+  dciso::Vector3 GetCenter() const { return ShapeCenter(); }
   /** Rotation of the solid, R = Rz Ry Rx, angles in degrees. */
   void SetRotationAngles(const dciso::Vector3 & degrees)
   {
     m_RotationAngles = degrees;
     this->Modified();
   }
+  dciso::Vector3 GetRotationAngles() const { return m_RotationAngles; }
 
   /** The rendering parameters in effect (with the partial-volume scale resolved). */
   virtual dciso::RenderingParameters GetRenderingParameters() const;
@@ -125,6 +135,9 @@ protected:
   dciso::Vector3 ShapeCenter() const { return m_UseImageCenter ? GetGeometry().Center() : m_Center; }
   dciso::Matrix3 ShapeRotation() const { return dciso::RotationFromEulerAngles(m_RotationAngles); }
 
+  /** The whole image is always rendered (the blur and the noise need all of it): a request for
+   * part of it is enlarged to all of it, and a downstream filter takes its part from there. */
+  void EnlargeOutputRequestedRegion(DataObject * output) override;
   void GenerateData() override;
   /** Renders into `values`; the noise source overrides it. */
   virtual void Render(const dciso::PhantomGeometry & geometry, const dciso::RenderingParameters & p, double * values);
@@ -159,6 +172,7 @@ public:
     m_SemiAxes = axes;
     this->Modified();
   }
+  dciso::Vector3 GetSemiAxes() const { return m_SemiAxes; }
   /** A sphere of this radius. */
   void SetRadius(double r) { SetSemiAxes({ r, r, r }); }
 
@@ -231,6 +245,7 @@ public:
     m_Parameters = p;
     this->Modified();
   }
+  dciso::TrabecularParameters GetTrabecularParameters() const { return m_Parameters; }
 
 protected:
   TrabecularBoneImageSource() = default;

@@ -5,6 +5,8 @@
 
 #include "dcisoResourceChecks.h"
 
+#include <itkProgressReporter.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -91,6 +93,13 @@ void ImplicitShapeImageSource<TOutputImage>::Render(const dciso::PhantomGeometry
 }
 
 template<typename TOutputImage>
+void ImplicitShapeImageSource<TOutputImage>::EnlargeOutputRequestedRegion(DataObject * output)
+{
+  Superclass::EnlargeOutputRequestedRegion(output);
+  output->SetRequestedRegionToLargestPossibleRegion();
+}
+
+template<typename TOutputImage>
 void ImplicitShapeImageSource<TOutputImage>::GenerateData()
 {
   const dciso::PhantomGeometry geometry = GetGeometry();
@@ -108,8 +117,10 @@ void ImplicitShapeImageSource<TOutputImage>::GenerateData()
     itkExceptionMacro(<< e.what());
   }
   TOutputImage * output = this->GetOutput();
-  output->SetBufferedRegion(output->GetRequestedRegion());
+  output->SetBufferedRegion(output->GetLargestPossibleRegion());
   output->Allocate();
+  // Two steps: the rendering (most of the time) and the conversion to the pixel type.
+  ProgressReporter progress(this, 0, 2, 2);
 
   const std::size_t total = geometry.size[0] * geometry.size[1] * geometry.size[2];
   std::vector<double> values(total);
@@ -121,6 +132,7 @@ void ImplicitShapeImageSource<TOutputImage>::GenerateData()
   {
     itkExceptionMacro(<< e.what());
   }
+  progress.CompletedPixel();
   PixelType * buffer = output->GetBufferPointer();
   for (std::size_t i = 0; i < total; ++i)
   {
@@ -135,6 +147,7 @@ void ImplicitShapeImageSource<TOutputImage>::GenerateData()
       buffer[i] = static_cast<PixelType>(values[i]);
     }
   }
+  progress.CompletedPixel();
 }
 
 template<typename TOutputImage>

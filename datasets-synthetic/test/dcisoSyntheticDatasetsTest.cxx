@@ -1,12 +1,15 @@
 #include "itkImplicitShapeImageSource.h"
 
+#include <itkCommand.h>
 #include <itkImage.h>
 #include <itkImageRegionConstIterator.h>
 #include <itkImageRegionConstIteratorWithIndex.h>
+#include <itkRegionOfInterestImageFilter.h>
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -254,4 +257,51 @@ TEST(Phantoms, RejectImpossibleRequests)
   SetGeometry(bad.GetPointer(), { 4, 4, 4 }, { 1, 1, 1 });
   bad->SetSemiAxes({ 1, -1, 1 });
   EXPECT_THROW(bad->Update(), itk::ExceptionObject);
+}
+
+TEST(Phantoms, APartOfThePhantomHasTheWholePhantomsValues)
+{
+  // A filter that asks for 8^3 voxels of a 32^3 ellipsoid: the source renders all of it (the blur
+  // and the noise need all of it), and the part comes out of the whole. It used to allocate the
+  // requested 8^3 and write all 32^3 into it.
+  using ImageType = itk::Image<float, 3>;
+  auto whole = itk::EllipsoidImageSource<ImageType>::New();
+  whole->SetSize({ { 32, 32, 32 } });
+  whole->SetSemiAxes({ 12, 10, 8 });
+  whole->SetBlurSigma(0.8);
+  whole->Update();
+  auto source = itk::EllipsoidImageSource<ImageType>::New();
+  source->SetSize({ { 32, 32, 32 } });
+  source->SetSemiAxes({ 12, 10, 8 });
+  source->SetBlurSigma(0.8);
+  std::vector<float> progress;
+  auto observer = itk::CStyleCommand::New();
+  observer->SetClientData(&progress);
+  observer->SetCallback(
+    [](itk::Object * caller, const itk::EventObject &, void * data)
+    { static_cast<std::vector<float> *>(data)->push_back(static_cast<itk::ProcessObject *>(caller)->GetProgress()); });
+  source->AddObserver(itk::ProgressEvent(), observer);
+  auto roi = itk::RegionOfInterestImageFilter<ImageType, ImageType>::New();
+  roi->SetInput(source->GetOutput());
+  ImageType::RegionType part({ { 12, 4, 20 } }, { { 8, 8, 8 } });
+  roi->SetRegionOfInterest(part);
+  roi->Update();
+  std::size_t compared = 0;
+  for (itk::ImageRegionConstIteratorWithIndex<ImageType> it(roi->GetOutput(),
+                                                            roi->GetOutput()->GetLargestPossibleRegion());
+       !it.IsAtEnd();
+       ++it, ++compared)
+  {
+    auto index = it.GetIndex();
+    for (unsigned a = 0; a < 3; ++a)
+    {
+      index[a] += part.GetIndex()[a] - roi->GetOutput()->GetLargestPossibleRegion().GetIndex()[a];
+    }
+    ASSERT_EQ(it.Get(), whole->GetOutput()->GetPixel(index)) << index;
+  }
+  EXPECT_EQ(compared, 512u);
+  // Progress moves, from the rendering to the end.
+  ASSERT_FALSE(progress.empty());
+  EXPECT_TRUE(std::any_of(progress.begin(), progress.end(), [](float p) { return p > 0 && p < 1; }));
+  EXPECT_EQ(progress.back(), 1.0f);
 }
