@@ -8,3 +8,6 @@ say "running ctest"
 cd "$BUILD_DIR"
 ctest --output-on-failure --parallel "$JOBS" "$@" || die "some tests failed"
 say "all tests passed"
+if [ "${DCISO_SKIP_SANITIZERS:-0}" != 1 ]; then
+  bash "$REPO_ROOT/scripts/sanitize.sh"
+fi

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -22,23 +23,24 @@ struct Result
   std::string err;
 };
 
-/** One folder per test: ctest runs the tests of a file in parallel processes. */
+/** One folder per test, emptied when the test first asks for it: ctest runs each test in its own
+ * process, and a plain run of the executable (as the sanitizer job does) runs them all in one. */
 inline fs::path Scratch()
 {
-  static const fs::path dir = []
+  static std::map<std::string, fs::path> folders;
+  const auto * test = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(test->test_suite_name()) + "." + test->name();
+  for (char & c : name)
   {
-    const auto * test = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(test->test_suite_name()) + "." + test->name();
-    for (char & c : name)
-    {
-      c = (c == '/') ? '_' : c;
-    }
-    const fs::path d = fs::temp_directory_path() / "dciso-cli-test" / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+    c = (c == '/') ? '_' : c;
+  }
+  auto [it, created] = folders.emplace(name, fs::temp_directory_path() / "dciso-cli-test" / name);
+  if (created)
+  {
+    fs::remove_all(it->second);
+    fs::create_directories(it->second);
+  }
+  return it->second;
 }
 
 inline std::string Slurp(const fs::path & path)

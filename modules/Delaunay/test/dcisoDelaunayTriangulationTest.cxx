@@ -227,7 +227,8 @@ TEST(DelaunayTriangulation, AnIndexOfTheSmallFacetsAnswersLikeCGALForAllTriangle
                      {
                        const bool expected = plain->IsFacet(a, b, c);
                        ASSERT_EQ(indexed->IsFacet(b, c, a), expected) << a << " " << b << " " << c;
-                       if (FitsIn(points, cell, a, b, c) && a < n && b < n && c < n)
+                       if (a < n && b < n && c < n &&
+                           FitsIn(points, cell, a, b, c)) // inserted points are not in `points`
                        {
                          ASSERT_EQ(indexed->IsFacetInIndexedExtent(c, b, a), expected) << a << " " << b << " " << c;
                        }
