@@ -511,6 +511,10 @@ int RunAll(const std::vector<std::string> & argv)
   r.log.Mark("write", start);
   r.log.Report(j);
   WriteTextFileAtomically((dir / "report.json").string(), j.dump(2) + "\n");
+  if (args.Has("--report"))
+  {
+    WriteTextFileAtomically(args.Get("--report"), j.dump(2) + "\n"); // a copy where it was asked for
+  }
   std::cout << "wrote " << dir.string() << ": surface.vtp (" << r.surface.numberOfTriangles
             << " triangles), volume.vtu (" << r.tetrahedra << " tetrahedra), skeleton.vtp ("
             << r.pruned.NumberOfPolygons() << " polygons), thickness.nrrd (mean " << r.thickness.mean

@@ -298,8 +298,9 @@ TEST(CommandLine, VolumeSkeletonThicknessAndRunWriteTheirFilesAndReports)
   EXPECT_TRUE(fs::exists(P("th.vtp")));
   const auto info = RunDciso("info " + P("th.nrrd"));
   EXPECT_NE(info.out.find("48 x 48 x 20 voxels"), std::string::npos) << info.out;
-  const Result all = RunDciso("run " + common + " -o " + P("out"));
+  const Result all = RunDciso("run " + common + " -o " + P("out") + " --report " + P("run-report.json"));
   ASSERT_EQ(all.exitCode, 0) << all.err;
+  EXPECT_EQ(Slurp(P("run-report.json")), Slurp(Scratch() / "out" / "report.json")); // --report: a copy
   for (const char * file : { "surface.vtp", "volume.vtu", "skeleton.vtp", "thickness.nrrd", "report.json" })
   {
     EXPECT_TRUE(fs::exists(Scratch() / "out" / file)) << file;
