@@ -72,6 +72,14 @@ void StartFromFreshPages()
 #endif
 }
 
+std::chrono::steady_clock::time_point StartIterationOnFreshPages(benchmark::State & state)
+{
+  state.PauseTiming();
+  StartFromFreshPages();
+  state.ResumeTiming();
+  return std::chrono::steady_clock::now();
+}
+
 double PeakResidentMegabytes()
 {
   rusage usage{};

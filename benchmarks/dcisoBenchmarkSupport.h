@@ -41,6 +41,13 @@ vtkSmartPointer<vtkImageData> AsVtk(const ImageType * image);
  * on this machine that alone moved the one-thread ratio between 1.16 and 1.37. */
 void StartFromFreshPages();
 
+/** Before each timed iteration, with the timer paused: StartFromFreshPages, so that every
+ * iteration pays for its memory as a new process does. Without it the peers that recycle their
+ * heap between iterations (VTK's filters) paid for fresh pages once, ours on every iteration
+ * (their output arrays are mapped afresh): flying edges on the bone phantom at 256^3 took 304 to
+ * 1175 ms depending on what ran before it. Returns the iteration's start. */
+std::chrono::steady_clock::time_point StartIterationOnFreshPages(benchmark::State & state);
+
 inline double SecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -51,8 +58,8 @@ double PeakResidentMegabytes();
 
 /** Counters of a surface benchmark whose timed loop took `loopSeconds` in all: voxels per second
  * (items_per_second), triangles per second, ns_per_cube (per 8-cube of the grid) and Complexity(oN)
- * over the voxels. ns_per_cube is a plain number of nanoseconds: as an inverted rate Google
- * Benchmark printed 4.66 ns as "4.66s". */
+ * over the voxels. `loopSeconds` is the sum of the iterations' times. ns_per_cube is a plain number of nanoseconds: as
+ * an inverted rate Google Benchmark printed 4.66 ns as "4.66s". */
 void SetSurfaceCounters(benchmark::State & state, const ImageType * image, double triangles, double loopSeconds);
 
 /** Each file's benchmarks, registered from main. */

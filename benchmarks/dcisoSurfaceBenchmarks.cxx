@@ -50,14 +50,16 @@ void BM_HullCore(benchmark::State & state, Phantom phantom)
   const auto * image = PhantomImage(phantom, unsigned(state.range(0)));
   const auto threader = Threader(unsigned(state.range(1)));
   std::size_t triangles = 0;
-  const auto loopStart = std::chrono::steady_clock::now();
+  double seconds = 0;
   for (auto _ : state)
   {
+    const auto start = StartIterationOnFreshPages(state);
     const auto mesh = Extract(image, TriangulationMode::Hull, threader.GetPointer());
     triangles = mesh.NumberOfTriangles();
     benchmark::DoNotOptimize(mesh.triangles.data());
+    seconds += SecondsSince(start);
   }
-  SetSurfaceCounters(state, image, double(triangles), SecondsSince(loopStart));
+  SetSurfaceCounters(state, image, double(triangles), seconds);
 }
 
 /** The ITK filter in hull mode, including the itk::Mesh it builds. */
@@ -65,9 +67,10 @@ void BM_HullFilter(benchmark::State & state, Phantom phantom)
 {
   const auto * image = PhantomImage(phantom, unsigned(state.range(0)));
   std::size_t triangles = 0;
-  const auto loopStart = std::chrono::steady_clock::now();
+  double seconds = 0;
   for (auto _ : state)
   {
+    const auto start = StartIterationOnFreshPages(state);
     auto filter = itk::DelaunayConformingIsoSurfaceFilter<ImageType>::New();
     filter->SetInput(image);
     filter->SetLevel(Level);
@@ -75,8 +78,9 @@ void BM_HullFilter(benchmark::State & state, Phantom phantom)
     filter->SetNumberOfWorkUnits(unsigned(state.range(1)));
     filter->Update();
     triangles = filter->GetOutput()->GetNumberOfCells();
+    seconds += SecondsSince(start);
   }
-  SetSurfaceCounters(state, image, double(triangles), SecondsSince(loopStart));
+  SetSurfaceCounters(state, image, double(triangles), seconds);
 }
 
 /** The conforming mode: hull surface, Delaunay triangulation of all C-vertices, facet programme,
@@ -88,9 +92,10 @@ void BM_ConformingCore(benchmark::State & state, Phantom phantom)
   std::size_t triangles = 0, steiner = 0, residual = 0;
   double share = 0, triangulation = 0, refinement = 0;
   StartFromFreshPages();
-  const auto loopStart = std::chrono::steady_clock::now();
+  double seconds = 0;
   for (auto _ : state)
   {
+    const auto start = StartIterationOnFreshPages(state);
     const auto mesh = Extract(image, TriangulationMode::Conforming, threader.GetPointer());
     triangles = mesh.NumberOfTriangles();
     steiner = mesh.steinerPoints;
@@ -98,8 +103,9 @@ void BM_ConformingCore(benchmark::State & state, Phantom phantom)
     residual = mesh.residualNonConformingLoops;
     triangulation = mesh.triangulationSeconds;
     refinement = mesh.refinementSeconds;
+    seconds += SecondsSince(start);
   }
-  SetSurfaceCounters(state, image, double(triangles), SecondsSince(loopStart));
+  SetSurfaceCounters(state, image, double(triangles), seconds);
   state.counters["steiner_points"] = double(steiner);
   state.counters["facet_share"] = share;
   state.counters["residual_loops"] = double(residual);
@@ -116,13 +122,15 @@ void BM_DelaunayOfVertices(benchmark::State & state, Phantom phantom)
   const std::vector<double> points(mesh.points.begin(), mesh.points.end());
   std::size_t cells = 0;
   StartFromFreshPages();
-  const auto loopStart = std::chrono::steady_clock::now();
+  double seconds = 0;
   for (auto _ : state)
   {
+    const auto start = StartIterationOnFreshPages(state);
     cells = DelaunayTriangulation::Build(points.data(), points.size() / 3, false, unsigned(state.range(1)))
               ->NumberOfFiniteCells();
+    seconds += SecondsSince(start);
   }
-  SetSurfaceCounters(state, image, double(mesh.NumberOfTriangles()), SecondsSince(loopStart));
+  SetSurfaceCounters(state, image, double(mesh.NumberOfTriangles()), seconds);
   state.counters["vertices"] = double(points.size() / 3);
   state.counters["cells_per_vertex"] = double(cells) / double(points.size() / 3);
 }
@@ -134,9 +142,10 @@ void BM_Vtk(benchmark::State & state, Phantom phantom)
   const auto * image = PhantomImage(phantom, unsigned(state.range(0)));
   auto data = AsVtk(image);
   vtkIdType triangles = 0;
-  const auto loopStart = std::chrono::steady_clock::now();
+  double seconds = 0;
   for (auto _ : state)
   {
+    const auto start = StartIterationOnFreshPages(state);
     auto filter = vtkSmartPointer<TVtkFilter>::New();
     filter->SetInputData(data);
     filter->SetValue(0, Level);
@@ -144,8 +153,9 @@ void BM_Vtk(benchmark::State & state, Phantom phantom)
     filter->ComputeScalarsOff();
     filter->Update();
     triangles = filter->GetOutput()->GetNumberOfPolys();
+    seconds += SecondsSince(start);
   }
-  SetSurfaceCounters(state, image, double(triangles), SecondsSince(loopStart));
+  SetSurfaceCounters(state, image, double(triangles), seconds);
   state.SetLabel(std::string("VTK SMP backend ") + vtkSMPTools::GetBackend());
 }
 
@@ -165,16 +175,18 @@ void BM_BinaryMask(benchmark::State & state, Phantom phantom)
     mask->GetBufferPointer()[i] = image->GetBufferPointer()[i] >= Level ? 1 : 0;
   }
   std::size_t triangles = 0;
-  const auto loopStart = std::chrono::steady_clock::now();
+  double seconds = 0;
   for (auto _ : state)
   {
+    const auto start = StartIterationOnFreshPages(state);
     auto source = itk::BinaryMask3DMeshSource<MaskType, MeshType>::New();
     source->SetInput(mask);
     source->SetObjectValue(1);
     source->Update();
     triangles = source->GetOutput()->GetNumberOfCells();
+    seconds += SecondsSince(start);
   }
-  SetSurfaceCounters(state, image, double(triangles), SecondsSince(loopStart));
+  SetSurfaceCounters(state, image, double(triangles), seconds);
 }
 
 /** Peers of a row take the same arguments; the slow ones run once per size from 256^3 up. */
