@@ -36,9 +36,12 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel IOXML IOLegacy IOGeometry IOPLY FiltersCore ${DCISO_VTK_RENDERING})
 find_package(nlohmann_json 3 REQUIRED)
 
-# Warnings on our own code only (dependencies come in as SYSTEM includes).
+# Warnings on our own code only (dependencies come in as SYSTEM includes). Exported with the
+# libraries (a static library names its private links), where it carries no options.
 add_library(dciso_warnings INTERFACE)
-target_compile_options(dciso_warnings INTERFACE -Wall -Wextra)
+target_compile_options(dciso_warnings INTERFACE $<BUILD_INTERFACE:-Wall -Wextra>)
+include(GNUInstallDirs)
+install(TARGETS dciso_warnings EXPORT dcisoTargets)
 
 if(DCISO_BUILD_TESTING)
   enable_testing()
@@ -56,6 +59,24 @@ foreach(dir modules/Common modules/MeshAnalysis modules/DigitalTopology modules/
   endif()
 endforeach()
 add_subdirectory(validation)
+
+# The installable package: `cmake --install BUILD --prefix P`, then in another project
+# find_package(ITK) and find_package(dciso) with P on CMAKE_PREFIX_PATH (examples/downstream).
+include(CMakePackageConfigHelpers)
+install(EXPORT dcisoTargets NAMESPACE dciso:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dciso)
+configure_package_config_file(cmake/dcisoConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/dcisoConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dciso)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/dcisoConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dcisoConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/dcisoConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dciso)
+if(DCISO_BUILD_TESTING)
+  # Installs into a temporary prefix, builds examples/downstream against it, runs it.
+  add_test(NAME package.downstream
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_BINARY_DIR}/package-test -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/TestDownstreamProject.cmake)
+  set_tests_properties(package.downstream PROPERTIES LABELS package TIMEOUT 900)
+endif()
 if(DCISO_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
 endif()
