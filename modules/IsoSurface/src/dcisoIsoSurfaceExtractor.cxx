@@ -8,6 +8,7 @@
 
 #include <itkMultiThreaderBase.h>
 #include <itkProcessObject.h>
+#include <itkProgressTransformer.h>
 
 #include <algorithm>
 #include <atomic>
@@ -46,6 +47,44 @@ void ForEach(itk::MultiThreaderBase * threader, std::size_t n, F && f, itk::Proc
   }
   threader->ParallelizeArray(
     0, n, [&f](itk::SizeValueType i) { f(static_cast<std::size_t>(i)); }, progress);
+}
+
+/** Where each phase of the conforming mode ends on the progress scale: its share of the whole,
+ * measured on the bone phantom at 256^3, one thread (27.3 s: the hull surface about 1 s, the
+ * triangulation with its facet index 23.6 s, the cubes' facet programme under 1 s, the Steiner
+ * refinement 1.8 s). Hull mode is the surface alone, 0 to 1. The triangulation has no progress of
+ * its own (CGAL's insertion): the bar stands at SurfaceEnd during it, then moves on. */
+struct ConformingProgress
+{
+  static constexpr float SurfaceEnd = 0.04f;
+  static constexpr float TriangulationEnd = 0.90f;
+  static constexpr float CubesEnd = 0.93f;
+  static constexpr float RefinementEnd = 0.99f;
+};
+
+/** A sub-range [start, end] of `filter`'s progress for one phase, or nothing without a filter. */
+class ProgressPhase
+{
+public:
+  ProgressPhase(float start, float end, itk::ProcessObject * filter)
+  {
+    if (filter)
+    {
+      m_Transformer = std::make_unique<itk::ProgressTransformer>(start, end, filter);
+    }
+  }
+  itk::ProcessObject * Get() const { return m_Transformer ? m_Transformer->GetProcessObject() : nullptr; }
+
+private:
+  std::unique_ptr<itk::ProgressTransformer> m_Transformer;
+};
+
+void ReportProgress(itk::ProcessObject * filter, float progress)
+{
+  if (filter)
+  {
+    filter->UpdateProgress(progress);
+  }
 }
 
 /** 8 flags at once (unaligned load). */
@@ -182,6 +221,8 @@ public:
     m_Cubes = cubes.data();
 
     std::vector<SlabStatistics> statistics(chunks);
+    const bool conforming = m_Parameters.mode == TriangulationMode::Conforming;
+    const ProgressPhase surfacePhase(0.0f, conforming ? ConformingProgress::SurfaceEnd : 1.0f, progress);
     ForEach(
       threader,
       chunks,
@@ -217,7 +258,7 @@ public:
             EmitSlab(p, a, b, current, next, triangleBase[s], triangleBase[s + 1], cubeBase[s], statistics[chunk]);
           });
       },
-      progress);
+      surfacePhase.Get());
 
     if (m_Parameters.mode == TriangulationMode::Conforming)
     {
@@ -226,10 +267,11 @@ public:
       {
         chunkCubes[chunk] = cubeBase[std::min(slabs, chunk * SlabsPerChunk)];
       }
-      Conform(mesh, cubes, chunkCubes, statistics, threader);
+      Conform(mesh, cubes, chunkCubes, statistics, threader, progress);
     }
     // The points, index coordinates until now, become physical: the doubles the triangulation holds.
     ToPhysical(mesh.points.data(), mesh.points.data(), mesh.NumberOfPoints(), threader);
+    ReportProgress(progress, 1.0f);
     for (const SlabStatistics & st : statistics)
     {
       mesh.surfaceCubes += st.surfaceCubes;
@@ -299,7 +341,8 @@ private:
                SurfaceCubeRecords & cubes,
                const std::vector<std::uint64_t> & chunkCubes,
                std::vector<SlabStatistics> & statistics,
-               itk::MultiThreaderBase * threader) const
+               itk::MultiThreaderBase * threader,
+               itk::ProcessObject * progress) const
   {
     const auto start = std::chrono::steady_clock::now();
     const std::size_t n = mesh.NumberOfPoints();
@@ -314,48 +357,52 @@ private:
     mesh.delaunay = DelaunayTriangulation::Build(physical.data(), n, true, threads, extent.data());
     physical = {};
     mesh.triangulationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ReportProgress(progress, ConformingProgress::TriangulationEnd);
     const DelaunayTriangulation & delaunay = *mesh.delaunay;
-    ForEach(threader,
-            statistics.size(),
-            [&](std::size_t chunk)
+    const ProgressPhase cubesPhase(ConformingProgress::TriangulationEnd, ConformingProgress::CubesEnd, progress);
+    ForEach(
+      threader,
+      statistics.size(),
+      [&](std::size_t chunk)
+      {
+        SlabStatistics & st = statistics[chunk];
+        for (std::uint64_t k = chunkCubes[chunk]; k < chunkCubes[chunk + 1]; ++k)
+        {
+          SurfaceCubeRecord & job = cubes[k];
+          const CubeConfiguration & conf = m_Table[job.configuration];
+          std::uint32_t * cubeTriangles = m_Triangles + 3 * job.firstTriangle;
+          ConformingCubeOutcome o;
+          if (conf.tube || conf.largestLoop >= 4)
+          {
+            o = RetriangulateCubeOnDelaunay(job.configuration, m_Table, job.ids.data(), delaunay, cubeTriangles);
+            st.conformingLoops += o.conformingLoops;
+            st.nonConformingLoops += o.nonConformingLoops;
+          }
+          // Facets only here (the edge share is the validation suite's business). The facet
+          // programme's triangles are facets; the other loops are asked about.
+          const std::size_t count = conf.numberOfTriangles;
+          std::size_t found = 0;
+          if (o.nonConformingLoops > 0)
+          {
+            found = CountDelaunayFacets(delaunay, cubeTriangles, count, true);
+          }
+          else if (conf.tube)
+          {
+            found = count;
+          }
+          else
+          {
+            for (int l = 0, t = 0; l < conf.numberOfLoops; t += conf.loops[l].size - 2, ++l)
             {
-              SlabStatistics & st = statistics[chunk];
-              for (std::uint64_t k = chunkCubes[chunk]; k < chunkCubes[chunk + 1]; ++k)
-              {
-                SurfaceCubeRecord & job = cubes[k];
-                const CubeConfiguration & conf = m_Table[job.configuration];
-                std::uint32_t * cubeTriangles = m_Triangles + 3 * job.firstTriangle;
-                ConformingCubeOutcome o;
-                if (conf.tube || conf.largestLoop >= 4)
-                {
-                  o = RetriangulateCubeOnDelaunay(job.configuration, m_Table, job.ids.data(), delaunay, cubeTriangles);
-                  st.conformingLoops += o.conformingLoops;
-                  st.nonConformingLoops += o.nonConformingLoops;
-                }
-                // Facets only here (the edge share is the validation suite's business). The facet
-                // programme's triangles are facets; the other loops are asked about.
-                const std::size_t count = conf.numberOfTriangles;
-                std::size_t found = 0;
-                if (o.nonConformingLoops > 0)
-                {
-                  found = CountDelaunayFacets(delaunay, cubeTriangles, count, true);
-                }
-                else if (conf.tube)
-                {
-                  found = count;
-                }
-                else
-                {
-                  for (int l = 0, t = 0; l < conf.numberOfLoops; t += conf.loops[l].size - 2, ++l)
-                  {
-                    found += conf.loops[l].size > 3 ? conf.loops[l].size - 2
-                                                    : CountDelaunayFacets(delaunay, cubeTriangles + 3 * t, 1, true);
-                  }
-                }
-                job.allFacets = found == count;
-                st.facets += found;
-              }
-            });
+              found += conf.loops[l].size > 3 ? conf.loops[l].size - 2
+                                              : CountDelaunayFacets(delaunay, cubeTriangles + 3 * t, 1, true);
+            }
+          }
+          job.allFacets = found == count;
+          st.facets += found;
+        }
+      },
+      cubesPhase.Get());
     mesh.conformity = {};
     mesh.conformity.triangles = mesh.NumberOfTriangles();
     for (const SlabStatistics & st : statistics)
@@ -378,6 +425,7 @@ private:
       mesh.conformity.triangles = mesh.NumberOfTriangles();
       mesh.conformity.facets = mesh.NumberOfTriangles() - refined.nonFacetTriangles;
     }
+    ReportProgress(progress, ConformingProgress::RefinementEnd);
     mesh.delaunaySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 

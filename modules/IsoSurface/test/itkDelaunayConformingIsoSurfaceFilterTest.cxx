@@ -4,6 +4,8 @@
 #include "dcisoIsoSurfaceTestSupport.h"
 #include "itkImplicitShapeImageSource.h"
 
+#include <itkCommand.h>
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -471,7 +473,8 @@ TEST(IsoSurfaceFilter, InterpolatesValuesNearTheEndsOfTheDoubleRangeWithoutOverf
     image->Allocate();
     for (std::size_t i = 0; i < grey->GetLargestPossibleRegion().GetNumberOfPixels(); ++i)
     {
-      image->GetBufferPointer()[i] = std::clamp(10.0 * (double(grey->GetBufferPointer()[i]) - 100.0), -100.0, 100.0) * scale;
+      image->GetBufferPointer()[i] =
+        std::clamp(10.0 * (double(grey->GetBufferPointer()[i]) - 100.0), -100.0, 100.0) * scale;
     }
     auto filter = itk::DelaunayConformingIsoSurfaceFilter<DoubleImage>::New();
     filter->SetInput(image);
@@ -483,4 +486,29 @@ TEST(IsoSurfaceFilter, InterpolatesValuesNearTheEndsOfTheDoubleRangeWithoutOverf
   ASSERT_GT(plain.triangles.size(), 300u);
   EXPECT_EQ(huge.triangles, plain.triangles);
   EXPECT_EQ(huge.points, plain.points);
+}
+
+TEST(IsoSurfaceFilter, ReportsProgressOverEveryPhase)
+{
+  // Conforming mode: the surface takes the first few per cent, the triangulation most of the rest,
+  // then the cubes' facet programme and the refinement; the bar must not be full before them.
+  auto filter = itk::DelaunayConformingIsoSurfaceFilter<itk::Image<float, 3>>::New();
+  filter->SetInput(EllipsoidImage<itk::Image<float, 3>>({ 24, 24, 24 }, { 1, 1, 1 }, { 10, 7, 5 }));
+  filter->SetLevel(100.0);
+  std::vector<float> progress;
+  auto observer = itk::CStyleCommand::New();
+  observer->SetClientData(&progress);
+  observer->SetCallback(
+    [](itk::Object * caller, const itk::EventObject &, void * data)
+    { static_cast<std::vector<float> *>(data)->push_back(static_cast<itk::ProcessObject *>(caller)->GetProgress()); });
+  filter->AddObserver(itk::ProgressEvent(), observer);
+  filter->Update();
+  ASSERT_GE(progress.size(), 4u);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  auto any = [&](float low, float high)
+  { return std::any_of(progress.begin(), progress.end(), [&](float p) { return p > low && p < high; }); };
+  EXPECT_TRUE(any(0.0f, 0.05f)) << "no progress during the surface";
+  EXPECT_TRUE(any(0.85f, 0.995f)) << "no progress between the triangulation and the end";
+  EXPECT_FALSE(any(0.05f, 0.85f)) << "the surface's phase went past its share";
+  EXPECT_EQ(progress.back(), 1.0f);
 }
