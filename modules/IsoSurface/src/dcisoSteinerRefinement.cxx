@@ -18,6 +18,34 @@ namespace dciso
 {
 namespace
 {
+/** \brief The refinement's limits, in one place. Search budgets count nodes of the facet-surface
+ * search (FindFacetSurface); lengths are in voxels (cube-local units). The values are those the
+ * refinement was tuned with: every stress seed of docs/conformity.md conforms with them, and a
+ * loop that hits one is left to the next strategy (edge splits, then the merge, then the
+ * subdivision), never to a wrong surface. */
+struct RefinementLimits
+{
+  /** Search work on one repair of a loop; a loop that needs more is left for the edge splits. */
+  static constexpr std::size_t RepairBudget = 40000;
+  /** The same again for a tube's stacks of corner rings, which need larger searches. */
+  static constexpr std::size_t CornerRingBudget = 40000;
+  /** Per try: a stack of rings (more than 8 points), and one or two points. */
+  static constexpr std::size_t NodesPerRingStackTry = 20000;
+  static constexpr std::size_t NodesPerPointTry = 2000;
+  /** Pairs of points are tried among the first candidates only (16: 120 pairs). */
+  static constexpr std::size_t PairCandidates = 16;
+  /** A merge takes neighbouring loops up to this many vertices, with this search budget. */
+  static constexpr std::size_t MergeMaximumVertices = 64;
+  static constexpr std::size_t MergeNodeLimit = 200000;
+  /** The search budget of a subdivided patch. */
+  static constexpr std::size_t SubdivisionNodeLimit = 20000;
+  /** Corner rings stop this far from their corner: under half a voxel, so that they stay in the
+   * corner's octant of the cube. */
+  static constexpr double CornerRingReach = 0.45;
+  /** A Steiner point counts as inside its cube only this far from every face. */
+  static constexpr double InsideCubeMargin = 1e-3;
+};
+
 using Point = std::array<double, 3>;
 using Triangle = std::array<std::uint32_t, 3>;
 
@@ -529,7 +557,7 @@ public:
     std::size_t surfaces = 0;
     std::vector<std::uint32_t> unmended;
     // The search's work on one repair is bounded: a loop that needs more is left for the splits.
-    std::size_t budget = 40000;
+    std::size_t budget = RefinementLimits::RepairBudget;
     // Inserts the points, looks for a surface over the boundary and them, and keeps it if it breaks
     // no settled loop beyond mending, or (twice per loop at most) if it does: the loops it broke are
     // repaired in the next round, under the rule that they break nothing. Else takes them back.
@@ -569,7 +597,8 @@ public:
         withPoints.faces.resize(withPoints.vertices.size(), 0);
         std::size_t nodes = 0;
         // A stack of rings has a larger search than one or two points.
-        const std::size_t perTry = points.size() > 8 ? 20000 : 2000;
+        const std::size_t perTry =
+          points.size() > 8 ? RefinementLimits::NodesPerRingStackTry : RefinementLimits::NodesPerPointTry;
         const bool surface =
           budget > 0 && FindFacetSurface(withPoints, facets, found, std::min(budget, perTry), &nodes);
         budget -= std::min(budget, nodes);
@@ -627,7 +656,7 @@ public:
     // around the corner are in every sphere through them. Points beside the corner's edges are
     // reachable, so the cycle is grown about its corner, ring after ring. These stacks get a
     // budget of their own.
-    budget = 40000;
+    budget = RefinementLimits::CornerRingBudget;
     for (const auto & stack : loop.tube ? CornerRings(loop) : std::vector<std::vector<Point>>{})
     {
       if (attempt(stack))
@@ -641,7 +670,7 @@ public:
     const bool mayBeSplit = problem.boundary.size() < 2 * MaximumLoopSize;
     if (loop.tube || surfaces > 0 || !mayBeSplit)
     {
-      const std::size_t first = std::min<std::size_t>(candidates.size(), 16);
+      const std::size_t first = std::min<std::size_t>(candidates.size(), RefinementLimits::PairCandidates);
       for (std::size_t a = 0; a < first; ++a)
       {
         for (std::size_t b = a + 1; b < first; ++b)
@@ -1362,7 +1391,7 @@ private:
 
   /** Stacks of rings growing from the cube corner each cycle of a tube surrounds (the corner
    * nearest its centroid): copies of the cycle scaled about that corner by g, g^2, ... (g = 2 or
-   * 1.5; each vertex until it is 0.45 from the corner), pushed into the cube along the corner's
+   * 1.5; each vertex until it is CornerRingReach from the corner), pushed into the cube along the corner's
    * diagonal by a fifth of their distance to it. One stack per cycle, then both. */
   std::vector<std::vector<Point>> CornerRings(const LoopState & loop) const
   {
@@ -1386,17 +1415,17 @@ private:
       for (const double g : growth)
       {
         std::vector<Point> stack;
-        for (double scale = g; scale * smallest < 0.45; scale *= g)
+        for (double scale = g; scale * smallest < RefinementLimits::CornerRingReach; scale *= g)
         {
           for (const std::uint32_t v : loop.cycles[c])
           {
             const Point q = Position(v);
             const double d = std::hypot(q[0] - corner[0], q[1] - corner[1], q[2] - corner[2]);
-            if (scale * d / g >= 0.45)
+            if (scale * d / g >= RefinementLimits::CornerRingReach)
             {
               continue; // reached the cap in an earlier ring
             }
-            const double k = std::min(scale, 0.45 / d);
+            const double k = std::min(scale, RefinementLimits::CornerRingReach / d);
             Point p;
             for (int a = 0; a < 3; ++a)
             {
@@ -1453,7 +1482,8 @@ private:
     bool in = true;
     for (int a = 0; a < 3; ++a)
     {
-      in = in && p[a] > loop.origin[a] + 1e-3 && p[a] < loop.origin[a] + 1 - 1e-3;
+      in = in && p[a] > loop.origin[a] + RefinementLimits::InsideCubeMargin &&
+           p[a] < loop.origin[a] + 1 - RefinementLimits::InsideCubeMargin;
     }
     return in;
   }
@@ -1727,11 +1757,12 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
     {
       r.settled[i] = r.AllFacets(i);
     }
-    if (!r.settled[i] && r.MergeWithNeighbours(i, 64, 200000))
+    if (!r.settled[i] &&
+        r.MergeWithNeighbours(i, RefinementLimits::MergeMaximumVertices, RefinementLimits::MergeNodeLimit))
     {
       ++outcome.mergedPatches;
     }
-    if (!r.settled[i] && r.Subdivide(i, 20000))
+    if (!r.settled[i] && r.Subdivide(i, RefinementLimits::SubdivisionNodeLimit))
     {
       ++outcome.subdividedPatches;
     }
