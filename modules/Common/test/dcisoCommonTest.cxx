@@ -79,6 +79,26 @@ std::size_t EntriesIn(const fs::path & folder)
   }
   return entries;
 }
+
+/** Forks a writer that opens an output in `folder`, writes half a file and raises `signal`
+ * (after installing dciso's handlers when `handlers`); returns its pid and wait status. */
+std::pair<pid_t, int> HalfWriteThenRaise(const fs::path & folder, int signal, bool handlers)
+{
+  const pid_t child = fork();
+  if (child == 0)
+  {
+    if (handlers)
+    {
+      dciso::RemovePartialOutputsOnSignals();
+    }
+    dciso::AtomicOutput output((folder / "s.vtp").string());
+    std::ofstream(output.TemporaryPath()) << "half written";
+    raise(signal);
+    _exit(0); // not reached
+  }
+  int status = 0;
+  return { child > 0 && waitpid(child, &status, 0) == child ? child : -1, status };
+}
 } // namespace
 
 TEST(AtomicOutput, ATerminatedWriterLeavesNoTemporaryFolder)
@@ -88,18 +108,8 @@ TEST(AtomicOutput, ATerminatedWriterLeavesNoTemporaryFolder)
   const fs::path folder = fs::temp_directory_path() / "dciso-atomic-signal-test";
   fs::remove_all(folder);
   fs::create_directories(folder);
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0)
-  {
-    dciso::RemovePartialOutputsOnSignals();
-    dciso::AtomicOutput output((folder / "s.vtp").string());
-    std::ofstream(output.TemporaryPath()) << "half written";
-    raise(SIGTERM);
-    _exit(0); // not reached
-  }
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
+  const auto [child, status] = HalfWriteThenRaise(folder, SIGTERM, true);
+  ASSERT_GT(child, 0);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
   EXPECT_EQ(EntriesIn(folder), 0u) << "the temporary folder of the terminated writer remains";
   fs::remove_all(folder);
@@ -112,16 +122,9 @@ TEST(AtomicOutput, RemovesTheTemporariesThatKilledRunsLeftForTheSameFile)
   const fs::path folder = fs::temp_directory_path() / "dciso-atomic-stale-test";
   fs::remove_all(folder);
   fs::create_directories(folder);
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0)
-  {
-    dciso::AtomicOutput output((folder / "s.vtp").string());
-    std::ofstream(output.TemporaryPath()) << "half written";
-    raise(SIGKILL);
-  }
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
+  const auto [child, status] = HalfWriteThenRaise(folder, SIGKILL, false);
+  ASSERT_GT(child, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
   ASSERT_EQ(EntriesIn(folder), 1u);
   const fs::path live = folder / (".dciso-partial-s.vtp-" + std::to_string(getpid()) + "-live00");
   const fs::path other = folder / (".dciso-partial-t.vtp-" + std::to_string(child) + "-other0");
