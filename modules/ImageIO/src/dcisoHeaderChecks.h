@@ -9,9 +9,10 @@ namespace dciso
  * guess.
  *
  * ITK 5.2 aborts on a NRRD field line of 2,000 characters or more that it cannot parse (an
- * unknown field, a bad "sizes" or "space directions": a buffer overflow in NrrdIO's error path) and on a NIfTI sform or qform holding a NaN (inside VNL); it turns a NaN NRRD spacing
- * and a NIfTI pixdim of 0 into 1 mm; and it reads a file whose data was cut short without an error.
- * So, for NRRD (.nrrd, .nhdr), NIfTI-1 (.nii, .nii.gz) and MetaImage (.mha, .mhd):
+ * unknown field, a bad "sizes" or "space directions": a buffer overflow in NrrdIO's error path) and on a NIfTI sform or
+ * qform holding a NaN (inside VNL); it turns a NaN NRRD spacing and a NIfTI pixdim of 0 into 1 mm; and it reads a file
+ * whose data was cut short without an error. So, for NRRD (.nrrd, .nhdr), NIfTI-1 (.nii, .nii.gz) and MetaImage (.mha,
+ * .mhd):
  *  - NRRD field lines no longer than MaximumNrrdHeaderLine (comments and key/value pairs may be
  *    longer: NrrdIO does not parse them);
  *  - every spacing (NRRD spacings or space directions, NIfTI pixdim 1-3) finite and positive;

@@ -2,8 +2,10 @@
 
 #include "dcisoConformingTriangulation.h"
 #include "dcisoCubeConfigurationTable.h"
+#include "dcisoExtractorProgress.h"
 #include "dcisoHullCube.h"
 #include "dcisoLoopTriangulation.h"
+#include "dcisoPlaneFlags.h"
 #include "dcisoResourceChecks.h"
 
 #include <itkMultiThreaderBase.h>
@@ -28,109 +30,6 @@ namespace dciso
 namespace
 {
 using Index = std::ptrdiff_t;
-
-/** Runs f(i) for i in [0, n), on the threader when there is one. */
-template<typename F>
-void ForEach(itk::MultiThreaderBase * threader, std::size_t n, F && f, itk::ProcessObject * progress = nullptr)
-{
-  if (n == 0)
-  {
-    return;
-  }
-  if (threader == nullptr)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      f(i);
-    }
-    return;
-  }
-  threader->ParallelizeArray(
-    0, n, [&f](itk::SizeValueType i) { f(static_cast<std::size_t>(i)); }, progress);
-}
-
-/** Where each phase of the conforming mode ends on the progress scale: its share of the whole,
- * measured on the bone phantom at 256^3, one thread (27.3 s: the hull surface about 1 s, the
- * triangulation with its facet index 23.6 s, the cubes' facet programme under 1 s, the Steiner
- * refinement 1.8 s). Hull mode is the surface alone, 0 to 1. The triangulation has no progress of
- * its own (CGAL's insertion): the bar stands at SurfaceEnd during it, then moves on. */
-struct ConformingProgress
-{
-  static constexpr float SurfaceEnd = 0.04f;
-  static constexpr float TriangulationEnd = 0.90f;
-  static constexpr float CubesEnd = 0.93f;
-  static constexpr float RefinementEnd = 0.99f;
-};
-
-/** A sub-range [start, end] of `filter`'s progress for one phase, or nothing without a filter. */
-class ProgressPhase
-{
-public:
-  ProgressPhase(float start, float end, itk::ProcessObject * filter)
-  {
-    if (filter)
-    {
-      m_Transformer = std::make_unique<itk::ProgressTransformer>(start, end, filter);
-    }
-  }
-  itk::ProcessObject * Get() const { return m_Transformer ? m_Transformer->GetProcessObject() : nullptr; }
-
-private:
-  std::unique_ptr<itk::ProgressTransformer> m_Transformer;
-};
-
-void ReportProgress(itk::ProcessObject * filter, float progress)
-{
-  if (filter)
-  {
-    filter->UpdateProgress(progress);
-  }
-}
-
-/** 8 flags at once (unaligned load). */
-std::uint64_t Word(const std::uint8_t * p)
-{
-  std::uint64_t w;
-  std::memcpy(&w, p, sizeof w);
-  return w;
-}
-
-constexpr std::uint64_t AllOnes = 0x0101010101010101ull;
-
-/** True when the 8 flags of w are all 0 or all 1. */
-bool UniformWord(std::uint64_t w)
-{
-  return w == 0 || w == AllOnes;
-}
-
-/** Inner flags of one padded plane z (x and y padded by one outer voxel), and a state per row:
- * 0 all outer, 1 all inner (over the image voxels), 2 mixed. */
-struct PlaneFlags
-{
-  std::vector<std::uint8_t> flags;
-  std::vector<std::uint8_t> rowState;
-};
-
-enum RowState : std::uint8_t
-{
-  AllOuter = 0,
-  AllInner = 1,
-  Mixed = 2
-};
-
-/** C-vertex ids of one plane: x- and y-edges in the plane, and z-edges to the next plane. */
-struct PlaneVertexIds
-{
-  // Only the entries of edges with a C-vertex are written and read: no need to initialise.
-  std::array<LargeArray<std::uint32_t>, 3> ids;
-};
-
-/** Per-slab counts: in-plane C-vertices of plane p, z-edge C-vertices from p to p + 1, triangles,
- * surface cubes. */
-struct SlabCounts
-{
-  std::uint64_t inPlane{ 0 }, zEdges{ 0 }, triangles{ 0 }, cubes{ 0 };
-};
 
 template<typename TPixel>
 class IsoSurfaceExtractor
