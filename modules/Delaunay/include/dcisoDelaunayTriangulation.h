@@ -23,9 +23,10 @@ class ConflictZone;
  *
  * Vertex i of the triangulation is point i of the input. The CGAL types stay in the .cxx; the
  * later stages (volume, skeleton) reach them through Impl in their own .cxx files, so that the
- * triangulation built for the surface is handed over, never rebuilt. IsFacet, IsEdge,
- * IsFacetInIndexedExtent, Neighbours and VertexPoint may run on several threads at once (CGAL's
- * own walks around a vertex mark cells in place and may not); Conflicts and the changes may not. */
+ * triangulation built for the surface is handed over, never rebuilt. On a 3D triangulation,
+ * IsFacet, IsEdge, IsFacetInIndexedExtent, Neighbours and VertexPoint may run on several threads at
+ * once (CGAL's own walks around a vertex mark cells in place and may not); Conflicts and the
+ * changes may not. */
 class DelaunayTriangulation final : public FacetQuery
 {
 public:

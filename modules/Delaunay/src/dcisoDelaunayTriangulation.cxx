@@ -417,11 +417,12 @@ bool SomeCellAroundHolds(const CgalDelaunay & t,
   }
   if (t.dimension() < 3)
   {
+    // A flat or degenerate triangulation (a few points only): CGAL's walk, one thread at a time.
     CgalDelaunay::Cell_handle cell;
     int i, j, k;
     return w == CgalDelaunay::Vertex_handle() ? t.is_edge(u, v, cell, i, j) : t.is_facet(u, v, w, cell, i, j, k);
   }
-  // About 27 cells around a vertex: a linear search of the list beats a hash set.
+  // About 27 cells around a vertex: the visited list is searched linearly.
   std::vector<CgalDelaunay::Cell_handle> cells;
   cells.reserve(64);
   cells.push_back(u->cell());
