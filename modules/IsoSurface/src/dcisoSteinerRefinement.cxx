@@ -48,6 +48,30 @@ struct RefinementLimits
 
 using Point = std::array<double, 3>;
 using Triangle = std::array<std::uint32_t, 3>;
+using HalfEdge = std::pair<std::uint32_t, std::uint32_t>;
+
+/** The half-edges (u, v) of `triangles` whose twin (v, u) is in none of them: the patch's
+ * boundary, in (u, v) order. */
+std::vector<HalfEdge> BoundaryHalfEdges(const std::vector<Triangle> & triangles)
+{
+  std::set<HalfEdge> halfEdges;
+  for (const auto & t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      halfEdges.emplace(t[k], t[(k + 1) % 3]);
+    }
+  }
+  std::vector<HalfEdge> boundary;
+  for (const auto & [u, v] : halfEdges)
+  {
+    if (halfEdges.count({ v, u }) == 0)
+    {
+      boundary.emplace_back(u, v);
+    }
+  }
+  return boundary;
+}
 
 /** Faces of the cube (2 * axis + side) that a cube edge lies on. */
 std::uint8_t FaceMask(int edgeId)
@@ -1099,16 +1123,13 @@ public:
         }
       }
     }
+    problem.boundary = BoundaryHalfEdges(patch);
     std::set<std::uint32_t> starts;
-    for (const auto & [u, v] : halfEdges)
+    for (const auto & [u, v] : problem.boundary)
     {
-      if (halfEdges.count({ v, u }) == 0)
+      if (!starts.insert(u).second)
       {
-        problem.boundary.emplace_back(u, v);
-        if (!starts.insert(u).second)
-        {
-          return false;
-        }
+        return false; // a vertex where the boundary passes twice
       }
     }
     if (problem.boundary.empty())
@@ -1288,22 +1309,7 @@ private:
       }
       return problem;
     }
-    // The half-edges of the triangles whose twin is in no triangle.
-    std::set<std::pair<std::uint32_t, std::uint32_t>> halfEdges;
-    for (const auto & t : loop.triangles)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        halfEdges.emplace(t[k], t[(k + 1) % 3]);
-      }
-    }
-    for (const auto & [u, v] : halfEdges)
-    {
-      if (halfEdges.count({ v, u }) == 0)
-      {
-        problem.boundary.emplace_back(u, v);
-      }
-    }
+    problem.boundary = BoundaryHalfEdges(loop.triangles);
     return problem;
   }
 
