@@ -91,7 +91,6 @@ void BM_ConformingCore(benchmark::State & state, Phantom phantom)
   const auto threader = Threader(unsigned(state.range(1)));
   std::size_t triangles = 0, steiner = 0, residual = 0;
   double share = 0, triangulation = 0, refinement = 0;
-  StartFromFreshPages();
   double seconds = 0;
   for (auto _ : state)
   {
@@ -121,7 +120,6 @@ void BM_DelaunayOfVertices(benchmark::State & state, Phantom phantom)
   const auto mesh = Extract(image, TriangulationMode::Hull, nullptr);
   const std::vector<double> points(mesh.points.begin(), mesh.points.end());
   std::size_t cells = 0;
-  StartFromFreshPages();
   double seconds = 0;
   for (auto _ : state)
   {
