@@ -4,6 +4,9 @@
 # BinaryMask3DMeshSource) on the toolkit's voxels, the cases, and the two skeletons compared.
 add_library(DcisoValidationSupport STATIC dcisoValidationPeers.cxx dcisoValidationCases.cxx dcisoValidationSkeletons.cxx)
 target_include_directories(DcisoValidationSupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The voxel-thinning peer runs this script from the source tree (it needs Debian's python3-skimage).
+target_compile_definitions(DcisoValidationSupport
+  PRIVATE DCISO_THINNING_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/thin_voxels.py")
 target_link_libraries(DcisoValidationSupport
   PUBLIC DcisoIsoSurface DcisoDelaunay DcisoVolume DcisoSkeleton DcisoMeshAnalysis DcisoSyntheticDatasets
          ${ITK_LIBRARIES} ${VTK_LIBRARIES}
@@ -52,6 +55,21 @@ if(DCISO_BUILD_TESTING)
   add_test(NAME validation.skeleton.homotopy COMMAND dciso-validate-skeleton --homotopy)
   set_tests_properties(validation.skeleton.ellipsoid validation.skeleton.prolate validation.skeleton.homotopy
                        PROPERTIES LABELS validation TIMEOUT 600)
+  # The voxel-thinning peer is optional (Debian's python3-skimage). Without scikit-image it must
+  # say what to install: python3 -S does not see Debian's packages, so it stands for a machine
+  # without them.
+  add_test(NAME validation.skeleton.thinning-missing
+           COMMAND ${CMAKE_COMMAND} -E env "DCISO_PYTHON=/usr/bin/python3 -S"
+                   $<TARGET_FILE:dciso-validate-skeleton> --method voxel-thinning --resolutions 24)
+  set_tests_properties(validation.skeleton.thinning-missing PROPERTIES LABELS validation
+                       PASS_REGULAR_EXPRESSION "not available: install Debian's python3-skimage")
+  execute_process(COMMAND /usr/bin/python3 -c "import skimage" RESULT_VARIABLE dciso_no_skimage OUTPUT_QUIET
+                  ERROR_QUIET)
+  if(dciso_no_skimage EQUAL 0)
+    add_test(NAME validation.skeleton.thinning COMMAND dciso-validate-skeleton --method voxel-thinning
+                                                       --resolutions 24,48 --check)
+    set_tests_properties(validation.skeleton.thinning PROPERTIES LABELS validation TIMEOUT 600)
+  endif()
 endif()
 
 # The local thickness of a slab, a cylinder and a sphere against their analytic thickness.

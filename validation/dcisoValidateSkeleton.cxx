@@ -11,6 +11,10 @@
 // triangulation of the marching-cubes vertices (vtkFlyingEdges3D), a tetrahedron being inner when
 // its circumcentre lies inside the surface (here: the image, trilinearly interpolated, at or above
 // the level), then the same Voronoi dual and pruning. It shows what the Delaunay constraint buys.
+//
+// With --method voxel-thinning, the voxel peer: the voxels at or above the level thinned by
+// scikit-image's skeletonize_3d (Debian's python3-skimage), each skeleton voxel with the ball that
+// reaches the nearest outer voxel centre; measured the same way (its voxel centres are its samples).
 #include "dcisoMedialAxis.h"
 #include "dcisoMedialBalls.h"
 #include "dcisoSkeletonSampling.h"
@@ -54,12 +58,14 @@ struct Row
   double skeletonToSheetMax, skeletonToSheetMean, sheetToSkeletonMax, seconds;
   double threshold; // as applied: mm for lambda, degrees for the angle
   double reconstruction;
+  long long objectEuler{ 1 }; // the voxel peer's object voxels (26-connected)
 };
 
 enum class Method
 {
-  Ours,              // the conforming surface's own triangulation, cells inner by the surface
-  CircumcentreInside // the peer: marching-cubes vertices, cells inner by their circumcentre
+  Ours,               // the conforming surface's own triangulation, cells inner by the surface
+  CircumcentreInside, // the peer: marching-cubes vertices, cells inner by their circumcentre
+  VoxelThinning       // the peer: the voxels thinned (scikit-image's skeletonize_3d)
 };
 
 Row Measure(const dciso::Vector3 & semiAxes,
@@ -84,15 +90,45 @@ Row Measure(const dciso::Vector3 & semiAxes,
   source->SetSemiAxes(semiAxes);
   source->SetCenter(center);
   const auto image = dciso::RenderPhantom(source.GetPointer(), size, { h, h, h });
-  const dciso::validation::SkeletonRun run = method == Method::Ours
-                                               ? dciso::validation::ToolkitSkeleton(image, 100)
-                                               : dciso::validation::CircumcentreInsideSkeleton(image, 100);
-  const dciso::VoronoiSkeleton & skeleton = run.skeleton;
-  const double t = threshold == 0 ? dciso::DefaultPruningLambda(h) : thresholdInVoxels ? threshold * h : threshold;
-  const auto pruned = dciso::PruneSkeleton(skeleton, score, t);
-  // Both ways, sampled at a tenth of a voxel on the skeleton and a quarter on the sheet.
+  Row r;
+  r.across = across;
+  r.voxel = h;
+  dciso::VoronoiSkeleton pruned;
+  std::vector<std::array<double, 3>> samples;
+  if (method == Method::VoxelThinning)
+  {
+    // Voxels, not a complex: the skeleton voxels' centres are its samples, and nothing is pruned.
+    const auto thinning = dciso::validation::VoxelThinningSkeleton(image, 100);
+    pruned = thinning.balls;
+    for (std::size_t v = 0; v < pruned.NumberOfVertices(); ++v)
+      samples.push_back({ pruned.points[3 * v], pruned.points[3 * v + 1], pruned.points[3 * v + 2] });
+    r.surfaceVertices = r.edges = r.polygons = r.prunedPolygons = 0;
+    r.vertices = pruned.NumberOfVertices();
+    r.euler = r.prunedEuler = thinning.skeletonEuler;
+    r.objectEuler = thinning.objectEuler;
+    r.threshold = 0;
+  }
+  else
+  {
+    const dciso::validation::SkeletonRun run = method == Method::Ours
+                                                 ? dciso::validation::ToolkitSkeleton(image, 100)
+                                                 : dciso::validation::CircumcentreInsideSkeleton(image, 100);
+    const dciso::VoronoiSkeleton & skeleton = run.skeleton;
+    r.threshold = threshold == 0 ? dciso::DefaultPruningLambda(h) : thresholdInVoxels ? threshold * h : threshold;
+    pruned = dciso::PruneSkeleton(skeleton, score, r.threshold);
+    // Sampled at a tenth of a voxel.
+    samples = dciso::SampleSkeleton(pruned, 0.1 * h);
+    r.surfaceVertices = run.surfaceVertices;
+    r.vertices = skeleton.NumberOfVertices();
+    r.edges = skeleton.NumberOfEdges();
+    r.polygons = skeleton.NumberOfPolygons();
+    r.prunedPolygons = pruned.NumberOfPolygons();
+    r.euler = skeleton.EulerCharacteristic();
+    r.prunedEuler = pruned.EulerCharacteristic();
+  }
+  // Both ways: from the skeleton's samples to the sheet, and from the sheet, sampled at a quarter
+  // of a voxel, to the skeleton's samples.
   const dciso::EllipsoidMedialAxis sheet(semiAxes, center);
-  const auto samples = dciso::SampleSkeleton(pruned, 0.1 * h);
   double maxOut = 0, sumOut = 0;
   for (const auto & p : samples)
   {
@@ -106,20 +142,9 @@ Row Measure(const dciso::Vector3 & semiAxes,
   {
     maxIn = std::max(maxIn, toSkeleton.Distance(q));
   }
-  Row r;
-  r.across = across;
-  r.voxel = h;
-  r.surfaceVertices = run.surfaceVertices;
-  r.vertices = skeleton.NumberOfVertices();
-  r.edges = skeleton.NumberOfEdges();
-  r.polygons = skeleton.NumberOfPolygons();
-  r.prunedPolygons = pruned.NumberOfPolygons();
-  r.euler = skeleton.EulerCharacteristic();
-  r.prunedEuler = pruned.EulerCharacteristic();
   r.skeletonToSheetMax = maxOut / h;
   r.skeletonToSheetMean = samples.empty() ? 0 : sumOut / samples.size() / h;
   r.sheetToSkeletonMax = maxIn / h;
-  r.threshold = t;
   // The union of the pruned skeleton's balls against the object's voxels.
   dciso::VoxelGrid grid;
   grid.size = { size[0], size[1], size[2] };
@@ -137,11 +162,14 @@ Row Measure(const dciso::Vector3 & semiAxes,
 /** The homotopy check on shapes with holes, thin plates and noise (the torus, the double torus, the
  * bone phantoms, noise, at 48 voxels across): the Euler characteristic of each skeleton against
  * the solid's (half the surface's), and the volume of the inner cells against the volume the
- * surface encloses, for the toolkit and the peer. Returns the toolkit's failures. */
-int CompareHomotopy()
+ * surface encloses, for the toolkit and the VMTK-style peer; with `withThinning`, the voxel peer's
+ * skeleton against its own voxels' (26-connected). Returns the toolkit's failures. */
+int CompareHomotopy(bool withThinning)
 {
   std::cout << "| case | method | surface vertices | solid chi (surface / 2) | skeleton chi | pruned chi | inner cells "
                "volume / enclosed volume |\n|---|---|---|---|---|---|---|\n";
+  auto mark = [](long long value, long long expected)
+  { return (value == expected ? "" : "**") + std::to_string(value) + (value == expected ? "" : "**"); };
   int failures = 0;
   for (const auto & c : dciso::validation::MakeValidationCases({ 48 }))
   {
@@ -159,26 +187,34 @@ int CompareHomotopy()
       const long long solid = run.surfaceEuler / 2;
       const bool same = run.skeleton.EulerCharacteristic() == solid && pruned.EulerCharacteristic() == solid;
       failures += ours && !same ? 1 : 0;
-      std::printf("| %s | %s | %zu | %lld | %s%lld%s | %s%lld%s | %.6f |\n",
+      std::printf("| %s | %s | %zu | %lld | %s | %s | %.6f |\n",
                   c.name.c_str(),
                   ours ? "toolkit" : "circumcentre inside (VMTK-style)",
                   run.surfaceVertices,
                   solid,
-                  run.skeleton.EulerCharacteristic() == solid ? "" : "**",
-                  run.skeleton.EulerCharacteristic(),
-                  run.skeleton.EulerCharacteristic() == solid ? "" : "**",
-                  pruned.EulerCharacteristic() == solid ? "" : "**",
-                  pruned.EulerCharacteristic(),
-                  pruned.EulerCharacteristic() == solid ? "" : "**",
+                  mark(run.skeleton.EulerCharacteristic(), solid).c_str(),
+                  mark(pruned.EulerCharacteristic(), solid).c_str(),
                   run.innerCellsVolume / run.enclosedVolume);
+      std::fflush(stdout);
+    }
+    if (withThinning)
+    {
+      const auto thinning = dciso::validation::VoxelThinningSkeleton(c.image, c.level);
+      std::printf("| %s | voxel thinning (skeletonize_3d; chi of its voxels, 26-connected) | - | %lld | %s | - | - |\n",
+                  c.name.c_str(),
+                  thinning.objectEuler,
+                  mark(thinning.skeletonEuler, thinning.objectEuler).c_str());
       std::fflush(stdout);
     }
   }
   return failures;
 }
 
-/** The goals of the skeleton (issue 13), on the rows of one threshold; prints each failure. */
-int CheckGoals(const std::vector<Row> & rows, const dciso::Vector3 & semiAxes)
+/** The goals of the skeleton (issue 13), on the rows of one threshold; prints each failure. For the
+ * voxel peer, what checks the way it is run and measured: the object's voxels and their thinned
+ * skeleton are a ball (chi 1), and the skeleton voxels lie on the sheet (within a voxel; an axis
+ * swapped between the two programs would put them far off). */
+int CheckGoals(const std::vector<Row> & rows, const dciso::Vector3 & semiAxes, Method method)
 {
   int failures = 0;
   auto fail = [&](const Row & r, const std::string & what)
@@ -193,6 +229,14 @@ int CheckGoals(const std::vector<Row> & rows, const dciso::Vector3 & semiAxes)
     // The homotopy type of the solid (a ball: chi = 1), before and after pruning.
     if (r.euler != 1 || r.prunedEuler != 1)
       fail(r, "the skeleton's Euler characteristic is not the ball's (1)");
+    if (method == Method::VoxelThinning)
+    {
+      if (r.objectEuler != 1)
+        fail(r, "the object's voxels do not have the ball's Euler characteristic (1)");
+      if (r.skeletonToSheetMax > 1.0)
+        fail(r, "a skeleton voxel is more than a voxel from the medial sheet");
+      continue;
+    }
     if (segment)
     {
       // A spheroid: within 2 voxels of the analytic segment or disc.
@@ -211,6 +255,86 @@ int CheckGoals(const std::vector<Row> & rows, const dciso::Vector3 & semiAxes)
   }
   return failures;
 }
+
+/** The convergence table (and CSV) for each threshold over the resolutions; with `check`, the
+ * number of goals missed. */
+int Converge(const dciso::Vector3 & semiAxes,
+             const std::vector<double> & resolutions,
+             const std::vector<double> & thresholds,
+             Method method,
+             dciso::PruningScore score,
+             bool check,
+             const std::string & csvPath)
+{
+  std::cout
+    << "| voxels across | voxel (mm) | threshold | surface vertices | skeleton V / E / F | chi | pruned F | "
+       "pruned chi | skeleton to sheet, max (voxels) | mean | sheet to skeleton, max (voxels) | union of balls agrees "
+       "| time (s) |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  int failures = 0;
+  std::FILE * csv = csvPath.empty() ? nullptr : std::fopen(csvPath.c_str(), "w");
+  if (!csvPath.empty() && csv == nullptr)
+  {
+    std::cerr << "dciso-validate-skeleton: cannot write '" << csvPath << "'\n";
+    return 1;
+  }
+  if (csv)
+  {
+    std::fprintf(csv, "across,voxel_mm,threshold,skeleton_to_sheet_voxels,sheet_to_skeleton_voxels,reconstruction\n");
+  }
+  for (const double threshold : thresholds)
+  {
+    std::vector<Row> rows;
+    for (const double across : resolutions)
+    {
+      const Row r = Measure(semiAxes, int(across), method, score, threshold, score == dciso::PruningScore::Lambda);
+      rows.push_back(r);
+      char applied[64] = "none (voxels are not pruned)";
+      if (method != Method::VoxelThinning)
+        std::snprintf(
+          applied, sizeof applied, "%.3g %s", r.threshold, score == dciso::PruningScore::Lambda ? "mm" : "deg");
+      std::printf(
+        "| %d | %.4g | %s | %zu | %zu / %zu / %zu | %lld | %zu | %lld | %.3f | %.3f | %.3f | %.2f %% | %.1f |\n",
+        r.across,
+        r.voxel,
+        applied,
+        r.surfaceVertices,
+        r.vertices,
+        r.edges,
+        r.polygons,
+        r.euler,
+        r.prunedPolygons,
+        r.prunedEuler,
+        r.skeletonToSheetMax,
+        r.skeletonToSheetMean,
+        r.sheetToSkeletonMax,
+        100 * r.reconstruction,
+        r.seconds);
+      std::fflush(stdout);
+      if (csv)
+      {
+        std::fprintf(csv,
+                     "%d,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                     r.across,
+                     r.voxel,
+                     r.threshold,
+                     r.skeletonToSheetMax,
+                     r.sheetToSkeletonMax,
+                     r.reconstruction);
+      }
+    }
+    if (check)
+    {
+      failures += CheckGoals(rows, semiAxes, method);
+    }
+  }
+  if (csv)
+  {
+    std::fclose(csv);
+  }
+  return failures == 0 ? 0 : 1;
+}
+
 } // namespace
 
 int main(int argc, char * argv[])
@@ -219,7 +343,7 @@ int main(int argc, char * argv[])
   std::vector<double> thresholds{ 0.0 };
   dciso::Vector3 semiAxes{ 12, 8, 5 };
   dciso::PruningScore score = dciso::PruningScore::Lambda;
-  bool check = false;
+  bool check = false, homotopy = false;
   Method method = Method::Ours;
   std::string csvPath;
   for (int i = 1; i < argc; ++i)
@@ -228,16 +352,16 @@ int main(int argc, char * argv[])
     if (arg == "--check")
       check = true;
     else if (arg == "--homotopy")
-      return CompareHomotopy() == 0 ? 0 : 1;
+      homotopy = true;
     else if (arg == "--method" && i + 1 < argc)
     {
       const std::string m = argv[++i];
-      if (m != "ours" && m != "circumcentre-inside")
+      if (m != "ours" && m != "circumcentre-inside" && m != "voxel-thinning")
       {
-        std::cerr << "--method is ours or circumcentre-inside\n";
+        std::cerr << "--method is ours, circumcentre-inside or voxel-thinning\n";
         return 2;
       }
-      method = m == "ours" ? Method::Ours : Method::CircumcentreInside;
+      method = m == "ours" ? Method::Ours : m == "voxel-thinning" ? Method::VoxelThinning : Method::CircumcentreInside;
     }
     else if (arg == "--csv" && i + 1 < argc)
       csvPath = argv[++i];
@@ -270,73 +394,21 @@ int main(int argc, char * argv[])
       std::cerr
         << "usage: dciso-validate-skeleton [--check] [--csv FILE] [--resolutions 24,48,96] [--score lambda|angle]\n"
            "         [--thresholds 0 (0: the default lambda; else lambda in voxels, angle in degrees)]\n"
-           "         [--semi-axes 12,8,5] [--method ours|circumcentre-inside]\n"
-           "       dciso-validate-skeleton --homotopy   (torus, double torus, bone, noise: ours and the peer)\n";
+           "         [--semi-axes 12,8,5] [--method ours|circumcentre-inside|voxel-thinning]\n"
+           "       dciso-validate-skeleton --homotopy [--method voxel-thinning]\n"
+           "         (torus, double torus, bone, noise: ours and the VMTK-style peer; the voxel peer too)\n";
       return 2;
     }
   }
-  std::cout
-    << "| voxels across | voxel (mm) | threshold | surface vertices | skeleton V / E / F | chi | pruned F | "
-       "pruned chi | skeleton to sheet, max (voxels) | mean | sheet to skeleton, max (voxels) | union of balls agrees "
-       "| time (s) |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  int failures = 0;
-  std::FILE * csv = csvPath.empty() ? nullptr : std::fopen(csvPath.c_str(), "w");
-  if (!csvPath.empty() && csv == nullptr)
+  try
   {
-    std::cerr << "dciso-validate-skeleton: cannot write '" << csvPath << "'\n";
+    if (homotopy)
+      return CompareHomotopy(method == Method::VoxelThinning) == 0 ? 0 : 1;
+    return Converge(semiAxes, resolutions, thresholds, method, score, check, csvPath);
+  }
+  catch (const std::exception & e)
+  {
+    std::cerr << "dciso-validate-skeleton: " << e.what() << "\n";
     return 1;
   }
-  if (csv)
-  {
-    std::fprintf(csv, "across,voxel_mm,threshold,skeleton_to_sheet_voxels,sheet_to_skeleton_voxels,reconstruction\n");
-  }
-  for (const double threshold : thresholds)
-  {
-    std::vector<Row> rows;
-    for (const double across : resolutions)
-    {
-      const Row r = Measure(semiAxes, int(across), method, score, threshold, score == dciso::PruningScore::Lambda);
-      rows.push_back(r);
-      std::printf(
-        "| %d | %.4g | %.3g %s | %zu | %zu / %zu / %zu | %lld | %zu | %lld | %.3f | %.3f | %.3f | %.2f %% | %.1f |\n",
-        r.across,
-        r.voxel,
-        r.threshold,
-        score == dciso::PruningScore::Lambda ? "mm" : "deg",
-        r.surfaceVertices,
-        r.vertices,
-        r.edges,
-        r.polygons,
-        r.euler,
-        r.prunedPolygons,
-        r.prunedEuler,
-        r.skeletonToSheetMax,
-        r.skeletonToSheetMean,
-        r.sheetToSkeletonMax,
-        100 * r.reconstruction,
-        r.seconds);
-      std::fflush(stdout);
-      if (csv)
-      {
-        std::fprintf(csv,
-                     "%d,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-                     r.across,
-                     r.voxel,
-                     r.threshold,
-                     r.skeletonToSheetMax,
-                     r.sheetToSkeletonMax,
-                     r.reconstruction);
-      }
-    }
-    if (check)
-    {
-      failures += CheckGoals(rows, semiAxes);
-    }
-  }
-  if (csv)
-  {
-    std::fclose(csv);
-  }
-  return failures == 0 ? 0 : 1;
 }

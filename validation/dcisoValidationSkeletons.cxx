@@ -9,8 +9,17 @@
 #include "itkDelaunayConformingIsoSurfaceFilter.h"
 #include "itkInnerDelaunayTetrahedraFilter.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace dciso::validation
@@ -131,6 +140,76 @@ SkeletonRun CircumcentreInsideSkeleton(const ImageType * image, double level)
   }
   run.innerCellsVolume = InnerCellsVolume(inner, surface.points.data());
   run.skeleton = BuildVoronoiSkeleton(inner, surface.points.data());
+  return run;
+}
+
+namespace
+{
+/** A scratch folder removed with everything in it when the run ends. */
+struct ScratchFolder
+{
+  std::filesystem::path path;
+  ScratchFolder()
+  {
+    path = std::filesystem::temp_directory_path() / ("dciso-thinning-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(path);
+  }
+  ~ScratchFolder()
+  {
+    if (std::getenv("DCISO_KEEP_THINNING"))
+      return;
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+} // namespace
+
+ThinningRun VoxelThinningSkeleton(const ImageType * image, double level)
+{
+  const auto size = image->GetLargestPossibleRegion().GetSize();
+  const std::size_t n = size[0] * size[1] * size[2];
+  const double h = *std::max_element(image->GetSpacing().Begin(), image->GetSpacing().End());
+  const ScratchFolder scratch;
+  const auto maskPath = scratch.path / "mask.raw", skeletonPath = scratch.path / "skeleton.txt";
+  {
+    std::vector<char> mask(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      mask[i] = image->GetBufferPointer()[i] >= level ? 1 : 0;
+    }
+    std::ofstream out(maskPath, std::ios::binary);
+    out.write(mask.data(), static_cast<std::streamsize>(n));
+    if (!out)
+      throw std::runtime_error("voxel thinning: cannot write " + maskPath.string());
+  }
+  const char * python = std::getenv("DCISO_PYTHON");
+  std::ostringstream command;
+  command << (python ? python : "/usr/bin/python3") << " '" << DCISO_THINNING_SCRIPT << "' '" << maskPath.string()
+          << "' '" << skeletonPath.string() << "' " << size[0] << ' ' << size[1] << ' ' << size[2] << ' ' << h;
+  const int status = std::system(command.str().c_str());
+  if (status != 0)
+  {
+    const bool missing = WIFEXITED(status) && WEXITSTATUS(status) == 3;
+    throw std::runtime_error(missing ? "the voxel-thinning peer is not available: install Debian's python3-skimage"
+                                     : "voxel thinning failed: " + command.str());
+  }
+  std::ifstream in(skeletonPath);
+  ThinningRun run;
+  std::string key;
+  in >> key >> run.objectEuler >> key >> run.skeletonEuler;
+  const IndexToPhysical geometry = GeometryOf(image);
+  std::size_t i, j, k;
+  double radius;
+  while (in >> i >> j >> k >> radius)
+  {
+    const auto p = geometry.Apply({ double(i), double(j), double(k) });
+    for (const double x : p)
+      run.balls.points.push_back(x);
+    // The ball reaches the nearest outer voxel centre; the raster paints closed balls.
+    run.balls.radii.push_back(radius * (1 - 1e-9));
+  }
+  if (!in.eof())
+    throw std::runtime_error("voxel thinning: unreadable output " + skeletonPath.string());
   return run;
 }
 } // namespace dciso::validation

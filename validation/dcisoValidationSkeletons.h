@@ -34,6 +34,22 @@ struct SkeletonRun
 
 SkeletonRun ToolkitSkeleton(const itk::Image<float, 3> * image, double level);
 SkeletonRun CircumcentreInsideSkeleton(const itk::Image<float, 3> * image, double level);
+
+/** The voxel-thinning peer: the voxels at or above the level, thinned by scikit-image's
+ * skeletonize_3d (Lee, Kashyap and Chu 1994; Debian's python3-skimage), run by
+ * validation/thin_voxels.py. */
+struct ThinningRun
+{
+  /** The skeleton voxels' centres (physical) and their balls (the distance to the nearest outer
+   * voxel centre); no edges and no polygons. */
+  VoronoiSkeleton balls;
+  /** 26-connected Euler characteristics of the voxel object and of its skeleton. */
+  long long objectEuler{ 0 }, skeletonEuler{ 0 };
+};
+
+/** Throws std::runtime_error naming what to install when python3-skimage is missing. The
+ * interpreter is /usr/bin/python3 unless DCISO_PYTHON says otherwise. */
+ThinningRun VoxelThinningSkeleton(const itk::Image<float, 3> * image, double level);
 } // namespace dciso::validation
 
 #endif

@@ -20,7 +20,8 @@ skeleton=$(mktemp)
 peer=$(mktemp)
 thickness=$(mktemp)
 homotopy=$(mktemp)
-trap 'rm -f "$tables" "$skeleton" "$peer" "$thickness" "$homotopy"' EXIT
+thinning=$(mktemp)
+trap 'rm -f "$tables" "$skeleton" "$peer" "$thickness" "$homotopy" "$thinning"' EXIT
 echo "surfaces at $resolutions voxels across (progress below)" >&2
 "$build/bin/dciso-validate-surfaces" --resolutions "$resolutions" --csv "$out/surfaces.csv" > "$tables"
 echo "skeleton convergence" >&2
@@ -32,8 +33,14 @@ if [ -x "$build/bin/dciso-render-figures" ] && command -v xvfb-run > /dev/null; 
   echo "renders" >&2
   xvfb-run -a "$build/bin/dciso-render-figures" "$out/figures" >&2 && renders="yes"
 fi
+if /usr/bin/python3 -c "import skimage" 2> /dev/null; then
+  echo "voxel thinning" >&2
+  "$build/bin/dciso-validate-skeleton" --resolutions "$resolutions" --method voxel-thinning > "$thinning"
+fi
 echo "homotopy" >&2
-"$build/bin/dciso-validate-skeleton" --homotopy > "$homotopy"
+with_thinning=()
+[ -s "$thinning" ] && with_thinning=(--method voxel-thinning)
+"$build/bin/dciso-validate-skeleton" --homotopy "${with_thinning[@]}" > "$homotopy"
 echo "thickness" >&2
 "$build/bin/dciso-validate-thickness" > "$thickness"
 {
@@ -131,9 +138,31 @@ circumcentre test keeps cells that reach outside the surface or leaves holes in 
 surface is not made of Delaunay facets: on the noisy bone and on noise its skeleton has another
 Euler characteristic than the solid, and on noise its cells hold 14 % more volume than the surface.
 
-No voxel-thinning peer: ITK's 3D thinning (BinaryThinningImageFilter3D) is a remote module that
-Debian's ITK 5.2 does not package, and its BinaryThinningImageFilter is two-dimensional.
 TEXT
+  if [ -s "$thinning" ]; then
+    cat <<TEXT
+
+The voxel-thinning peer: the voxels at or above the level thinned by scikit-image's
+\`skeletonize_3d\` (Lee, Kashyap and Chu 1994; Debian's \`python3-skimage\`), each skeleton voxel
+with the ball that reaches the nearest outer voxel centre, measured the same way
+(\`dciso-validate-skeleton --method voxel-thinning\`). ITK's own 3D thinning
+(BinaryThinningImageFilter3D) is a remote module that Debian's ITK 5.2 does not ship.
+
+TEXT
+    cat "$thinning"
+    cat <<TEXT
+
+Lee's thinning keeps curves, not sheets: on the ellipsoid it leaves a segment on the long axis,
+so the sheet is far from it and the union of its balls misses much of the object. The homotopy
+table above gives its voxels' Euler characteristic against that of the object's voxels (both
+26-connected) on the shapes with holes, plates and noise.
+TEXT
+  else
+    cat <<TEXT
+
+(No voxel-thinning peer in this run: it needs Debian's \`python3-skimage\`.)
+TEXT
+  fi
   cat <<TEXT
 
 ## Local thickness against analytic truth

@@ -103,6 +103,17 @@ double PointSetDistance::Distance(const std::array<double, 3> & p) const
   {
     return best;
   }
+  auto distance = [&p](const std::array<double, 3> & q)
+  { return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2])); };
+  // A small set far from p (a voxel peer's few skeleton voxels) is cheaper to scan than the rings
+  // of buckets between them: 512 distances cost about as much as a ring of 8 buckets' hash lookups.
+  constexpr std::size_t ScanBelow = 512;
+  if (m_Points.size() < ScanBelow)
+  {
+    for (const auto & q : m_Points)
+      best = std::min(best, distance(q));
+    return best;
+  }
   std::array<std::int64_t, 3> c;
   for (int a = 0; a < 3; ++a)
   {
@@ -122,12 +133,12 @@ double PointSetDistance::Distance(const std::array<double, 3> & p) const
     {
       for (std::int64_t j = c[1] - ring; j <= c[1] + ring; ++j)
       {
-        for (std::int64_t k = c[2] - ring; k <= c[2] + ring; ++k)
+        // Only the shell of the ring: every k where i or j is on it, else its two ends, so that a
+        // point far from a small set costs the shell's area per ring, not the cube's volume.
+        const bool onShell = std::max(std::abs(i - c[0]), std::abs(j - c[1])) == ring;
+        const std::int64_t step = onShell || ring == 0 ? 1 : 2 * ring;
+        for (std::int64_t k = c[2] - ring; k <= c[2] + ring; k += step)
         {
-          if (std::max({ std::abs(i - c[0]), std::abs(j - c[1]), std::abs(k - c[2]) }) != ring)
-          {
-            continue;
-          }
           const auto found = m_Buckets.find(Key(i, j, k));
           if (found == m_Buckets.end())
           {
@@ -135,10 +146,7 @@ double PointSetDistance::Distance(const std::array<double, 3> & p) const
           }
           for (const std::uint32_t id : found->second)
           {
-            const auto & q = m_Points[id];
-            best = std::min(
-              best,
-              std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2])));
+            best = std::min(best, distance(m_Points[id]));
           }
         }
       }

@@ -1,6 +1,7 @@
 // The Voronoi skeleton over the shape corpus and all four pairs: the homotopy type of the solid
 // (Euler characteristic V - E + F equal to the surface's divided by 2), before and after pruning.
 #include "dcisoMedialBalls.h"
+#include "dcisoSkeletonSampling.h"
 #include "dcisoThicknessImage.h"
 #include "dcisoVoronoiSkeleton.h"
 #include "itkInnerDelaunayTetrahedraFilter.h"
@@ -11,7 +12,9 @@
 #include <itkCommand.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace
 {
@@ -341,6 +344,31 @@ TEST(VoronoiSkeleton, MergesTheCircumcentresOfCosphericalCellsSoThatNoEdgeHasZer
       }
       EXPECT_EQ(zeroLength, 0u);
       EXPECT_LT(s.skeleton.NumberOfVertices(), s.inner->numberOfInnerCells);
+    }
+  }
+}
+
+// The distance to a point set, used for the sheet-to-skeleton Hausdorff distance, against a scan
+// of every point: for a set small enough to be scanned and for one searched by rings of buckets,
+// with queries inside the set's extent and far beyond it (many empty rings).
+TEST(PointSetDistance, IsTheDistanceToTheNearestPoint)
+{
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const std::size_t count : { std::size_t(3), std::size_t(5000) })
+  {
+    std::vector<std::array<double, 3>> points(count);
+    for (auto & p : points)
+      p = { 4 * unit(random), 2 * unit(random), unit(random) };
+    const dciso::PointSetDistance distance(points, 0.25);
+    for (int q = 0; q < 300; ++q)
+    {
+      const double scale = q % 3 == 0 ? 12.0 : 5.0;
+      const std::array<double, 3> x{ scale * unit(random), scale * unit(random), scale * unit(random) };
+      double expected = HUGE_VAL;
+      for (const auto & p : points)
+        expected = std::min(expected, std::hypot(x[0] - p[0], x[1] - p[1], x[2] - p[2]));
+      ASSERT_NEAR(distance.Distance(x), expected, 1e-12 * (1 + expected)) << count << " points, query " << q;
     }
   }
 }
