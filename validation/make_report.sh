@@ -152,8 +152,9 @@ TEXT
     cat "$thinning"
     cat <<TEXT
 
-Lee's thinning keeps curves, not sheets: on the ellipsoid it leaves a segment on the long axis,
-so the sheet is far from it and the union of its balls misses much of the object. The homotopy
+Lee's thinning keeps curves, not sheets: on this off-centre ellipsoid it leaves 2 or 3 voxels
+near the centre (a centred one keeps a segment of the long axis), so the sheet is far from it
+and the union of its balls misses most of the object. The homotopy
 table above gives its voxels' Euler characteristic against that of the object's voxels (both
 26-connected) on the shapes with holes, plates and noise.
 TEXT
