@@ -372,3 +372,70 @@ TEST(PointSetDistance, IsTheDistanceToTheNearestPoint)
     }
   }
 }
+
+// The rasterisation of the medial balls against a direct test of every voxel against every ball,
+// on an anisotropic grid under an oblique direction: random balls of 0.3 to 9 mm (small and large
+// ones, overlapping, some reaching out of the grid), random inner voxels. Thickness is the largest
+// diameter of a ball centred in an inner voxel that holds the voxel's centre; covered, whether one
+// does. Random radii put no voxel centre on a sphere to rounding.
+TEST(MedialBalls, RasterIsTheLargestBallAtEveryVoxel)
+{
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  dciso::VoxelGrid grid;
+  grid.size = { 141, 23, 17 }; // rows of three 64-bit words
+  const double c = std::cos(0.4), s = std::sin(0.4);
+  grid.geometry =
+    dciso::IndexToPhysical({ -12.5, 40.25, 3.0 }, { 0.7, 1.0, 1.6 }, { { { c, -s, 0 }, { s, c, 0 }, { 0, 0, 1 } } });
+  std::vector<std::uint8_t> inner(grid.NumberOfVoxels());
+  for (auto & v : inner)
+    v = unit(random) < 0.7 ? 1 : 0;
+  dciso::VoronoiSkeleton balls;
+  for (int b = 0; b < 1500; ++b)
+  {
+    const auto p = grid.geometry.Apply({ unit(random) * 140, unit(random) * 22, unit(random) * 16 });
+    for (const double x : p)
+      balls.points.push_back(x);
+    balls.radii.push_back(b % 3 == 0 ? 3 + 6 * unit(random) : 0.3 + 2.5 * unit(random));
+  }
+  const auto raster = dciso::RasterizeMedialBalls(balls, grid, inner);
+  std::vector<float> thickness(grid.NumberOfVoxels(), 0.0f);
+  std::vector<std::uint8_t> covered(grid.NumberOfVoxels(), 0);
+  std::size_t used = 0;
+  for (std::size_t b = 0; b < balls.NumberOfVertices(); ++b)
+  {
+    const std::array<double, 3> centre{ balls.points[3 * b], balls.points[3 * b + 1], balls.points[3 * b + 2] };
+    const auto home = grid.geometry.Inverse(centre);
+    std::array<long, 3> h;
+    bool inside = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      h[a] = std::lround(home[a]);
+      inside = inside && h[a] >= 0 && h[a] < long(grid.size[a]);
+    }
+    if (!inside || !inner[h[0] + grid.size[0] * (h[1] + grid.size[1] * h[2])])
+      continue;
+    ++used;
+    for (std::size_t o = 0; o < grid.NumberOfVoxels(); ++o)
+    {
+      const std::size_t x = o % grid.size[0], y = o / grid.size[0] % grid.size[1], z = o / grid.size[0] / grid.size[1];
+      const auto p = grid.geometry.Apply({ double(x), double(y), double(z) });
+      if (std::hypot(p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]) <= balls.radii[b])
+      {
+        covered[o] = 1;
+        if (inner[o])
+          thickness[o] = std::max(thickness[o], static_cast<float>(2 * balls.radii[b]));
+      }
+    }
+  }
+  EXPECT_EQ(raster.ballsUsed, used);
+  std::size_t coveredVoxels = 0;
+  for (std::size_t o = 0; o < grid.NumberOfVoxels(); ++o)
+  {
+    coveredVoxels += covered[o];
+    ASSERT_EQ(raster.covered[o], covered[o]) << "voxel " << o;
+    ASSERT_EQ(raster.thickness[o], thickness[o]) << "voxel " << o;
+  }
+  EXPECT_GT(coveredVoxels, grid.NumberOfVoxels() / 2);
+  EXPECT_LT(coveredVoxels, grid.NumberOfVoxels());
+}
