@@ -1,6 +1,8 @@
 #include "dcisoFacetSurfaceSearch.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <deque>
 #include <numeric>
 #include <utility>
 
@@ -44,6 +46,8 @@ public:
     , m_Facet(m_N * m_N * m_N, -1)
     , m_TriangleUsed(m_N * m_N * m_N, 0)
     , m_Touched(m_N, 0)
+    , m_AroundStart(m_N * m_N, -1)
+    , m_OpenAt(m_N, 0)
   {
     for (const auto & [u, v] : problem.boundary)
     {
@@ -54,7 +58,7 @@ public:
         return;
       }
       m_Boundary[a * m_N + b] = 1;
-      m_Open.emplace_back(a, b);
+      Open(a, b);
       m_Touched[a] = m_Touched[b] = 1;
     }
     for (const auto & t : problem.preferred)
@@ -156,42 +160,92 @@ private:
     return (a * int(m_N) + b) * int(m_N) + c;
   }
 
-  void Candidates(int a, int b, std::vector<int> & out)
+  /** May a triangle ever traverse a -> b, whatever else the surface holds? The part of MayTraverse
+   * that does not change during the search. */
+  bool MayEverTraverse(int a, int b) const
+  {
+    if (IsBoundary(a, b))
+    {
+      return m_Boundary[a * m_N + b] != 0;
+    }
+    return (m_Problem.faces[a] & m_Problem.faces[b]) == 0;
+  }
+
+  /** Where the vertices w that may ever close a -> b (b -> w and w -> a allowed, (a, b, w) a
+   * Delaunay facet) start in m_Around, in increasing order and ended by -1: found once per half-edge.
+   * The search looks at every open half-edge of every node; scanning all the problem's vertices
+   * each time was 62 % of a noisy anisotropic bone's profile (the merges' 200,000 nodes of up to 64
+   * vertices), where a half-edge has a handful of facets. */
+  std::size_t FacetsAround(int a, int b)
+  {
+    std::int64_t & start = m_AroundStart[a * m_N + b];
+    if (start < 0)
+    {
+      start = static_cast<std::int64_t>(m_Around.size());
+      for (int w = 0; w < int(m_N); ++w)
+      {
+        if (w != a && w != b && MayEverTraverse(b, w) && MayEverTraverse(w, a) && IsFacet(a, b, w))
+        {
+          m_Around.push_back(w);
+        }
+      }
+      m_Around.push_back(-1);
+    }
+    return static_cast<std::size_t>(start);
+  }
+
+  /** The vertices w that may close a -> b now, in increasing order; stops at `limit` of them (the
+   * search only needs to know that a half-edge has no fewer than the best so far). */
+  void Candidates(int a, int b, std::vector<int> & out, std::size_t limit = SIZE_MAX)
   {
     out.clear();
-    for (int w = 0; w < int(m_N); ++w)
+    for (std::size_t k = FacetsAround(a, b); m_Around[k] >= 0 && out.size() < limit; ++k)
     {
-      if (w != a && w != b && MayTraverse(b, w) && MayTraverse(w, a) && !m_TriangleUsed[TripleIndex(a, b, w)] &&
-          IsFacet(a, b, w) && !Closed(w))
+      const int w = m_Around[k];
+      if (MayTraverse(b, w) && MayTraverse(w, a) && !m_TriangleUsed[TripleIndex(a, b, w)] && !Closed(w))
       {
         out.push_back(w);
       }
     }
+  }
+
+  /** The candidates of a -> b that close a preferred triangle first, each part in its order. */
+  void PreferredFirst(int a, int b, std::vector<int> & candidates) const
+  {
     if (!m_Preferred.empty())
     {
       std::stable_partition(
-        out.begin(),
-        out.end(),
+        candidates.begin(),
+        candidates.end(),
         [&](int w) { return std::binary_search(m_Preferred.begin(), m_Preferred.end(), TripleIndex(a, b, w)); });
     }
   }
 
   /** Is w's fan closed: w has triangles (or lies on the boundary) but no open half-edge? Another
    * triangle at w would start a second fan. */
-  bool Closed(int w) const
+  bool Closed(int w) const { return m_Touched[w] && m_OpenAt[w] == 0; }
+
+  void Open(int a, int b)
   {
-    if (!m_Touched[w])
-    {
-      return false;
-    }
+    m_Open.emplace_back(a, b);
+    ++m_OpenAt[a];
+    ++m_OpenAt[b];
+  }
+
+  /** Puts back a copy of m_Open taken earlier, with the counts of open half-edges at each vertex. */
+  void RestoreOpen(const std::vector<std::pair<int, int>> & open)
+  {
     for (const auto & [x, y] : m_Open)
     {
-      if (x == w || y == w)
-      {
-        return false;
-      }
+      --m_OpenAt[x];
+      --m_OpenAt[y];
     }
-    return true;
+    m_Open = open;
+    for (const auto & [x, y] : m_Open)
+    {
+      ++m_OpenAt[x];
+      ++m_OpenAt[y];
+    }
   }
 
   void Use(int a, int b, int c, char value)
@@ -211,11 +265,13 @@ private:
       const auto it = std::find(m_Open.begin(), m_Open.end(), std::pair<int, int>{ x, y });
       if (it != m_Open.end())
       {
+        --m_OpenAt[x];
+        --m_OpenAt[y];
         m_Open.erase(it);
       }
       else if (!IsBoundary(x, y))
       {
-        m_Open.emplace_back(y, x);
+        Open(y, x);
       }
     }
   }
@@ -231,12 +287,21 @@ private:
     {
       return Complete();
     }
-    // The most constrained open half-edge first.
+    // The most constrained open half-edge first. Each depth keeps its lists, so that a node
+    // allocates nothing (the merges make up to 200,000 nodes).
+    const std::size_t depth = m_Triangles.size();
+    while (m_BestAt.size() <= depth)
+    {
+      m_BestAt.emplace_back();
+      m_OpenAtDepth.emplace_back();
+    }
+    std::vector<int> & best = m_BestAt[depth];
+    std::vector<int> & candidates = m_Candidates;
+    best.clear();
     std::pair<int, int> bestEdge{ -1, -1 };
-    std::vector<int> best, candidates;
     for (const auto & [a, b] : m_Open)
     {
-      Candidates(a, b, candidates);
+      Candidates(a, b, candidates, bestEdge.first < 0 ? SIZE_MAX : best.size());
       if (bestEdge.first < 0 || candidates.size() < best.size())
       {
         bestEdge = { a, b };
@@ -248,7 +313,9 @@ private:
       }
     }
     const auto [a, b] = bestEdge;
-    const std::vector<std::pair<int, int>> open = m_Open;
+    PreferredFirst(a, b, best);
+    std::vector<std::pair<int, int>> & open = m_OpenAtDepth[depth];
+    open = m_Open;
     for (std::size_t k = 0; k < best.size(); ++k)
     {
       const int w = best[k];
@@ -266,7 +333,7 @@ private:
       {
         return true;
       }
-      m_Open = open;
+      RestoreOpen(open);
       Use(a, b, w, 0);
       m_Triangles.pop_back();
       m_Touched[w] = touched;
@@ -346,16 +413,24 @@ private:
   const std::size_t m_N;
   std::size_t m_NodesLeft;
   bool m_Valid{ true };
-  std::vector<char> m_Boundary;     // directed, a * n + b
-  std::vector<char> m_Used;         // directed half-edges in a triangle
-  std::vector<signed char> m_Facet; // by sorted triple
-  std::vector<char> m_TriangleUsed; // by sorted triple
-  std::vector<char> m_Touched;      // on the boundary or in a triangle
-  std::vector<int> m_Preferred;     // sorted triples, sorted
-  int m_Discrepancies{ -1 };        // choices left that leave the preferred order (-1: no limit)
+  std::vector<char> m_Boundary;            // directed, a * n + b
+  std::vector<char> m_Used;                // directed half-edges in a triangle
+  std::vector<signed char> m_Facet;        // by sorted triple
+  std::vector<char> m_TriangleUsed;        // by sorted triple
+  std::vector<char> m_Touched;             // on the boundary or in a triangle
+  std::vector<std::int64_t> m_AroundStart; // directed, a * n + b: see FacetsAround, -1 not asked
+  std::vector<int> m_Around;
+  std::vector<std::uint32_t> m_Opposite; // FacetsAroundEdge's answer
+  std::vector<int> m_Preferred;          // sorted triples, sorted
+  int m_Discrepancies{ -1 };             // choices left that leave the preferred order (-1: no limit)
   /** Half-edges that still need a triangle: unused boundary edges, and the twins of interior
    * half-edges used once. */
   std::vector<std::pair<int, int>> m_Open;
+  std::vector<int> m_OpenAt; // open half-edges at each vertex
+  /** Extend's lists by depth (a deque: deeper ones never move shallower ones). */
+  std::deque<std::vector<int>> m_BestAt;
+  std::deque<std::vector<std::pair<int, int>>> m_OpenAtDepth;
+  std::vector<int> m_Candidates;
   std::vector<std::array<int, 3>> m_Triangles;
 };
 } // namespace
