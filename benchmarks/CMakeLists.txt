@@ -1,9 +1,11 @@
-# One executable: the per-cube rows, the whole surface against its peers, and the pipeline.
+# One executable: the per-cube rows, the whole surface against its peers, the pipeline, and the
+# conforming surface on anisotropic voxels beside isotropic ones.
 add_executable(dciso-benchmarks
   dcisoBenchmarkSupport.cxx
   dcisoPerCubeBenchmarks.cxx
   dcisoSurfaceBenchmarks.cxx
-  dcisoPipelineBenchmarks.cxx)
+  dcisoPipelineBenchmarks.cxx
+  dcisoAnisotropicBenchmarks.cxx)
 target_link_libraries(dciso-benchmarks PRIVATE
   DcisoIsoSurface DcisoDelaunay DcisoVolume DcisoSkeleton DcisoSyntheticDatasets ${ITK_LIBRARIES} ${VTK_LIBRARIES}
   benchmark::benchmark dciso_warnings)

@@ -107,6 +107,7 @@ int main(int argc, char ** argv)
   dciso::bench::RegisterPerCubeBenchmarks();
   dciso::bench::RegisterSurfaceBenchmarks();
   dciso::bench::RegisterPipelineBenchmarks();
+  dciso::bench::RegisterAnisotropicBenchmarks();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv))
   {

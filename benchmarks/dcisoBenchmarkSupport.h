@@ -66,6 +66,7 @@ void SetSurfaceCounters(benchmark::State & state, const ImageType * image, doubl
 void RegisterPerCubeBenchmarks();
 void RegisterSurfaceBenchmarks();
 void RegisterPipelineBenchmarks();
+void RegisterAnisotropicBenchmarks();
 
 } // namespace dciso::bench
 

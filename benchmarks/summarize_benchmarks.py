@@ -7,7 +7,8 @@ Ratios are between rows of the same run, which is what holds from machine to mac
  - surface: our hull core's voxel throughput over each peer's, the ITK filter's time over the
    core's, the conforming mode's time over the bare triangulation of its vertices;
  - per cube: ns per cube by class, pair and mode;
- - pipeline: each stage, and the pipeline over the bare triangulation.
+ - pipeline: each stage, and the pipeline over the bare triangulation;
+ - anisotropic: the conforming surface on 0.5 x 0.5 x 1.25 mm voxels over the same extent on 0.5 mm.
 """
 import json
 import re
@@ -16,6 +17,7 @@ import sys
 SURFACE = re.compile(r"^Surface/([^/]+)/([^/]+)/n:(\d+)/threads:(\d+)")
 PER_CUBE = re.compile(r"^PerCube/class:([^/]+)/pair:([^/]+)/mode:(\w+)")
 PIPELINE = re.compile(r"^Pipeline/([^/]+)/n:(\d+)")
+ANISOTROPIC = re.compile(r"^Anisotropic/([^/]+)/voxels:([^/]+)")
 
 
 def load(path):
@@ -91,6 +93,21 @@ def pipeline_table(rows):
             print(f"| {m.group(1)} | {m.group(2)} | " + " | ".join(f"{b[k]:.3g}" for k in keys) + " |")
 
 
+def anisotropic_table(rows):
+    t = {}
+    for b in rows:
+        m = ANISOTROPIC.match(b["name"])
+        if m:
+            t[(m.group(1), m.group(2))] = b
+    print("| pair | anisotropic s | Steiner points | merges | isotropic s | Steiner points | anisotropic / isotropic |")
+    print("|---|---|---|---|---|---|---|")
+    for pair in ("6,18", "6,26", "18,6", "26,6"):
+        a, i = t.get((pair, "0.5x0.5x1.25")), t.get((pair, "0.5x0.5x0.5"))
+        if a and i:
+            print(f"| {pair} | {a['real_time'] / 1000:.2f} | {a['steiner_points']:.0f} | {a['merged_patches']:.0f} "
+                  f"| {i['real_time'] / 1000:.2f} | {i['steiner_points']:.0f} | {a['real_time'] / i['real_time']:.2f} |")
+
+
 def main(path):
     rows = load(path)
     print("### Whole surface\n")
@@ -99,6 +116,8 @@ def main(path):
     per_cube_table(rows)
     print("\n### Pipeline\n")
     pipeline_table(rows)
+    print("\n### Anisotropic voxels\n")
+    anisotropic_table(rows)
 
 
 if __name__ == "__main__":
