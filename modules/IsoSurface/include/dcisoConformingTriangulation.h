@@ -62,6 +62,11 @@ struct SteinerRefinementOutcome
   std::uint64_t mergedPatches{ 0 };
   /** Patches subdivided until every piece is a facet, the resort after the merge. */
   std::uint64_t subdividedPatches{ 0 };
+  /** Repairs kept on a stack of rings grown about a tube's corner (Repair's last single-loop
+   * resort), and merges that needed new points in the loop's cube: what the tests of those two
+   * strategies look for. */
+  std::uint64_t cornerRingRepairs{ 0 };
+  std::uint64_t mergesWithNewPoints{ 0 };
   int rounds{ 0 };
 };
 

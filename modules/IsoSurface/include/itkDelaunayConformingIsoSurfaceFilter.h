@@ -100,6 +100,10 @@ public:
   itkGetConstMacro(NumberOfSteinerPoints, SizeValueType);
   itkGetConstMacro(NumberOfMergedPatches, SizeValueType);
   itkGetConstMacro(NumberOfSubdividedPatches, SizeValueType);
+  /** Two strategies of the refinement at work: loops repaired on rings grown about a tube's corner,
+   * and merges that needed new points (docs/conformity.md). */
+  itkGetConstMacro(NumberOfCornerRingRepairs, SizeValueType);
+  itkGetConstMacro(NumberOfMergesWithNewPoints, SizeValueType);
   itkGetConstMacro(NumberOfNonConformingLoops, SizeValueType);
   itkGetConstMacro(NumberOfDelaunayFacets, SizeValueType);
   itkGetConstMacro(DelaunaySeconds, double);
@@ -133,6 +137,8 @@ private:
   SizeValueType m_NumberOfSteinerPoints{ 0 };
   SizeValueType m_NumberOfMergedPatches{ 0 };
   SizeValueType m_NumberOfSubdividedPatches{ 0 };
+  SizeValueType m_NumberOfCornerRingRepairs{ 0 };
+  SizeValueType m_NumberOfMergesWithNewPoints{ 0 };
   SizeValueType m_NumberOfDelaunayFacets{ 0 };
   double m_DelaunaySeconds{ 0.0 };
   std::shared_ptr<const dciso::DelaunayTriangulation> m_DelaunayTriangulation;

@@ -94,6 +94,8 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
   m_NumberOfSteinerPoints = surface.steinerPoints;
   m_NumberOfMergedPatches = surface.mergedPatches;
   m_NumberOfSubdividedPatches = surface.subdividedPatches;
+  m_NumberOfCornerRingRepairs = surface.cornerRingRepairs;
+  m_NumberOfMergesWithNewPoints = surface.mergesWithNewPoints;
   m_NumberOfDelaunayFacets = surface.conformity.facets;
   m_DelaunaySeconds = surface.delaunaySeconds;
   m_DelaunayTriangulation = surface.delaunay;
@@ -157,6 +159,8 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::PrintSelf(std
   os << indent << "NumberOfSteinerPoints: " << m_NumberOfSteinerPoints << std::endl;
   os << indent << "NumberOfMergedPatches: " << m_NumberOfMergedPatches << std::endl;
   os << indent << "NumberOfSubdividedPatches: " << m_NumberOfSubdividedPatches << std::endl;
+  os << indent << "NumberOfCornerRingRepairs: " << m_NumberOfCornerRingRepairs << std::endl;
+  os << indent << "NumberOfMergesWithNewPoints: " << m_NumberOfMergesWithNewPoints << std::endl;
   os << indent << "NumberOfDelaunayFacets: " << m_NumberOfDelaunayFacets << std::endl;
 }
 } // namespace itk

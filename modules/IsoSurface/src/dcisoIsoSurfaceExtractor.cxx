@@ -319,6 +319,8 @@ private:
       mesh.refinementRounds = refined.rounds;
       mesh.mergedPatches = refined.mergedPatches;
       mesh.subdividedPatches = refined.subdividedPatches;
+      mesh.cornerRingRepairs = refined.cornerRingRepairs;
+      mesh.mergesWithNewPoints = refined.mergesWithNewPoints;
       mesh.refinementSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - refinementStart).count();
       mesh.conformity.triangles = mesh.NumberOfTriangles();

@@ -251,6 +251,8 @@ public:
   std::set<std::pair<std::uint32_t, std::uint32_t>> toSplit;
   /** Set by a repair that asked for splits: its loop is checked again in the next round. */
   bool retry{ false };
+  /** See SteinerRefinementOutcome. */
+  std::uint64_t cornerRingRepairs{ 0 }, mergesWithNewPoints{ 0 };
 
   /** Loop i, held from now on. */
   LoopState & Loop(std::size_t i)
@@ -685,6 +687,7 @@ public:
     {
       if (attempt(stack))
       {
+        ++cornerRingRepairs;
         return true;
       }
     }
@@ -790,6 +793,7 @@ public:
       if (!ok && region.size() <= 3 && region[0] == i)
       {
         ok = MergeWithPoints(region, found, nodeLimit / 10, maximumVertices);
+        mergesWithNewPoints += ok ? 1 : 0;
       }
       if (ok)
       {
@@ -1786,6 +1790,8 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
   triangles.swap(rebuilt);
   r.Compact(triangles);
   outcome.steinerPoints = points.size() / 3 - surfaceVertices;
+  outcome.cornerRingRepairs = r.cornerRingRepairs;
+  outcome.mergesWithNewPoints = r.mergesWithNewPoints;
   return outcome;
 }
 

@@ -289,8 +289,8 @@ TEST(ConformingMode, GrowsAThinTubeFromTheCornerItsCycleHugs)
 {
   // Seed 6, (6,26): a tube whose end cycle has C-vertices 0.008 voxel from its corner. No Steiner
   // point along the diagonal makes a facet with that cycle's edges; the stacks grown about the
-  // corner do.
-  ExpectConformingNoise48(6, ConnectednessPair::Pair6_26);
+  // corner do. (Without them the merge finds another surface: the count is what tells them apart.)
+  EXPECT_GT(ExpectConformingNoise48(6, ConnectednessPair::Pair6_26).filter->GetNumberOfCornerRingRepairs(), 0u);
 }
 
 TEST(ConformingMode, MergesNeighbouringLoopsWhereOneLoopHasNoSurfaceOfFacets)
@@ -310,7 +310,8 @@ TEST(ConformingMode, MergesWithNewPointsWhereTheLoopsAroundHaveNoSurfaceOfFacets
   // Seed 7, (6,26): two tubes left after the rounds. For one, no patch of 1 to 8 loops around it
   // has a surface of facets on its vertices without the tube's 6 Steiner points (the searches are
   // exhaustive there). New points in its cube, with the loops they break in the patch, give one.
-  EXPECT_GT(ExpectConformingNoise48(7, ConnectednessPair::Pair6_26).filter->GetNumberOfMergedPatches(), 0u);
+  // (Without them the subdivision finds another surface: the count is what tells them apart.)
+  EXPECT_GT(ExpectConformingNoise48(7, ConnectednessPair::Pair6_26).filter->GetNumberOfMergesWithNewPoints(), 0u);
 }
 
 TEST(ConformingMode, SubdividesATubeThatNoMergeCanTriangulateWithFacets)
