@@ -22,6 +22,10 @@ dciso_add_test(NAME DcisoIsoSurfaceTableTests
 dciso_add_test(NAME DcisoSubdividedPatchTests
   SOURCES test/dcisoSubdividedPatchTest.cxx
   DEPENDS DcisoIsoSurface)
+if(TARGET DcisoSubdividedPatchTests)
+  # It tests an internal of the refinement (src/), not installed.
+  target_include_directories(DcisoSubdividedPatchTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+endif()
 if(TARGET DcisoSyntheticDatasets)
 dciso_add_test(NAME DcisoIsoSurfaceFilterTests
   SOURCES test/itkDelaunayConformingIsoSurfaceFilterTest.cxx test/dcisoIsoSurfaceTestSupport.cxx
@@ -29,6 +33,10 @@ dciso_add_test(NAME DcisoIsoSurfaceFilterTests
 dciso_add_test(NAME DcisoConformingModeTests
   SOURCES test/dcisoConformingModeTest.cxx test/dcisoIsoSurfaceTestSupport.cxx
   DEPENDS DcisoIsoSurface DcisoDelaunay DcisoMeshAnalysis DcisoSyntheticDatasets)
+if(TARGET DcisoConformingModeTests)
+  # It tests the facet-surface search, an internal of the refinement (src/), not installed.
+  target_include_directories(DcisoConformingModeTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+endif()
 dciso_add_test(NAME DcisoSurfaceSidednessTests LABELS validation
   SOURCES test/dcisoSurfaceSidednessTest.cxx test/dcisoIsoSurfaceTestSupport.cxx
   DEPENDS DcisoIsoSurface DcisoDelaunay DcisoMeshAnalysis DcisoSyntheticDatasets)
