@@ -47,7 +47,7 @@ public:
     , m_TriangleUsed(m_N * m_N * m_N, 0)
     , m_Touched(m_N, 0)
     , m_AroundStart(m_N * m_N, -1)
-    , m_OpenAt(m_N, 0)
+    , m_OpenCount(m_N, 0)
   {
     for (const auto & [u, v] : problem.boundary)
     {
@@ -223,13 +223,13 @@ private:
 
   /** Is w's fan closed: w has triangles (or lies on the boundary) but no open half-edge? Another
    * triangle at w would start a second fan. */
-  bool Closed(int w) const { return m_Touched[w] && m_OpenAt[w] == 0; }
+  bool Closed(int w) const { return m_Touched[w] && m_OpenCount[w] == 0; }
 
   void Open(int a, int b)
   {
     m_Open.emplace_back(a, b);
-    ++m_OpenAt[a];
-    ++m_OpenAt[b];
+    ++m_OpenCount[a];
+    ++m_OpenCount[b];
   }
 
   /** Puts back a copy of m_Open taken earlier, with the counts of open half-edges at each vertex. */
@@ -237,14 +237,14 @@ private:
   {
     for (const auto & [x, y] : m_Open)
     {
-      --m_OpenAt[x];
-      --m_OpenAt[y];
+      --m_OpenCount[x];
+      --m_OpenCount[y];
     }
     m_Open = open;
     for (const auto & [x, y] : m_Open)
     {
-      ++m_OpenAt[x];
-      ++m_OpenAt[y];
+      ++m_OpenCount[x];
+      ++m_OpenCount[y];
     }
   }
 
@@ -265,8 +265,8 @@ private:
       const auto it = std::find(m_Open.begin(), m_Open.end(), std::pair<int, int>{ x, y });
       if (it != m_Open.end())
       {
-        --m_OpenAt[x];
-        --m_OpenAt[y];
+        --m_OpenCount[x];
+        --m_OpenCount[y];
         m_Open.erase(it);
       }
       else if (!IsBoundary(x, y))
@@ -290,12 +290,12 @@ private:
     // The most constrained open half-edge first. Each depth keeps its lists, so that a node
     // allocates nothing (the merges make up to 200,000 nodes).
     const std::size_t depth = m_Triangles.size();
-    while (m_BestAt.size() <= depth)
+    while (m_BestByDepth.size() <= depth)
     {
-      m_BestAt.emplace_back();
-      m_OpenAtDepth.emplace_back();
+      m_BestByDepth.emplace_back();
+      m_OpenByDepth.emplace_back();
     }
-    std::vector<int> & best = m_BestAt[depth];
+    std::vector<int> & best = m_BestByDepth[depth];
     std::vector<int> & candidates = m_Candidates;
     best.clear();
     std::pair<int, int> bestEdge{ -1, -1 };
@@ -314,7 +314,7 @@ private:
     }
     const auto [a, b] = bestEdge;
     PreferredFirst(a, b, best);
-    std::vector<std::pair<int, int>> & open = m_OpenAtDepth[depth];
+    std::vector<std::pair<int, int>> & open = m_OpenByDepth[depth];
     open = m_Open;
     for (std::size_t k = 0; k < best.size(); ++k)
     {
@@ -420,16 +420,15 @@ private:
   std::vector<char> m_Touched;             // on the boundary or in a triangle
   std::vector<std::int64_t> m_AroundStart; // directed, a * n + b: see FacetsAround, -1 not asked
   std::vector<int> m_Around;
-  std::vector<std::uint32_t> m_Opposite; // FacetsAroundEdge's answer
-  std::vector<int> m_Preferred;          // sorted triples, sorted
-  int m_Discrepancies{ -1 };             // choices left that leave the preferred order (-1: no limit)
+  std::vector<int> m_Preferred; // sorted triples, sorted
+  int m_Discrepancies{ -1 };    // choices left that leave the preferred order (-1: no limit)
   /** Half-edges that still need a triangle: unused boundary edges, and the twins of interior
    * half-edges used once. */
   std::vector<std::pair<int, int>> m_Open;
-  std::vector<int> m_OpenAt; // open half-edges at each vertex
+  std::vector<int> m_OpenCount; // open half-edges at each vertex
   /** Extend's lists by depth (a deque: deeper ones never move shallower ones). */
-  std::deque<std::vector<int>> m_BestAt;
-  std::deque<std::vector<std::pair<int, int>>> m_OpenAtDepth;
+  std::deque<std::vector<int>> m_BestByDepth;
+  std::deque<std::vector<std::pair<int, int>>> m_OpenByDepth;
   std::vector<int> m_Candidates;
   std::vector<std::array<int, 3>> m_Triangles;
 };
