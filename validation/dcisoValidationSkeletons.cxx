@@ -156,8 +156,6 @@ struct ScratchFolder
   }
   ~ScratchFolder()
   {
-    if (std::getenv("DCISO_KEEP_THINNING"))
-      return;
     std::error_code ignored;
     std::filesystem::remove_all(path, ignored);
   }
@@ -168,7 +166,7 @@ ThinningRun VoxelThinningSkeleton(const ImageType * image, double level)
 {
   const auto size = image->GetLargestPossibleRegion().GetSize();
   const std::size_t n = size[0] * size[1] * size[2];
-  const double h = *std::max_element(image->GetSpacing().Begin(), image->GetSpacing().End());
+  const auto & spacing = image->GetSpacing();
   const ScratchFolder scratch;
   const auto maskPath = scratch.path / "mask.raw", skeletonPath = scratch.path / "skeleton.txt";
   {
@@ -185,7 +183,9 @@ ThinningRun VoxelThinningSkeleton(const ImageType * image, double level)
   const char * python = std::getenv("DCISO_PYTHON");
   std::ostringstream command;
   command << (python ? python : "/usr/bin/python3") << " '" << DCISO_THINNING_SCRIPT << "' '" << maskPath.string()
-          << "' '" << skeletonPath.string() << "' " << size[0] << ' ' << size[1] << ' ' << size[2] << ' ' << h;
+          << "' '" << skeletonPath.string() << "' " << size[0] << ' ' << size[1] << ' ' << size[2];
+  command.precision(17);
+  command << ' ' << spacing[0] << ' ' << spacing[1] << ' ' << spacing[2];
   const int status = std::system(command.str().c_str());
   if (status != 0)
   {
