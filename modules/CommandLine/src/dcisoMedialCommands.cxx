@@ -296,7 +296,7 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
   if (wanted.thickness || (pruning.enabled && pruning.byDefault))
   {
     start = std::chrono::steady_clock::now();
-    r.raster = RasterizeMedialBalls(skeleton, stage.grid, stage.inner);
+    r.raster = RasterizeMedialBalls(skeleton, stage.grid, stage.inner, stage.threads);
     r.thickness = SummarizeThickness(r.raster, stage.inner);
     r.log.Mark("thickness", start);
     if (pruning.byDefault && r.thickness.voxels > 0)
@@ -313,7 +313,8 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
   {
     // The reconstruction is the pruned skeleton's.
     start = std::chrono::steady_clock::now();
-    r.reconstruction = CompareReconstruction(RasterizeMedialBalls(r.pruned, stage.grid, stage.inner), stage.inner);
+    r.reconstruction =
+      CompareReconstruction(RasterizeMedialBalls(r.pruned, stage.grid, stage.inner, stage.threads), stage.inner);
     r.log.Mark("reconstruction", start);
   }
   return r;

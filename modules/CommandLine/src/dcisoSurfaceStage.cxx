@@ -63,6 +63,7 @@ struct SurfaceJob
     {
       filter->SetNumberOfWorkUnits(static_cast<unsigned>(args.GetInteger("--threads", 1, 1, 1024)));
     }
+    stage.threads = filter->GetNumberOfWorkUnits();
     auto progress = ProgressBar::Attach(filter, "surface", args.Has("--quiet"));
     filter->Update();
     stage.log.Mark("surface", start);

@@ -76,6 +76,9 @@ struct SurfaceStage
   std::vector<std::uint8_t> inner;
   /** The largest spacing (mm). */
   double voxelSize{ 1 };
+  /** The work units of the surface filter (--threads, else ITK's default: the cores), which the
+   * later stages use too. */
+  unsigned threads{ 1 };
   /** "read" and "surface". */
   StageLog log;
 };

@@ -33,10 +33,12 @@ struct MedialBallRaster
   std::size_t ballsUsed{ 0 };
 };
 
-/** `inner` holds one flag per voxel, x fastest. */
+/** `inner` holds one flag per voxel, x fastest. With `threads` > 1, slabs of slices are painted on
+ * that many threads at once; the raster is the same. */
 MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
                                       const VoxelGrid & grid,
-                                      const std::vector<std::uint8_t> & inner);
+                                      const std::vector<std::uint8_t> & inner,
+                                      unsigned threads = 1);
 
 /** How the union of the balls agrees with the object, voxel by voxel. */
 struct ReconstructionAgreement

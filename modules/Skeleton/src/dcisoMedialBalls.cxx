@@ -3,9 +3,12 @@
 #include "dcisoUnpaintedVoxels.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
+#include <thread>
 
 namespace dciso
 {
@@ -40,26 +43,48 @@ bool NearestVoxel(const VoxelGrid & grid, const std::array<double, 3> & p, std::
   return true;
 }
 
-/** Calls f(rowOffset, x0, x1) for each row of voxels whose centres from x0 to x1 lie in ball v. */
-template<typename F>
-void ForEachBallRow(const VoronoiSkeleton & skeleton, const VoxelGrid & grid, std::uint32_t v, F && f)
+/** Ball v in index space: its centre, and the box of voxels its extent reaches. */
+struct BallBox
+{
+  std::array<double, 3> c;
+  std::array<std::size_t, 3> low, high;
+};
+
+BallBox BoxOfBall(const VoronoiSkeleton & skeleton, const VoxelGrid & grid, std::uint32_t v)
 {
   const auto & spacing = grid.geometry.Spacing();
-  const double r = skeleton.radii[v], r2 = r * r;
+  const double r = skeleton.radii[v];
+  BallBox box;
   // The direction is a rotation: distances in index space times the spacing are physical.
-  const auto c =
-    grid.geometry.Inverse({ skeleton.points[3 * v], skeleton.points[3 * v + 1], skeleton.points[3 * v + 2] });
-  std::array<std::size_t, 3> low, high;
+  box.c = grid.geometry.Inverse({ skeleton.points[3 * v], skeleton.points[3 * v + 1], skeleton.points[3 * v + 2] });
   for (int a = 0; a < 3; ++a)
   {
     const double extent = r / spacing[a];
-    low[a] = static_cast<std::size_t>(std::max(0.0, std::ceil(c[a] - extent)));
-    high[a] = static_cast<std::size_t>(std::max(0.0, std::min(double(grid.size[a] - 1), std::floor(c[a] + extent))));
+    box.low[a] = static_cast<std::size_t>(std::max(0.0, std::ceil(box.c[a] - extent)));
+    box.high[a] =
+      static_cast<std::size_t>(std::max(0.0, std::min(double(grid.size[a] - 1), std::floor(box.c[a] + extent))));
   }
-  for (std::size_t z = low[2]; z <= high[2]; ++z)
+  return box;
+}
+
+/** Calls f(rowOffset, x0, x1) for each row of voxels, in slices zFirst to zLast, whose centres
+ * from x0 to x1 lie in ball v. */
+template<typename F>
+void ForEachBallRow(const VoronoiSkeleton & skeleton,
+                    const VoxelGrid & grid,
+                    std::uint32_t v,
+                    std::size_t zFirst,
+                    std::size_t zLast,
+                    F && f)
+{
+  const auto & spacing = grid.geometry.Spacing();
+  const double r = skeleton.radii[v], r2 = r * r;
+  const BallBox box = BoxOfBall(skeleton, grid, v);
+  const auto & c = box.c;
+  for (std::size_t z = std::max(box.low[2], zFirst); z <= std::min(box.high[2], zLast); ++z)
   {
     const double dz = (double(z) - c[2]) * spacing[2];
-    for (std::size_t y = low[1]; y <= high[1]; ++y)
+    for (std::size_t y = box.low[1]; y <= box.high[1]; ++y)
     {
       const double dy = (double(y) - c[1]) * spacing[1];
       const double rest = r2 - dz * dz - dy * dy;
@@ -69,8 +94,8 @@ void ForEachBallRow(const VoronoiSkeleton & skeleton, const VoxelGrid & grid, st
       }
       // The row's voxels inside the ball, from the half-width in x.
       const double half = std::sqrt(rest) / spacing[0];
-      const double x0 = std::max(double(low[0]), std::ceil(c[0] - half));
-      const double x1 = std::min(double(high[0]), std::floor(c[0] + half));
+      const double x0 = std::max(double(box.low[0]), std::ceil(c[0] - half));
+      const double x1 = std::min(double(box.high[0]), std::floor(c[0] + half));
       if (x0 <= x1)
       {
         f(Offset(grid, 0, y, z), static_cast<std::uint32_t>(x0), static_cast<std::uint32_t>(x1));
@@ -78,11 +103,17 @@ void ForEachBallRow(const VoronoiSkeleton & skeleton, const VoxelGrid & grid, st
     }
   }
 }
+
+/** Slices per unit of work when the raster runs on several threads: each unit visits every ball
+ * that reaches it (its box computed again), so the units should be few, but enough for the threads
+ * to share them out (16 units on a 256^3 grid). */
+constexpr std::size_t SlicesPerWorkUnit = 16;
 } // namespace
 
 MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
                                       const VoxelGrid & grid,
-                                      const std::vector<std::uint8_t> & inner)
+                                      const std::vector<std::uint8_t> & inner,
+                                      unsigned threads)
 {
   if (inner.size() != grid.NumberOfVoxels())
   {
@@ -114,48 +145,94 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
   std::stable_sort(large.begin(),
                    large.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return skeleton.radii[a] > skeleton.radii[b]; });
+  // Rows of different slices are disjoint, so units of slices may run at once, each with every
+  // ball that reaches it, in the same order.
+  std::vector<std::array<std::uint32_t, 2>> slices(skeleton.NumberOfVertices());
+  for (const auto * list : { &large, &small })
+  {
+    for (const std::uint32_t v : *list)
+    {
+      const BallBox box = BoxOfBall(skeleton, grid, v);
+      slices[v] = { static_cast<std::uint32_t>(box.low[2]), static_cast<std::uint32_t>(box.high[2]) };
+    }
+  }
+  std::unique_ptr<UnpaintedVoxels> unpainted;
   if (!large.empty())
   {
-    UnpaintedVoxels unpainted(grid.size[0], grid.NumberOfVoxels());
+    unpainted = std::make_unique<UnpaintedVoxels>(grid.size[0], grid.NumberOfVoxels());
+  }
+  auto paintSlices = [&](std::size_t zFirst, std::size_t zLast)
+  {
     for (const std::uint32_t v : large)
     {
+      if (slices[v][1] < zFirst || slices[v][0] > zLast)
+        continue;
       const float diameter = static_cast<float>(2 * skeleton.radii[v]);
       ForEachBallRow(skeleton,
                      grid,
                      v,
+                     zFirst,
+                     zLast,
                      [&](std::size_t row, std::uint32_t x0, std::uint32_t x1)
                      {
-                       unpainted.PaintSpan(row,
-                                           x0,
-                                           x1,
-                                           [&](std::size_t o)
-                                           {
-                                             raster.covered[o] = 1;
-                                             if (inner[o])
-                                             {
-                                               raster.thickness[o] = diameter;
-                                             }
-                                           });
+                       unpainted->PaintSpan(row,
+                                            x0,
+                                            x1,
+                                            [&](std::size_t o)
+                                            {
+                                              raster.covered[o] = 1;
+                                              if (inner[o])
+                                              {
+                                                raster.thickness[o] = diameter;
+                                              }
+                                            });
                      });
     }
-  }
-  for (const std::uint32_t v : small)
-  {
-    const float diameter = static_cast<float>(2 * skeleton.radii[v]);
-    ForEachBallRow(skeleton,
-                   grid,
-                   v,
-                   [&](std::size_t row, std::uint32_t x0, std::uint32_t x1)
-                   {
-                     for (std::size_t o = row + x0; o <= row + x1; ++o)
+    for (const std::uint32_t v : small)
+    {
+      if (slices[v][1] < zFirst || slices[v][0] > zLast)
+        continue;
+      const float diameter = static_cast<float>(2 * skeleton.radii[v]);
+      ForEachBallRow(skeleton,
+                     grid,
+                     v,
+                     zFirst,
+                     zLast,
+                     [&](std::size_t row, std::uint32_t x0, std::uint32_t x1)
                      {
-                       raster.covered[o] = 1;
-                       if (inner[o])
+                       for (std::size_t o = row + x0; o <= row + x1; ++o)
                        {
-                         raster.thickness[o] = std::max(raster.thickness[o], diameter);
+                         raster.covered[o] = 1;
+                         if (inner[o])
+                         {
+                           raster.thickness[o] = std::max(raster.thickness[o], diameter);
+                         }
                        }
-                     }
-                   });
+                     });
+    }
+  };
+  if (threads <= 1)
+  {
+    paintSlices(0, grid.size[2] - 1);
+    return raster;
+  }
+  std::atomic<std::size_t> nextUnit{ 0 };
+  const std::size_t units = (grid.size[2] + SlicesPerWorkUnit - 1) / SlicesPerWorkUnit;
+  std::vector<std::thread> workers;
+  for (unsigned t = 0; t < std::min<std::size_t>(threads, units); ++t)
+  {
+    workers.emplace_back(
+      [&]
+      {
+        for (std::size_t u = nextUnit++; u < units; u = nextUnit++)
+        {
+          paintSlices(u * SlicesPerWorkUnit, std::min(grid.size[2], (u + 1) * SlicesPerWorkUnit) - 1);
+        }
+      });
+  }
+  for (auto & w : workers)
+  {
+    w.join();
   }
   return raster;
 }

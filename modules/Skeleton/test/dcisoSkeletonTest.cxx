@@ -398,7 +398,6 @@ TEST(MedialBalls, RasterIsTheLargestBallAtEveryVoxel)
       balls.points.push_back(x);
     balls.radii.push_back(b % 3 == 0 ? 3 + 6 * unit(random) : 0.3 + 2.5 * unit(random));
   }
-  const auto raster = dciso::RasterizeMedialBalls(balls, grid, inner);
   std::vector<float> thickness(grid.NumberOfVoxels(), 0.0f);
   std::vector<std::uint8_t> covered(grid.NumberOfVoxels(), 0);
   std::size_t used = 0;
@@ -428,13 +427,19 @@ TEST(MedialBalls, RasterIsTheLargestBallAtEveryVoxel)
       }
     }
   }
-  EXPECT_EQ(raster.ballsUsed, used);
+  // On one thread, and on three (slabs of 16 slices: two slabs here, split at slice 16).
   std::size_t coveredVoxels = 0;
-  for (std::size_t o = 0; o < grid.NumberOfVoxels(); ++o)
+  for (const unsigned threads : { 1u, 3u })
   {
-    coveredVoxels += covered[o];
-    ASSERT_EQ(raster.covered[o], covered[o]) << "voxel " << o;
-    ASSERT_EQ(raster.thickness[o], thickness[o]) << "voxel " << o;
+    const auto raster = dciso::RasterizeMedialBalls(balls, grid, inner, threads);
+    EXPECT_EQ(raster.ballsUsed, used);
+    coveredVoxels = 0;
+    for (std::size_t o = 0; o < grid.NumberOfVoxels(); ++o)
+    {
+      coveredVoxels += covered[o];
+      ASSERT_EQ(raster.covered[o], covered[o]) << "voxel " << o << ", " << threads << " threads";
+      ASSERT_EQ(raster.thickness[o], thickness[o]) << "voxel " << o << ", " << threads << " threads";
+    }
   }
   EXPECT_GT(coveredVoxels, grid.NumberOfVoxels() / 2);
   EXPECT_LT(coveredVoxels, grid.NumberOfVoxels());
