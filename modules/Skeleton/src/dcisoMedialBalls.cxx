@@ -161,55 +161,53 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
   {
     unpainted = std::make_unique<UnpaintedVoxels>(grid.size[0], grid.NumberOfVoxels());
   }
+  // Calls paintRow(row, x0, x1, diameter) for the rows of each ball of `balls`, in order, in slices
+  // zFirst to zLast.
+  auto forEachRow =
+    [&](const std::vector<std::uint32_t> & balls, std::size_t zFirst, std::size_t zLast, auto && paintRow)
+  {
+    for (const std::uint32_t v : balls)
+    {
+      if (slices[v][1] < zFirst || slices[v][0] > zLast)
+        continue;
+      const float diameter = static_cast<float>(2 * skeleton.radii[v]);
+      ForEachBallRow(skeleton,
+                     grid,
+                     v,
+                     zFirst,
+                     zLast,
+                     [&](std::size_t row, std::uint32_t x0, std::uint32_t x1) { paintRow(row, x0, x1, diameter); });
+    }
+  };
   auto paintSlices = [&](std::size_t zFirst, std::size_t zLast)
   {
-    for (const std::uint32_t v : large)
-    {
-      if (slices[v][1] < zFirst || slices[v][0] > zLast)
-        continue;
-      const float diameter = static_cast<float>(2 * skeleton.radii[v]);
-      ForEachBallRow(skeleton,
-                     grid,
-                     v,
-                     zFirst,
-                     zLast,
-                     [&](std::size_t row, std::uint32_t x0, std::uint32_t x1)
-                     {
-                       unpainted->PaintSpan(row,
-                                            x0,
-                                            x1,
-                                            [&](std::size_t o)
-                                            {
-                                              raster.covered[o] = 1;
-                                              if (inner[o])
-                                              {
-                                                raster.thickness[o] = diameter;
-                                              }
-                                            });
-                     });
-    }
-    for (const std::uint32_t v : small)
-    {
-      if (slices[v][1] < zFirst || slices[v][0] > zLast)
-        continue;
-      const float diameter = static_cast<float>(2 * skeleton.radii[v]);
-      ForEachBallRow(skeleton,
-                     grid,
-                     v,
-                     zFirst,
-                     zLast,
-                     [&](std::size_t row, std::uint32_t x0, std::uint32_t x1)
-                     {
-                       for (std::size_t o = row + x0; o <= row + x1; ++o)
-                       {
-                         raster.covered[o] = 1;
-                         if (inner[o])
-                         {
-                           raster.thickness[o] = std::max(raster.thickness[o], diameter);
-                         }
-                       }
-                     });
-    }
+    forEachRow(large,
+               zFirst,
+               zLast,
+               [&](std::size_t row, std::uint32_t x0, std::uint32_t x1, float diameter)
+               {
+                 unpainted->PaintSpan(row,
+                                      x0,
+                                      x1,
+                                      [&](std::size_t o)
+                                      {
+                                        raster.covered[o] = 1;
+                                        if (inner[o])
+                                          raster.thickness[o] = diameter;
+                                      });
+               });
+    forEachRow(small,
+               zFirst,
+               zLast,
+               [&](std::size_t row, std::uint32_t x0, std::uint32_t x1, float diameter)
+               {
+                 for (std::size_t o = row + x0; o <= row + x1; ++o)
+                 {
+                   raster.covered[o] = 1;
+                   if (inner[o])
+                     raster.thickness[o] = std::max(raster.thickness[o], diameter);
+                 }
+               });
   };
   if (threads <= 1)
   {
