@@ -67,40 +67,84 @@ BallBox BoxOfBall(const VoronoiSkeleton & skeleton, const VoxelGrid & grid, std:
   return box;
 }
 
-/** Calls f(rowOffset, x0, x1) for each row of voxels, in slices zFirst to zLast, whose centres
- * from x0 to x1 lie in ball v. */
+/** The block of `count` rows or slices, aligned on multiples of count, that holds `first`, cut at
+ * `last`; and the one nearest to the ball's centre coordinate c in it. */
+struct Stretch
+{
+  std::size_t first, last, nearest;
+};
+Stretch StretchFrom(std::size_t first, std::size_t last, std::size_t count, double c)
+{
+  Stretch s;
+  s.first = first;
+  s.last = std::min(last, first - first % count + count - 1);
+  s.nearest = static_cast<std::size_t>(std::min(double(s.last), std::max(double(first), std::round(c))));
+  return s;
+}
+
+/** Calls f(y, z, x0, x1) for each row y of voxels, in slices zFirst to zLast, whose centres from x0
+ * to x1 lie in ball v, unless `painted` (may be null) knows them all painted already. It asks per
+ * tile of rows and slices, then per block of rows of a slice, then per row. A tile or a block is
+ * asked with the ball's span in its row nearest the centre, which holds the span of every other
+ * row there (rounding is monotone, so this holds in floating point too). The tests compare squared
+ * half-widths, without the square root. The order of the rows does not matter: one ball paints one
+ * value. */
 template<typename F>
 void ForEachBallRow(const VoronoiSkeleton & skeleton,
                     const VoxelGrid & grid,
                     std::uint32_t v,
                     std::size_t zFirst,
                     std::size_t zLast,
+                    const UnpaintedVoxels * painted,
                     F && f)
 {
+  using U = UnpaintedVoxels;
   const auto & spacing = grid.geometry.Spacing();
-  const double r = skeleton.radii[v], r2 = r * r;
+  const double r = skeleton.radii[v], r2 = r * r, xScale = 1 / (spacing[0] * spacing[0]);
   const BallBox box = BoxOfBall(skeleton, grid, v);
   const auto & c = box.c;
-  for (std::size_t z = std::max(box.low[2], zFirst); z <= std::min(box.high[2], zLast); ++z)
+  // The squared half-width in x (in voxels after xScale) of the ball's disc in row y of slice z:
+  // negative outside the ball.
+  auto halfSquared = [&](std::size_t y, std::size_t z)
   {
-    const double dz = (double(z) - c[2]) * spacing[2];
-    for (std::size_t y = box.low[1]; y <= box.high[1]; ++y)
+    const double dy = (double(y) - c[1]) * spacing[1], dz = (double(z) - c[2]) * spacing[2];
+    return r2 - dz * dz - dy * dy;
+  };
+  auto known = [&](double rest, auto && test) { return rest < 0 || (painted && test(rest * xScale)); };
+  auto paintRows = [&](const Stretch & rows, std::size_t z)
+  {
+    for (std::size_t y = rows.first; y <= rows.last; ++y)
     {
-      const double dy = (double(y) - c[1]) * spacing[1];
-      const double rest = r2 - dz * dz - dy * dy;
-      if (rest < 0)
-      {
+      const double rest = halfSquared(y, z);
+      if (known(rest, [&](double h2) { return painted->KnownPainted(y, z, c[0], h2); }))
         continue;
-      }
       // The row's voxels inside the ball, from the half-width in x.
       const double half = std::sqrt(rest) / spacing[0];
       const double x0 = std::max(double(box.low[0]), std::ceil(c[0] - half));
       const double x1 = std::min(double(box.high[0]), std::floor(c[0] + half));
       if (x0 <= x1)
+        f(y, z, static_cast<std::uint32_t>(x0), static_cast<std::uint32_t>(x1));
+    }
+  };
+  const std::size_t zEnd = std::min(box.high[2], zLast);
+  for (std::size_t z0 = std::max(box.low[2], zFirst); z0 <= zEnd;)
+  {
+    const Stretch slices = StretchFrom(z0, zEnd, U::SlicesPerTile, c[2]);
+    for (std::size_t y0 = box.low[1]; y0 <= box.high[1];)
+    {
+      const Stretch rows = StretchFrom(y0, box.high[1], U::RowsPerBlock, c[1]);
+      y0 = rows.last + 1;
+      if (known(halfSquared(rows.nearest, slices.nearest),
+                [&](double h2) { return painted->KnownPaintedTile(rows.first, slices.first, c[0], h2); }))
+        continue;
+      for (std::size_t z = slices.first; z <= slices.last; ++z)
       {
-        f(Offset(grid, 0, y, z), static_cast<std::uint32_t>(x0), static_cast<std::uint32_t>(x1));
+        if (!known(halfSquared(rows.nearest, z),
+                   [&](double h2) { return painted->KnownPaintedBlock(rows.first, z, c[0], h2); }))
+          paintRows(rows, z);
       }
     }
+    z0 = slices.last + 1;
   }
 }
 
@@ -108,6 +152,7 @@ void ForEachBallRow(const VoronoiSkeleton & skeleton,
  * that reaches it (its box computed again), so the units should be few, but enough for the threads
  * to share them out (16 units on a 256^3 grid). */
 constexpr std::size_t SlicesPerWorkUnit = 16;
+static_assert(SlicesPerWorkUnit % UnpaintedVoxels::SlicesPerTile == 0, "a tile of slices is painted by one thread");
 } // namespace
 
 MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
@@ -159,10 +204,10 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
   std::unique_ptr<UnpaintedVoxels> unpainted;
   if (!large.empty())
   {
-    unpainted = std::make_unique<UnpaintedVoxels>(grid.size[0], grid.NumberOfVoxels());
+    unpainted = std::make_unique<UnpaintedVoxels>(grid.size[0], grid.size[1], grid.size[2]);
   }
-  // Calls paintRow(row, x0, x1, diameter) for the rows of each ball of `balls`, in order, in slices
-  // zFirst to zLast.
+  // Calls paintRow(y, z, row, x0, x1, diameter) for the rows of each ball of `balls`, in order, in
+  // slices zFirst to zLast, but not for rows that a large ball has painted already.
   auto forEachRow =
     [&](const std::vector<std::uint32_t> & balls, std::size_t zFirst, std::size_t zLast, auto && paintRow)
   {
@@ -176,7 +221,9 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
                      v,
                      zFirst,
                      zLast,
-                     [&](std::size_t row, std::uint32_t x0, std::uint32_t x1) { paintRow(row, x0, x1, diameter); });
+                     unpainted.get(),
+                     [&](std::size_t y, std::size_t z, std::uint32_t x0, std::uint32_t x1)
+                     { paintRow(y, z, Offset(grid, 0, y, z), x0, x1, diameter); });
     }
   };
   auto paintSlices = [&](std::size_t zFirst, std::size_t zLast)
@@ -184,9 +231,10 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
     forEachRow(large,
                zFirst,
                zLast,
-               [&](std::size_t row, std::uint32_t x0, std::uint32_t x1, float diameter)
+               [&](std::size_t y, std::size_t z, std::size_t, std::uint32_t x0, std::uint32_t x1, float diameter)
                {
-                 unpainted->PaintSpan(row,
+                 unpainted->PaintSpan(y,
+                                      z,
                                       x0,
                                       x1,
                                       [&](std::size_t o)
@@ -199,8 +247,10 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
     forEachRow(small,
                zFirst,
                zLast,
-               [&](std::size_t row, std::uint32_t x0, std::uint32_t x1, float diameter)
+               [&](std::size_t, std::size_t, std::size_t row, std::uint32_t x0, std::uint32_t x1, float diameter)
                {
+                 // Rows that a large ball has painted are skipped: it settled them with a larger
+                 // diameter.
                  for (std::size_t o = row + x0; o <= row + x1; ++o)
                  {
                    raster.covered[o] = 1;
