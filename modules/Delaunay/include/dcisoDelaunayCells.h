@@ -25,7 +25,7 @@ struct DelaunayCells
   LargeArray<std::uint32_t> vertices;
   LargeArray<std::uint32_t> neighbours;
   /** x, y, z of each cell's circumcentre (CGAL's construction, in double); NaN for the cells
-   * ComputeCellGeometry was not asked about. */
+   * ComputeCellGeometry was not asked about, empty before it runs. */
   LargeArray<double> circumcentres;
   /** Bit k: the finite cell across facet k has the same circumsphere (its fourth vertex lies on
    * this cell's sphere, decided with CGAL's exact predicate). Such cells have one Voronoi vertex.
@@ -35,7 +35,8 @@ struct DelaunayCells
   std::size_t NumberOfCells() const { return vertices.size() / 4; }
 };
 
-/** Exports the finite cells of `delaunay`: their vertices and neighbours. Not thread-safe with other
+/** Exports the finite cells of `delaunay`: their vertices and neighbours (the geometry is left
+ * empty, for ComputeCellGeometry). Not thread-safe with other
  * calls on the same triangulation (it numbers the cells). Throws std::length_error if it would
  * not fit in memory. */
 DelaunayCells ExportCells(const DelaunayTriangulation & delaunay);

@@ -24,9 +24,8 @@ DelaunayCells ExportCells(const DelaunayTriangulation & delaunay)
     return cells;
   }
   const std::size_t n = t.number_of_finite_cells();
-  // Per cell: 4 + 4 ids, 3 doubles and a mask (the geometry comes later, for some cells).
-  CheckAllocationFits(n * (8 * sizeof(std::uint32_t) + 3 * sizeof(double) + 1),
-                      "the cells of the Delaunay triangulation");
+  // Per cell: 4 + 4 ids (the geometry comes later, for some cells).
+  CheckAllocationFits(n * 8 * sizeof(std::uint32_t), "the cells of the Delaunay triangulation");
   std::vector<CgalDelaunay::Cell_handle> infinite;
   t.incident_cells(t.infinite_vertex(), std::back_inserter(infinite));
   for (const auto c : infinite)
@@ -50,8 +49,6 @@ DelaunayCells ExportCells(const DelaunayTriangulation & delaunay)
     }
     ++i;
   }
-  cells.circumcentres.assign(3 * n, std::numeric_limits<double>::quiet_NaN());
-  cells.cospherical.assign(n, 0);
   return cells;
 }
 
@@ -96,6 +93,9 @@ void ComputeCellGeometry(DelaunayCells & cells, const double * points, const std
   const auto sideOfSphere = kernel.side_of_oriented_sphere_3_object();
   const auto at = [&](std::uint32_t id) { return Point(points[3 * id], points[3 * id + 1], points[3 * id + 2]); };
   const std::size_t n = cells.NumberOfCells();
+  CheckAllocationFits(n * (3 * sizeof(double) + 1), "the circumcentres of the Delaunay cells");
+  cells.circumcentres.assign(3 * n, std::numeric_limits<double>::quiet_NaN());
+  cells.cospherical.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i)
   {
     if (!selected[i])

@@ -1,5 +1,6 @@
 // The Voronoi skeleton over the shape corpus and all four pairs: the homotopy type of the solid
 // (Euler characteristic V - E + F equal to the surface's divided by 2), before and after pruning.
+#include "dcisoInnerCells.h"
 #include "dcisoMedialBalls.h"
 #include "dcisoSkeletonSampling.h"
 #include "dcisoThicknessImage.h"
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 
 namespace
@@ -61,6 +63,78 @@ TEST(VoronoiSkeleton, HasTheHomotopyTypeOfTheSolidBeforeAndAfterPruning)
         EXPECT_EQ(pruned.EulerCharacteristic(), solid);
         EXPECT_GT(statistics.removedPolygons, 0u);
         EXPECT_LT(pruned.NumberOfPolygons(), s.skeleton.NumberOfPolygons());
+      }
+    }
+  }
+}
+
+namespace
+{
+/** Renumbers the cells of `cells` by a random permutation, and turns each cell's corners by a
+ * random even permutation (its orientation unchanged): an order CGAL could have given. */
+void Shuffle(dciso::InnerCells & cells, std::mt19937 & random)
+{
+  const std::size_t n = cells.cells.NumberOfCells();
+  std::vector<std::uint32_t> newId(n);
+  std::iota(newId.begin(), newId.end(), 0u);
+  std::shuffle(newId.begin(), newId.end(), random);
+  dciso::InnerCells shuffled = cells;
+  const int evenPermutations[12][4] = { { 0, 1, 2, 3 }, { 0, 2, 3, 1 }, { 0, 3, 1, 2 }, { 1, 0, 3, 2 },
+                                        { 1, 2, 0, 3 }, { 1, 3, 2, 0 }, { 2, 0, 1, 3 }, { 2, 1, 3, 0 },
+                                        { 2, 3, 0, 1 }, { 3, 0, 2, 1 }, { 3, 1, 0, 2 }, { 3, 2, 1, 0 } };
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    const int * turn = evenPermutations[random() % 12];
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::uint32_t m = cells.cells.neighbours[4 * c + turn[k]];
+      shuffled.cells.vertices[4 * newId[c] + k] = cells.cells.vertices[4 * c + turn[k]];
+      shuffled.cells.neighbours[4 * newId[c] + k] = m == dciso::DelaunayCells::Infinite ? m : newId[m];
+    }
+    shuffled.inner[newId[c]] = cells.inner[c];
+  }
+  cells = std::move(shuffled);
+}
+} // namespace
+
+// CGAL's order of the cells, and of the corners of each, changes from run to run: the same image
+// gave skeletons of 276,588 and 276,585 vertices in two runs of `dciso run` before the inner cells
+// were put in an order of their vertex ids. The skeleton of the cells in CGAL's order and in a
+// shuffled one must be the same, bit for bit; without the canonical order the circumcentres'
+// rounding and the pruning's ties differ.
+TEST(InnerCells, GiveTheSameSkeletonWhateverCgalsOrderOfCellsAndCorners)
+{
+  std::mt19937 random(7);
+  for (const auto & entry : Corpus())
+  {
+    if (entry.name != "bone" && entry.name != "integer ties" && entry.name != "noise")
+      continue;
+    SCOPED_TRACE(entry.name);
+    const Surface surface = Extract(entry, ConnectednessPair::Pair6_18, TriangulationMode::Conforming);
+    const auto & points = surface.arrays.points;
+    const auto & triangles = surface.arrays.triangles;
+    auto skeletonOf = [&](bool shuffle)
+    {
+      auto cells =
+        dciso::ClassifyInnerCells(*surface.filter->GetDelaunayTriangulation(), triangles.data(), triangles.size() / 3);
+      if (shuffle)
+        Shuffle(*cells, random);
+      dciso::KeepOnlyInnerCells(*cells);
+      dciso::ComputeCellGeometry(cells->cells, points.data(), cells->inner.data());
+      const auto skeleton = dciso::BuildVoronoiSkeleton(*cells, points.data());
+      return std::make_pair(skeleton, dciso::PruneSkeleton(skeleton, dciso::PruningScore::Lambda, 2.0));
+    };
+    const auto [skeleton, pruned] = skeletonOf(false);
+    for (int trial = 0; trial < 2; ++trial)
+    {
+      const auto [other, otherPruned] = skeletonOf(true);
+      for (const auto & [a, b] : { std::make_pair(&skeleton, &other), std::make_pair(&pruned, &otherPruned) })
+      {
+        EXPECT_EQ(a->points, b->points);
+        EXPECT_EQ(a->radii, b->radii);
+        EXPECT_EQ(a->polygonOffsets, b->polygonOffsets);
+        EXPECT_EQ(a->polygonVertices, b->polygonVertices);
+        EXPECT_EQ(a->edges, b->edges);
       }
     }
   }

@@ -34,6 +34,8 @@ struct InnerCells
   /** 1 for an inner cell, by cell id. */
   LargeArray<std::uint8_t> inner;
   std::size_t numberOfInnerCells{ 0 };
+  /** The finite outer cells, counted before KeepOnlyInnerCells drops them. */
+  std::size_t numberOfOuterCells{ 0 };
   /** Surface facets with one inner and one outer cell (all of them, on a closed surface). */
   std::size_t separatingFacets{ 0 };
   std::size_t surfaceTriangles{ 0 };
@@ -49,6 +51,13 @@ struct InnerCells
 std::shared_ptr<InnerCells> ClassifyInnerCells(const DelaunayTriangulation & delaunay,
                                                const std::uint32_t * triangles,
                                                std::size_t numberOfTriangles);
+/** Drops the outer cells, and puts the inner ones in an order that depends on their vertex ids
+ * alone (CGAL's order changes from run to run, and the skeleton follows it): each cell turned, by
+ * an even permutation, to its smallest vertex id first and the smallest of the others next, the
+ * cells sorted by their corners. A neighbour that was an outer cell becomes Infinite (not inner,
+ * as before). The skeleton needs no other cell, and the outer ones are about two in five. Call it
+ * before ComputeCellGeometry, which then computes the geometry of the inner cells only. */
+void KeepOnlyInnerCells(InnerCells & cells);
 } // namespace dciso
 
 #endif

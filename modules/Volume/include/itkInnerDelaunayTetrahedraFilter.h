@@ -28,7 +28,8 @@ namespace itk
  * If a surface triangle is not a Delaunay facet, Update throws itk::ExceptionObject naming the
  * count: the inner cells are not defined then, and the filter does not guess.
  *
- * GetInnerCells hands the classified cells on to the skeleton (never triangulate again).
+ * GetInnerCells hands the inner cells on to the skeleton (never triangulate again); the outer
+ * ones are dropped once classified (see KeepOnlyInnerCells), and counted.
  *
  * \ingroup DcisoVolume
  */

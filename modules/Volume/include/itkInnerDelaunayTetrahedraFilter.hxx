@@ -55,6 +55,7 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
   {
     m_DelaunayTriangulation.reset();
   }
+  dciso::KeepOnlyInnerCells(*classified);
   {
     std::vector<double> flat;
     flat.reserve(3 * input->GetNumberOfPoints());
@@ -100,7 +101,7 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
       6.0;
   }
   m_NumberOfInnerTetrahedra = inner.numberOfInnerCells;
-  m_NumberOfOuterTetrahedra = inner.cells.NumberOfCells() - inner.numberOfInnerCells;
+  m_NumberOfOuterTetrahedra = inner.numberOfOuterCells;
   output->Initialize();
   output->SetPoints(points);
   dciso::SetCellBlock(output, cells.GetPointer());

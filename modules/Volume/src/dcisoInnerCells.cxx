@@ -205,6 +205,7 @@ std::shared_ptr<InnerCells> ClassifyInnerCells(const DelaunayTriangulation & del
   for (std::uint32_t c = 0; c < n; ++c)
   {
     r.inner[c] = label[c] == Inner ? 1 : 0; // a region no facet and no hull facet reaches cannot exist
+    r.numberOfOuterCells += 1 - r.inner[c];
   }
   // Every surface facet must separate an inner from an outer cell.
   for (std::size_t c = 0; c < n; ++c)
@@ -227,5 +228,110 @@ std::shared_ptr<InnerCells> ClassifyInnerCells(const DelaunayTriangulation & del
                                 "not bound a solid");
   }
   return result;
+}
+
+namespace
+{
+/** Turns the corners of cell c (and its neighbours with them) by an even permutation, so that the
+ * orientation stays positive: the smallest vertex id first, then the smallest of the other three. */
+void TurnToCanonicalCorners(DelaunayCells & cells, std::size_t c)
+{
+  std::uint32_t * v = &cells.vertices[4 * c];
+  std::uint32_t * m = &cells.neighbours[4 * c];
+  auto swapCorners = [&](int i, int j)
+  {
+    std::swap(v[i], v[j]);
+    std::swap(m[i], m[j]);
+  };
+  const int first = int(std::min_element(v, v + 4) - v);
+  if (first != 0)
+  {
+    // Two transpositions: the smallest to corner 0, and the two corners it did not touch swapped.
+    swapCorners(0, first);
+    const int a = first == 1 ? 2 : 1, b = first == 3 ? 2 : 3;
+    swapCorners(a, b);
+  }
+  // A 3-cycle of corners 1, 2, 3 (even) brings the smallest of them to corner 1.
+  while (v[1] > v[2] || v[1] > v[3])
+  {
+    swapCorners(1, 2);
+    swapCorners(2, 3);
+  }
+}
+} // namespace
+
+void KeepOnlyInnerCells(InnerCells & r)
+{
+  const std::size_t n = r.cells.NumberOfCells();
+  if (!r.cells.circumcentres.empty())
+  {
+    throw std::logic_error("KeepOnlyInnerCells runs before ComputeCellGeometry");
+  }
+  auto & v = r.cells.vertices;
+  auto & m = r.cells.neighbours;
+  // CGAL's order of the cells, and of the corners in each, changes from run to run (its cells sit
+  // where its allocator puts them). The skeleton's vertices, their rounding (a circumcentre is
+  // constructed from the cell's first corner) and the pruning's ties follow that order; so the
+  // inner cells are put in an order of their vertex ids alone: by corners, lexicographically, each
+  // cell turned to its canonical corners. A counting sort by the first corner, then a sort of each
+  // bucket (a few cells).
+  std::uint32_t vertices = 0;
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    if (r.inner[c])
+    {
+      TurnToCanonicalCorners(r.cells, c);
+      vertices = std::max(vertices, v[4 * c] + 1);
+    }
+  }
+  std::vector<std::uint64_t> start(std::size_t(vertices) + 1, 0);
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    start[v[4 * c] + 1] += r.inner[c];
+  }
+  for (std::size_t i = 0; i < vertices; ++i)
+  {
+    start[i + 1] += start[i];
+  }
+  const std::size_t kept = start[vertices];
+  std::vector<std::uint32_t> order(kept);
+  {
+    std::vector<std::uint64_t> next(start.begin(), start.end() - 1);
+    for (std::size_t c = 0; c < n; ++c)
+    {
+      if (r.inner[c])
+      {
+        order[next[v[4 * c]]++] = static_cast<std::uint32_t>(c);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < vertices; ++i)
+  {
+    std::sort(order.begin() + std::ptrdiff_t(start[i]),
+              order.begin() + std::ptrdiff_t(start[i + 1]),
+              [&](std::uint32_t a, std::uint32_t b)
+              { return std::lexicographical_compare(&v[4 * a + 1], &v[4 * a + 4], &v[4 * b + 1], &v[4 * b + 4]); });
+  }
+  start = {};
+  std::vector<std::uint32_t> newId(n, DelaunayCells::Infinite);
+  for (std::size_t i = 0; i < kept; ++i)
+  {
+    newId[order[i]] = static_cast<std::uint32_t>(i);
+  }
+  DelaunayCells compact;
+  compact.vertices.resize(4 * kept);
+  compact.neighbours.resize(4 * kept);
+  for (std::size_t i = 0; i < kept; ++i)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::uint32_t across = m[4 * std::size_t(order[i]) + k];
+      compact.vertices[4 * i + k] = v[4 * std::size_t(order[i]) + k];
+      compact.neighbours[4 * i + k] = across == DelaunayCells::Infinite ? across : newId[across];
+    }
+  }
+  r.cells = std::move(compact);
+  r.inner.assign(kept, 1);
+  r.inner.shrink_to_fit();
 }
 } // namespace dciso
