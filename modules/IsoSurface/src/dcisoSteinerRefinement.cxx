@@ -726,22 +726,13 @@ public:
       }
     }
     // Put the loop back: the same points give the same triangulation (it is unique), under new ids.
-    std::map<std::uint32_t, std::uint32_t> renamed;
+    const auto renamed = Reinsert(savedInterior, loop.cycles[0][0]);
     for (const std::uint32_t old : savedInterior)
     {
-      renamed[old] = AddPoint(Position(old), loop.cycles[0][0]);
-      inserted.pop_back(); // nothing new around it
-      loop.interior.push_back(renamed[old]);
+      loop.interior.push_back(renamed.at(old));
     }
     loop.triangles = savedTriangles;
-    for (auto & t : loop.triangles)
-    {
-      for (auto & v : t)
-      {
-        const auto it = renamed.find(v);
-        v = it == renamed.end() ? v : it->second;
-      }
-    }
+    Rename(loop.triangles, renamed);
     return false;
   }
 
@@ -1213,25 +1204,38 @@ public:
                const std::vector<std::uint32_t> & removed,
                std::uint32_t near)
   {
+    m_Removed.insert(m_Removed.end(), removed.begin(), removed.end());
+    const auto renamed = Reinsert(removed, near);
+    for (const std::uint32_t j : region)
+    {
+      Rename(Loop(j).triangles, renamed);
+      Register(j);
+    }
+  }
+
+  /** Inserts the points `removed` (taken out of the triangulation, still in m_Points) again, in
+   * order, under new ids: old id to new. They change nothing around them, so the loops near them
+   * are not checked again. */
+  std::map<std::uint32_t, std::uint32_t> Reinsert(const std::vector<std::uint32_t> & removed, std::uint32_t near)
+  {
     std::map<std::uint32_t, std::uint32_t> renamed;
     for (const std::uint32_t old : removed)
     {
       renamed[old] = AddPoint(Position(old), near);
       inserted.pop_back();
-      m_Removed.push_back(old);
     }
-    for (const std::uint32_t j : region)
+    return renamed;
+  }
+
+  static void Rename(std::vector<Triangle> & triangles, const std::map<std::uint32_t, std::uint32_t> & renamed)
+  {
+    for (auto & t : triangles)
     {
-      LoopState & loop = Loop(j);
-      for (auto & t : loop.triangles)
+      for (auto & v : t)
       {
-        for (auto & v : t)
-        {
-          const auto it = renamed.find(v);
-          v = it == renamed.end() ? v : it->second;
-        }
+        const auto it = renamed.find(v);
+        v = it == renamed.end() ? v : it->second;
       }
-      Register(j);
     }
   }
 
