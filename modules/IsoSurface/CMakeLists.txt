@@ -6,6 +6,8 @@ dciso_add_module(NAME DcisoIsoSurface
     src/dcisoIsoSurfaceExtractor.cxx
     src/dcisoConformingTriangulation.cxx
     src/dcisoSteinerRefinement.cxx
+    src/dcisoRefinementPatch.cxx
+    src/dcisoRepairCandidates.cxx
     src/dcisoFacetSurfaceSearch.cxx
     src/dcisoSubdividedPatch.cxx
     src/itkDelaunayConformingIsoSurfaceFilter.cxx

@@ -1,7 +1,8 @@
 #include "dcisoConformingTriangulation.h"
 #include "dcisoFacetSurfaceSearch.h"
 #include "dcisoIsoSurfaceExtractor.h"
-#include "dcisoPolygonTriangulationDP.h"
+#include "dcisoRefinementPatch.h"
+#include "dcisoRepairCandidates.h"
 #include "dcisoSubdividedPatch.h"
 
 #include <algorithm>
@@ -18,159 +19,6 @@ namespace dciso
 {
 namespace
 {
-/** \brief The refinement's limits, in one place. Search budgets count nodes of the facet-surface
- * search (FindFacetSurface); lengths are in voxels (cube-local units). The values are those the
- * refinement was tuned with: every stress seed of docs/conformity.md conforms with them, and a
- * loop that hits one is left to the next strategy (edge splits, then the merge, then the
- * subdivision), never to a wrong surface. */
-struct RefinementLimits
-{
-  /** Search work on one repair of a loop; a loop that needs more is left for the edge splits. */
-  static constexpr std::size_t RepairBudget = 40000;
-  /** The same again for a tube's stacks of corner rings, which need larger searches. */
-  static constexpr std::size_t CornerRingBudget = 40000;
-  /** Per try: a stack of rings (more than 8 points), and one or two points. */
-  static constexpr std::size_t NodesPerRingStackTry = 20000;
-  static constexpr std::size_t NodesPerPointTry = 2000;
-  /** Pairs of points are tried among the first candidates only (16: 120 pairs). */
-  static constexpr std::size_t PairCandidates = 16;
-  /** A merge takes neighbouring loops up to this many vertices, with this search budget. */
-  static constexpr std::size_t MergeMaximumVertices = 64;
-  static constexpr std::size_t MergeNodeLimit = 200000;
-  /** The search budget of a subdivided patch. */
-  static constexpr std::size_t SubdivisionNodeLimit = 20000;
-  /** Corner rings stop this far from their corner: under half a voxel, so that they stay in the
-   * corner's octant of the cube. */
-  static constexpr double CornerRingReach = 0.45;
-  /** A Steiner point counts as inside its cube only this far from every face. */
-  static constexpr double InsideCubeMargin = 1e-3;
-};
-
-using Point = std::array<double, 3>;
-using Triangle = std::array<std::uint32_t, 3>;
-using HalfEdge = std::pair<std::uint32_t, std::uint32_t>;
-
-/** The half-edges (u, v) of `triangles` whose twin (v, u) is in none of them: the patch's
- * boundary, in (u, v) order. */
-std::vector<HalfEdge> BoundaryHalfEdges(const std::vector<Triangle> & triangles)
-{
-  std::set<HalfEdge> halfEdges;
-  for (const auto & t : triangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      halfEdges.emplace(t[k], t[(k + 1) % 3]);
-    }
-  }
-  std::vector<HalfEdge> boundary;
-  for (const auto & [u, v] : halfEdges)
-  {
-    if (halfEdges.count({ v, u }) == 0)
-    {
-      boundary.emplace_back(u, v);
-    }
-  }
-  return boundary;
-}
-
-/** Faces of the cube (2 * axis + side) that a cube edge lies on. */
-std::uint8_t FaceMask(int edgeId)
-{
-  const CubeEdge & e = CubeEdges()[edgeId];
-  std::uint8_t mask = 0;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    if (axis != e.axis)
-    {
-      mask |= std::uint8_t(1u << (2 * axis + ((e.corner0 >> axis) & 1)));
-    }
-  }
-  return mask;
-}
-
-struct LoopState
-{
-  /** Boundary cycles in loop order with the cube faces of each vertex: one for a disk, two for a tube. */
-  std::vector<std::vector<std::uint32_t>> cycles;
-  std::vector<std::vector<std::uint8_t>> faces;
-  std::vector<Triangle> triangles;
-  /** Steiner points inside the cube, used by this loop only. */
-  std::vector<std::uint32_t> interior;
-  /** The cube's lowest corner, in index coordinates. */
-  Point origin{};
-  bool tube{ false };
-  /** How often a repair of this loop broke other loops (twice at most). */
-  int forced{ 0 };
-  /** A local loop (a tube, or one with interior points) is changed by edge splits of its own
-   * triangles or by a repair, never by the facet programme over its cycle alone. */
-  bool Local() const { return tube || !interior.empty(); }
-};
-
-/** The facet programme over a disk's cycle, with chords between vertices of one face forbidden. */
-bool TriangulateCycleWithFacets(LoopState & loop, const DelaunayTriangulation & delaunay)
-{
-  const auto & cycle = loop.cycles[0];
-  const auto & faces = loop.faces[0];
-  const int k = static_cast<int>(cycle.size());
-  if (k > MaximumLoopSize)
-  {
-    return false;
-  }
-  auto chordAllowed = [&](int i, int j)
-  {
-    const bool loopEdge = j == i + 1 || (i == 0 && j == k - 1);
-    return loopEdge || (faces[i] & faces[j]) == 0;
-  };
-  auto verdict = [&](int i, int j, int m)
-  {
-    if (!chordAllowed(i, j) || !chordAllowed(j, m) || !chordAllowed(i, m))
-    {
-      return TriangleVerdict::Invalid;
-    }
-    return delaunay.IsFacet(cycle[i], cycle[j], cycle[m]) ? TriangleVerdict::Strict : TriangleVerdict::Invalid;
-  };
-  std::array<LoopTriangle, MaximumLoopSize> chosen;
-  int ties = 0;
-  if (k == 3)
-  {
-    if (verdict(0, 1, 2) != TriangleVerdict::Strict)
-    {
-      return false;
-    }
-    chosen[0] = { 0, 1, 2 };
-  }
-  else if (!TriangulatePolygonByChords(k, verdict, chosen.data(), ties))
-  {
-    return false;
-  }
-  loop.triangles.clear();
-  for (int t = 0; t < k - 2; ++t)
-  {
-    loop.triangles.push_back({ cycle[chosen[t][0]], cycle[chosen[t][1]], cycle[chosen[t][2]] });
-  }
-  return true;
-}
-
-/** Splits the triangle that holds boundary edge (u, v) at s, keeping its orientation. */
-void SplitTriangleAtEdge(LoopState & loop, std::uint32_t u, std::uint32_t v, std::uint32_t s)
-{
-  for (std::size_t t = 0; t < loop.triangles.size(); ++t)
-  {
-    const auto tri = loop.triangles[t];
-    for (int k = 0; k < 3; ++k)
-    {
-      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3], x = tri[(k + 2) % 3];
-      if ((a == u && b == v) || (a == v && b == u))
-      {
-        loop.triangles[t] = { a, s, x };
-        loop.triangles.push_back({ s, b, x });
-        return;
-      }
-    }
-  }
-  throw std::logic_error("a boundary edge of a loop is in none of its triangles");
-}
-
 /** The refinement's state: the loops, the points, and which loops use which vertex.
  *
  * Loops are numbered cube after cube (a tube is one loop). Only the loops the refinement touches
@@ -382,7 +230,9 @@ public:
     inserted.pop_back();
   }
 
-  Point Position(std::uint32_t id) const { return { m_Points[3 * id], m_Points[3 * id + 1], m_Points[3 * id + 2] }; }
+  Point Position(std::uint32_t id) const { return Positions()(id); }
+  /** The points' index coordinates now (the array moves as points are added). */
+  PointPositions Positions() const { return { m_Points.data() }; }
 
   bool AllFacets(const LoopState & loop) const
   {
@@ -558,7 +408,7 @@ public:
   {
     LoopState & loop = Loop(i);
     FacetSurfaceProblem problem = BoundaryProblem(loop);
-    const std::vector<Point> candidates = Candidates(loop);
+    const std::vector<Point> candidates = RepairCandidates(loop, Positions());
     const std::vector<Triangle> savedTriangles = loop.triangles;
     const std::vector<std::uint32_t> savedInterior = loop.interior;
     for (const std::uint32_t id : loop.interior)
@@ -670,7 +520,7 @@ public:
     }
     // A tube is a thin band between the corners it joins: a ring of points around its middle
     // splits it into two shorter bands.
-    for (const auto & ring : loop.tube ? TubeRings(loop) : std::vector<std::vector<Point>>{})
+    for (const auto & ring : loop.tube ? TubeRings(loop, Positions()) : std::vector<std::vector<Point>>{})
     {
       if (attempt(ring))
       {
@@ -683,7 +533,7 @@ public:
     // reachable, so the cycle is grown about its corner, ring after ring. These stacks get a
     // budget of their own.
     budget = RefinementLimits::CornerRingBudget;
-    for (const auto & stack : loop.tube ? CornerRings(loop) : std::vector<std::vector<Point>>{})
+    for (const auto & stack : loop.tube ? CornerRings(loop, Positions()) : std::vector<std::vector<Point>>{})
     {
       if (attempt(stack))
       {
@@ -821,18 +671,18 @@ public:
   {
     const LoopState loop = Loop(region[0]);
     std::vector<std::vector<Point>> sets;
-    const std::vector<Point> single = Candidates(loop);
+    const std::vector<Point> single = RepairCandidates(loop, Positions());
     for (std::size_t k = 0; k < std::min<std::size_t>(single.size(), 40); ++k)
     {
       sets.push_back({ single[k] });
     }
     if (loop.tube)
     {
-      for (auto & ring : TubeRings(loop))
+      for (auto & ring : TubeRings(loop, Positions()))
       {
         sets.push_back(std::move(ring));
       }
-      for (auto & stack : CornerRings(loop))
+      for (auto & stack : CornerRings(loop, Positions()))
       {
         sets.push_back(std::move(stack));
       }
@@ -1319,274 +1169,6 @@ private:
     }
     problem.boundary = BoundaryHalfEdges(loop.triangles);
     return problem;
-  }
-
-  /** Rings of points around a tube, one point per vertex q of either cycle C (the other one is
-   * D): at a fraction t of the way from C's centroid to D's, pushed out by `factor` times the
-   * blend (1 - t) (q - centroid C) + t (q' - centroid D), q' the vertex of D nearest to q. One
-   * ring at t = 1/2, 1/3 or 2/3, then stacks of 2 to 4 evenly spaced rings; only rings strictly
-   * inside the cube. */
-  std::vector<std::vector<Point>> TubeRings(const LoopState & loop) const
-  {
-    const std::array<Point, 2> centre{ Centroid(loop.cycles[0]), Centroid(loop.cycles[1]) };
-    auto ring = [&](int c, double t, double factor)
-    {
-      std::vector<Point> points;
-      for (const std::uint32_t v : loop.cycles[c])
-      {
-        const Point q = Position(v);
-        Point nearest{};
-        double best = 1e300;
-        for (const std::uint32_t w : loop.cycles[1 - c])
-        {
-          const Point r = Position(w);
-          const double d = std::hypot(q[0] - r[0], q[1] - r[1], q[2] - r[2]);
-          if (d < best)
-          {
-            best = d;
-            nearest = r;
-          }
-        }
-        Point p;
-        for (int a = 0; a < 3; ++a)
-        {
-          const double middle = centre[c][a] + t * (centre[1 - c][a] - centre[c][a]);
-          p[a] = middle + factor * ((1 - t) * (q[a] - centre[c][a]) + t * (nearest[a] - centre[1 - c][a]));
-        }
-        if (!InsideCube(loop, p))
-        {
-          return std::vector<Point>{};
-        }
-        points.push_back(p);
-      }
-      return points;
-    };
-    std::vector<std::vector<Point>> rings;
-    for (const double t : { 0.5, 1.0 / 3, 2.0 / 3 })
-    {
-      for (const double factor : { 1.0, 0.7, 0.4, 1.5 })
-      {
-        for (int c = 0; c < 2; ++c)
-        {
-          if (auto r = ring(c, t, factor); !r.empty())
-          {
-            rings.push_back(std::move(r));
-          }
-        }
-      }
-    }
-    // Stacks of 2, 3 and 4 rings, evenly spaced.
-    for (int stack = 2; stack <= 4; ++stack)
-    {
-      for (const double factor : { 1.0, 0.7, 1.5 })
-      {
-        for (int c = 0; c < 2; ++c)
-        {
-          std::vector<Point> all;
-          for (int k = 1; k <= stack; ++k)
-          {
-            const auto r = ring(c, double(k) / (stack + 1), factor);
-            if (r.empty())
-            {
-              all.clear();
-              break;
-            }
-            all.insert(all.end(), r.begin(), r.end());
-          }
-          if (!all.empty())
-          {
-            rings.push_back(std::move(all));
-          }
-        }
-      }
-    }
-    return rings;
-  }
-
-  /** Stacks of rings growing from the cube corner each cycle of a tube surrounds (the corner
-   * nearest its centroid): copies of the cycle scaled about that corner by g, g^2, ... (g = 2 or
-   * 1.5; each vertex until it is CornerRingReach from the corner), pushed into the cube along the corner's
-   * diagonal by a fifth of their distance to it. One stack per cycle, then both. */
-  std::vector<std::vector<Point>> CornerRings(const LoopState & loop) const
-  {
-    std::array<std::vector<std::vector<Point>>, 2> stacks; // per cycle, per growth factor
-    const std::array<double, 2> growth{ 2.0, 1.5 };
-    for (int c = 0; c < 2; ++c)
-    {
-      const Point centroid = Centroid(loop.cycles[c]);
-      Point corner, inward;
-      for (int a = 0; a < 3; ++a)
-      {
-        corner[a] = loop.origin[a] + (centroid[a] - loop.origin[a] < 0.5 ? 0 : 1);
-        inward[a] = (corner[a] == loop.origin[a] ? 1 : -1) / std::sqrt(3.0);
-      }
-      double smallest = 1e300;
-      for (const std::uint32_t v : loop.cycles[c])
-      {
-        const Point q = Position(v);
-        smallest = std::min(smallest, std::hypot(q[0] - corner[0], q[1] - corner[1], q[2] - corner[2]));
-      }
-      for (const double g : growth)
-      {
-        std::vector<Point> stack;
-        for (double scale = g; scale * smallest < RefinementLimits::CornerRingReach; scale *= g)
-        {
-          for (const std::uint32_t v : loop.cycles[c])
-          {
-            const Point q = Position(v);
-            const double d = std::hypot(q[0] - corner[0], q[1] - corner[1], q[2] - corner[2]);
-            if (scale * d / g >= RefinementLimits::CornerRingReach)
-            {
-              continue; // reached the cap in an earlier ring
-            }
-            const double k = std::min(scale, RefinementLimits::CornerRingReach / d);
-            Point p;
-            for (int a = 0; a < 3; ++a)
-            {
-              p[a] = corner[a] + k * (q[a] - corner[a]) + 0.2 * k * d * inward[a];
-            }
-            if (InsideCube(loop, p))
-            {
-              stack.push_back(p);
-            }
-          }
-        }
-        stacks[c].push_back(std::move(stack));
-      }
-    }
-    std::vector<std::vector<Point>> out;
-    for (std::size_t k = 0; k < growth.size(); ++k)
-    {
-      const auto & a = stacks[0][k];
-      const auto & b = stacks[1][k];
-      for (const auto & one : { a, b })
-      {
-        if (!one.empty())
-        {
-          out.push_back(one);
-        }
-      }
-      if (!a.empty() && !b.empty())
-      {
-        std::vector<Point> both = a;
-        both.insert(both.end(), b.begin(), b.end());
-        out.push_back(both);
-      }
-    }
-    return out;
-  }
-
-  /** The mean of the points' positions. */
-  Point Centroid(const std::vector<std::uint32_t> & ids) const
-  {
-    Point c{ 0, 0, 0 };
-    for (const std::uint32_t v : ids)
-    {
-      const Point q = Position(v);
-      for (int a = 0; a < 3; ++a)
-      {
-        c[a] += q[a] / double(ids.size());
-      }
-    }
-    return c;
-  }
-
-  static bool InsideCube(const LoopState & loop, const Point & p)
-  {
-    bool in = true;
-    for (int a = 0; a < 3; ++a)
-    {
-      in = in && p[a] > loop.origin[a] + RefinementLimits::InsideCubeMargin &&
-           p[a] < loop.origin[a] + 1 - RefinementLimits::InsideCubeMargin;
-    }
-    return in;
-  }
-
-  /** Where a point inside the cube may make the loop's disk (or annulus) of facets: the centroid
-   * of the boundary, points shifted from it along the loop's normal and towards each boundary
-   * vertex, the centroids of the present triangles, the midpoints of the tube's rungs, then a
-   * 5 x 5 x 5 grid over the cube by distance to the centroid. All strictly inside the cube. */
-  std::vector<Point> Candidates(const LoopState & loop) const
-  {
-    std::vector<std::uint32_t> boundary;
-    for (const auto & cycle : loop.cycles)
-    {
-      boundary.insert(boundary.end(), cycle.begin(), cycle.end());
-    }
-    const Point c = Centroid(boundary);
-    std::vector<Point> list{ c };
-    auto along = [&](const Point & from, const Point & to, double t) {
-      return Point{ from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1]), from[2] + t * (to[2] - from[2]) };
-    };
-    if (!loop.tube)
-    {
-      // Newell's normal of the cycle.
-      const auto & cycle = loop.cycles[0];
-      Point normal{ 0, 0, 0 };
-      double perimeter = 0;
-      for (std::size_t j = 0; j < cycle.size(); ++j)
-      {
-        const Point a = Position(cycle[j]), b = Position(cycle[(j + 1) % cycle.size()]);
-        normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
-        normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
-        normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
-        perimeter += std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-      }
-      const double length = std::hypot(normal[0], normal[1], normal[2]);
-      if (length > 0)
-      {
-        for (const double shift : { 1.0, -1.0, 2.0, -2.0, 3.0, -3.0 })
-        {
-          const double s = shift * 0.05 * perimeter / length;
-          list.push_back({ c[0] + s * normal[0], c[1] + s * normal[1], c[2] + s * normal[2] });
-        }
-      }
-    }
-    else
-    {
-      for (const std::uint32_t a : loop.cycles[0])
-      {
-        for (const std::uint32_t b : loop.cycles[1])
-        {
-          list.push_back(along(Position(a), Position(b), 0.5));
-        }
-      }
-    }
-    for (const std::uint32_t v : boundary)
-    {
-      list.push_back(along(c, Position(v), 0.3));
-    }
-    for (const auto & t : loop.triangles)
-    {
-      const Point a = Position(t[0]), b = Position(t[1]), d = Position(t[2]);
-      list.push_back({ (a[0] + b[0] + d[0]) / 3, (a[1] + b[1] + d[1]) / 3, (a[2] + b[2] + d[2]) / 3 });
-    }
-    std::vector<Point> grid;
-    for (int i = 0; i < 5; ++i)
-    {
-      for (int j = 0; j < 5; ++j)
-      {
-        for (int k = 0; k < 5; ++k)
-        {
-          grid.push_back(
-            { loop.origin[0] + (i + 0.5) / 5, loop.origin[1] + (j + 0.5) / 5, loop.origin[2] + (k + 0.5) / 5 });
-        }
-      }
-    }
-    auto distance = [&](const Point & p) { return std::hypot(p[0] - c[0], p[1] - c[1], p[2] - c[2]); };
-    std::stable_sort(
-      grid.begin(), grid.end(), [&](const Point & p, const Point & q) { return distance(p) < distance(q); });
-    list.insert(list.end(), grid.begin(), grid.end());
-    std::vector<Point> inside;
-    std::set<Point> seen;
-    for (const Point & p : list)
-    {
-      if (InsideCube(loop, p) && seen.insert(p).second)
-      {
-        inside.push_back(p);
-      }
-    }
-    return inside;
   }
 
   const CubeConfigurationTable & m_Table;

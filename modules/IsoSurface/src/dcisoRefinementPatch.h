@@ -1,0 +1,83 @@
+#ifndef dcisoRefinementPatch_h
+#define dcisoRefinementPatch_h
+
+// The Steiner-point refinement's shared pieces: its limits, and the patch of one loop (LoopState)
+// with the operations every strategy uses. Internal to the conforming mode (src/).
+#include "dcisoDelaunayTriangulation.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace dciso
+{
+/** \brief The refinement's limits, in one place. Search budgets count nodes of the facet-surface
+ * search (FindFacetSurface); lengths are in voxels (cube-local units). The values are those the
+ * refinement was tuned with: every stress seed of docs/conformity.md conforms with them, and a
+ * loop that hits one is left to the next strategy (edge splits, then the merge, then the
+ * subdivision), never to a wrong surface. */
+struct RefinementLimits
+{
+  /** Search work on one repair of a loop; a loop that needs more is left for the edge splits. */
+  static constexpr std::size_t RepairBudget = 40000;
+  /** The same again for a tube's stacks of corner rings, which need larger searches. */
+  static constexpr std::size_t CornerRingBudget = 40000;
+  /** Per try: a stack of rings (more than 8 points), and one or two points. */
+  static constexpr std::size_t NodesPerRingStackTry = 20000;
+  static constexpr std::size_t NodesPerPointTry = 2000;
+  /** Pairs of points are tried among the first candidates only (16: 120 pairs). */
+  static constexpr std::size_t PairCandidates = 16;
+  /** A merge takes neighbouring loops up to this many vertices, with this search budget. */
+  static constexpr std::size_t MergeMaximumVertices = 64;
+  static constexpr std::size_t MergeNodeLimit = 200000;
+  /** The search budget of a subdivided patch. */
+  static constexpr std::size_t SubdivisionNodeLimit = 20000;
+  /** Corner rings stop this far from their corner: under half a voxel, so that they stay in the
+   * corner's octant of the cube. */
+  static constexpr double CornerRingReach = 0.45;
+  /** A Steiner point counts as inside its cube only this far from every face. */
+  static constexpr double InsideCubeMargin = 1e-3;
+};
+
+using Point = std::array<double, 3>;
+using Triangle = std::array<std::uint32_t, 3>;
+using HalfEdge = std::pair<std::uint32_t, std::uint32_t>;
+
+/** The loop of a cube as the refinement holds it: its boundary cycles and its triangles. "Loop"
+ * here is the refinement's unit, a disk or a tube (one loop, two cycles); the cube table counts a
+ * tube's two C-loops. */
+struct LoopState
+{
+  /** Boundary cycles in loop order with the cube faces of each vertex: one for a disk, two for a tube. */
+  std::vector<std::vector<std::uint32_t>> cycles;
+  std::vector<std::vector<std::uint8_t>> faces;
+  std::vector<Triangle> triangles;
+  /** Steiner points inside the cube, used by this loop only. */
+  std::vector<std::uint32_t> interior;
+  /** The cube's lowest corner, in index coordinates. */
+  Point origin{};
+  bool tube{ false };
+  /** How often a repair of this loop broke other loops (twice at most). */
+  int forced{ 0 };
+  /** A local loop (a tube, or one with interior points) is changed by edge splits of its own
+   * triangles or by a repair, never by the facet programme over its cycle alone. */
+  bool Local() const { return tube || !interior.empty(); }
+};
+
+/** The half-edges (u, v) of `triangles` whose twin (v, u) is in none of them: the patch's
+ * boundary, in (u, v) order. */
+std::vector<HalfEdge> BoundaryHalfEdges(const std::vector<Triangle> & triangles);
+
+/** Faces of the cube (2 * axis + side) that a cube edge lies on. */
+std::uint8_t FaceMask(int edgeId);
+
+/** The facet programme over a disk's cycle, with chords between vertices of one face forbidden. */
+bool TriangulateCycleWithFacets(LoopState & loop, const DelaunayTriangulation & delaunay);
+
+/** Splits the triangle that holds boundary edge (u, v) at s, keeping its orientation. */
+void SplitTriangleAtEdge(LoopState & loop, std::uint32_t u, std::uint32_t v, std::uint32_t s);
+} // namespace dciso
+
+#endif
