@@ -18,23 +18,22 @@ struct Incidence
   std::vector<std::uint64_t> offsets;
   std::vector<std::uint32_t> items;
 
-  Incidence(std::size_t keys, const std::vector<std::pair<std::uint32_t, std::uint32_t>> & pairs)
+  Incidence() = default;
+
+  /** forEachPair(f) calls f(key, item) for every pair, the same way each time: it is called twice
+   * (to count, then to fill), so that no list of the pairs is ever held. */
+  template<typename G>
+  Incidence(std::size_t keys, G && forEachPair)
     : offsets(keys + 1, 0)
-    , items(pairs.size())
   {
-    for (const auto & [key, item] : pairs)
-    {
-      ++offsets[key + 1];
-    }
+    forEachPair([&](std::uint32_t key, std::uint32_t) { ++offsets[key + 1]; });
     for (std::size_t k = 0; k < keys; ++k)
     {
       offsets[k + 1] += offsets[k];
     }
+    items.resize(offsets[keys]);
     std::vector<std::uint64_t> next(offsets.begin(), offsets.end() - 1);
-    for (const auto & [key, item] : pairs)
-    {
-      items[next[key]++] = item;
-    }
+    forEachPair([&](std::uint32_t key, std::uint32_t item) { items[next[key]++] = item; });
   }
 
   template<typename F>
@@ -55,8 +54,8 @@ public:
     , m_Threshold(threshold)
     , m_PolygonScore(score == PruningScore::Lambda ? s.polygonLambda : s.polygonAngle)
     , m_EdgeScore(score == PruningScore::Lambda ? s.edgeLambda : s.edgeAngle)
-    , m_EdgePolygons(s.NumberOfEdges(), SidePolygons(s))
-    , m_VertexEdges(s.NumberOfVertices(), EdgeEnds(s))
+    , m_EdgePolygons(SidePolygons(s))
+    , m_VertexEdges(EdgeEnds(s))
   {
     if (s.polygonSides.size() != s.polygonVertices.size())
     {
@@ -110,6 +109,15 @@ public:
         CollapseEdge(id, statistics);
       }
     }
+    // The pruned skeleton is built next to the whole one, at the pipeline's peak: only the flags
+    // of what is alive are needed for it.
+    m_Queue = Queue();
+    m_EdgePolygons = Incidence();
+    m_VertexEdges = Incidence();
+    for (auto * v : { &m_PolygonQueued, &m_EdgeQueued })
+      *v = {};
+    for (auto * v : { &m_EdgeUses, &m_VertexDegree })
+      *v = {};
     return Compact();
   }
 
@@ -121,24 +129,25 @@ private:
   };
   using Entry = std::tuple<double, Kind, std::uint32_t>;
 
-  /** (edge, polygon) for each polygon side. */
-  static std::vector<std::pair<std::uint32_t, std::uint32_t>> SidePolygons(const VoronoiSkeleton & s)
+  /** The polygons at each edge: (edge, polygon) for each polygon side. */
+  static Incidence SidePolygons(const VoronoiSkeleton & s)
   {
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
-    out.reserve(s.polygonSides.size());
-    s.ForEachPolygonSide([&](std::uint32_t f, std::uint32_t e) { out.emplace_back(e, f); });
-    return out;
+    return Incidence(s.NumberOfEdges(),
+                     [&](auto && f) { s.ForEachPolygonSide([&](std::uint32_t p, std::uint32_t e) { f(e, p); }); });
   }
 
-  static std::vector<std::pair<std::uint32_t, std::uint32_t>> EdgeEnds(const VoronoiSkeleton & s)
+  /** The edges at each vertex. */
+  static Incidence EdgeEnds(const VoronoiSkeleton & s)
   {
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
-    for (std::uint32_t e = 0; e < s.NumberOfEdges(); ++e)
-    {
-      out.emplace_back(s.edges[e][0], e);
-      out.emplace_back(s.edges[e][1], e);
-    }
-    return out;
+    return Incidence(s.NumberOfVertices(),
+                     [&](auto && f)
+                     {
+                       for (std::uint32_t e = 0; e < s.NumberOfEdges(); ++e)
+                       {
+                         f(s.edges[e][0], e);
+                         f(s.edges[e][1], e);
+                       }
+                     });
   }
 
   /** A side of polygon f that no other polygon bounds, or -1. */
@@ -261,6 +270,26 @@ private:
   VoronoiSkeleton Compact() const
   {
     VoronoiSkeleton out;
+    // Sized once: grown by doubling, the pruned skeleton would take up to twice its size, at the
+    // pipeline's peak (the skeleton, its pruning and the pruned one are all held here).
+    const auto alive = [](const std::vector<char> & flags)
+    { return std::size_t(std::count(flags.begin(), flags.end(), 1)); };
+    const std::size_t vertices = alive(m_VertexAlive), edges = alive(m_EdgeAlive), polygons = alive(m_PolygonAlive);
+    std::size_t corners = 0;
+    for (std::uint32_t f = 0; f < m_S.NumberOfPolygons(); ++f)
+    {
+      corners += m_PolygonAlive[f] ? m_S.polygonOffsets[f + 1] - m_S.polygonOffsets[f] : 0;
+    }
+    out.points.reserve(3 * vertices);
+    out.radii.reserve(vertices);
+    out.edges.reserve(edges);
+    out.edgeLambda.reserve(edges);
+    out.edgeAngle.reserve(edges);
+    out.polygonVertices.reserve(corners);
+    out.polygonOffsets.reserve(polygons + 1);
+    out.polygonGenerators.reserve(polygons);
+    out.polygonLambda.reserve(polygons);
+    out.polygonAngle.reserve(polygons);
     std::vector<std::uint32_t> newId(m_S.NumberOfVertices(), 0);
     for (std::uint32_t v = 0; v < m_S.NumberOfVertices(); ++v)
     {
