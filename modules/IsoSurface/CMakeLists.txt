@@ -6,6 +6,9 @@ dciso_add_module(NAME DcisoIsoSurface
     src/dcisoIsoSurfaceExtractor.cxx
     src/dcisoConformingTriangulation.cxx
     src/dcisoSteinerRefinement.cxx
+    src/dcisoRefinementRepair.cxx
+    src/dcisoRefinementMerge.cxx
+    src/dcisoRefinementSubdivision.cxx
     src/dcisoRefinementPatch.cxx
     src/dcisoRepairCandidates.cxx
     src/dcisoFacetSurfaceSearch.cxx

@@ -1,0 +1,572 @@
+#ifndef dcisoRefinement_h
+#define dcisoRefinement_h
+
+// The Steiner-point refinement of the conforming mode: its state and the strategies that
+// RefineWithSteinerPoints (dcisoSteinerRefinement.cxx) runs in order. The store of loops and the
+// points live here; each strategy has its file: dcisoRefinementRepair.cxx (the repair of one
+// loop), dcisoRefinementMerge.cxx (a patch of neighbouring loops triangulated again),
+// dcisoRefinementSubdivision.cxx (the patch refined with points on its own triangles). Internal
+// (src/).
+#include "dcisoConformingTriangulation.h"
+#include "dcisoFacetSurfaceSearch.h"
+#include "dcisoIsoSurfaceExtractor.h"
+#include "dcisoRefinementPatch.h"
+#include "dcisoRepairCandidates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+namespace dciso
+{
+/** The one instantiation RefineWithSteinerPoints has: the extractor's arrays. */
+using PointVector = decltype(IsoSurfaceMesh::points);
+using TriangleVector = decltype(IsoSurfaceMesh::triangles);
+
+/** The refinement's state: the loops, the points, and which loops use which vertex.
+ *
+ * Loops are numbered cube after cube (a tube is one loop). Only the loops the refinement touches
+ * are held as LoopState; the others are read from the cube records and the triangle array. */
+class Refinement
+{
+public:
+  Refinement(const CubeConfigurationTable & table,
+             const SurfaceCubeRecords & cubes,
+             const TriangleVector & triangles,
+             const IndexToPhysical & geometry,
+             DelaunayTriangulation & delaunay,
+             PointVector & points)
+    : m_Table(table)
+    , m_Cubes(cubes)
+    , m_Triangles(triangles)
+    , m_Geometry(geometry)
+    , m_Delaunay(delaunay)
+    , m_Points(points)
+    , m_SurfaceVertices(points.size() / 3)
+  {
+    // Loop numbers, and the cubes of every C-vertex (a counting sort over the cube records).
+    m_LoopStart.reserve(cubes.size() + 1);
+    m_LoopStart.push_back(0);
+    m_CubesOfVertexStart.assign(m_SurfaceVertices + 1, 0);
+    std::uint64_t total = 0;
+    auto forVertices = [&](const SurfaceCubeRecord & cube, auto && f)
+    {
+      const CubeConfiguration & conf = table[cube.configuration];
+      for (int l = 0; l < conf.numberOfLoops; ++l)
+      {
+        for (int k = 0; k < conf.loops[l].size; ++k)
+        {
+          f(cube.ids[conf.loops[l].edges[k]]);
+        }
+      }
+    };
+    for (const SurfaceCubeRecord & cube : cubes)
+    {
+      const CubeConfiguration & conf = table[cube.configuration];
+      m_LoopStart.push_back(m_LoopStart.back() + (conf.tube ? 1 : conf.numberOfLoops));
+      total += conf.numberOfTriangles;
+      forVertices(cube, [&](std::uint32_t v) { ++m_CubesOfVertexStart[v + 1]; });
+    }
+    if (total != triangles.size() / 3)
+    {
+      throw std::logic_error("surface cube records do not cover the surface");
+    }
+    for (std::size_t v = 0; v < m_SurfaceVertices; ++v)
+    {
+      m_CubesOfVertexStart[v + 1] += m_CubesOfVertexStart[v];
+    }
+    m_CubesOfVertex.resize(m_CubesOfVertexStart.back());
+    LargeArray<std::uint64_t> next(m_CubesOfVertexStart.begin(), m_CubesOfVertexStart.end() - 1);
+    for (std::size_t c = 0; c < cubes.size(); ++c)
+    {
+      forVertices(cubes[c], [&](std::uint32_t v) { m_CubesOfVertex[next[v]++] = std::uint32_t(c); });
+    }
+    m_CubeOfLoop.resize(m_LoopStart.back());
+    for (std::size_t c = 0; c < cubes.size(); ++c)
+    {
+      std::fill(m_CubeOfLoop.begin() + std::ptrdiff_t(m_LoopStart[c]),
+                m_CubeOfLoop.begin() + std::ptrdiff_t(m_LoopStart[c + 1]),
+                std::uint32_t(c));
+    }
+  }
+
+  std::size_t NumberOfLoops() const { return m_CubeOfLoop.size(); }
+  const SurfaceCubeRecord & CubeOfLoop(std::size_t i) const { return m_Cubes[m_CubeOfLoop[i]]; }
+
+  /** Points inserted in the current round: the loops around them are checked again. */
+  std::vector<std::uint32_t> inserted;
+  /** Loops known to be made of facets. */
+  LargeArray<char> settled;
+  /** C-edges to split in the next round although they are Delaunay edges: no point inside the
+   * cube of a loop that failed its repair made a facet with them. */
+  std::set<std::pair<std::uint32_t, std::uint32_t>> toSplit;
+  /** Set by a repair that asked for splits: its loop is checked again in the next round. */
+  bool retry{ false };
+  /** See SteinerRefinementOutcome. */
+  std::uint64_t cornerRingRepairs{ 0 }, mergesWithNewPoints{ 0 };
+
+  /** Loop i, held from now on. */
+  LoopState & Loop(std::size_t i)
+  {
+    const auto found = m_Held.find(std::uint32_t(i));
+    if (found != m_Held.end())
+    {
+      return found->second;
+    }
+    const std::uint32_t c = m_CubeOfLoop[i];
+    const SurfaceCubeRecord & cube = m_Cubes[c];
+    const CubeConfiguration & conf = m_Table[cube.configuration];
+    LoopState loop;
+    loop.tube = conf.tube;
+    const int which = int(i - m_LoopStart[c]);
+    Point low{ 1e300, 1e300, 1e300 };
+    for (int l = 0; l < conf.numberOfLoops; ++l)
+    {
+      const bool mine = conf.tube || l == which;
+      if (mine)
+      {
+        loop.cycles.emplace_back();
+        loop.faces.emplace_back();
+      }
+      for (int k = 0; k < conf.loops[l].size; ++k)
+      {
+        const std::uint32_t id = cube.ids[conf.loops[l].edges[k]];
+        if (mine)
+        {
+          loop.cycles.back().push_back(id);
+          loop.faces.back().push_back(FaceMask(conf.loops[l].edges[k]));
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+          low[a] = std::min(low[a], m_Points[3 * id + a]);
+        }
+      }
+    }
+    // Every C-vertex lies on an edge of the cube and some lies below its far corner on each axis.
+    loop.origin = { std::floor(low[0]), std::floor(low[1]), std::floor(low[2]) };
+    ForWrittenTriangles(i, [&](const Triangle & t) { loop.triangles.push_back(t); });
+    return m_Held.emplace(std::uint32_t(i), std::move(loop)).first->second;
+  }
+
+  /** Calls f(t) for each triangle of loop i. */
+  template<typename TFunction>
+  void ForTriangles(std::size_t i, TFunction && f) const
+  {
+    const auto found = m_Held.find(std::uint32_t(i));
+    if (found != m_Held.end())
+    {
+      for (const auto & t : found->second.triangles)
+      {
+        f(t);
+      }
+      return;
+    }
+    ForWrittenTriangles(i, f);
+  }
+
+  /** Calls f(t) for each triangle the extractor wrote for loop i (its cube's triangles, loop after
+   * loop). */
+  template<typename TFunction>
+  void ForWrittenTriangles(std::size_t i, TFunction && f) const
+  {
+    const std::uint32_t c = m_CubeOfLoop[i];
+    const CubeConfiguration & conf = m_Table[m_Cubes[c].configuration];
+    std::uint64_t t = m_Cubes[c].firstTriangle;
+    const int which = int(i - m_LoopStart[c]);
+    for (int l = 0; l < which; ++l)
+    {
+      t += conf.loops[l].size - 2;
+    }
+    const int count = conf.tube ? 6 : conf.loops[which].size - 2;
+    for (int k = 0; k < count; ++k, ++t)
+    {
+      f(Triangle{ m_Triangles[3 * t], m_Triangles[3 * t + 1], m_Triangles[3 * t + 2] });
+    }
+  }
+
+  /** Adds a Steiner point; `near` is a vertex close to it (where the point location starts). */
+  std::uint32_t AddPoint(const Point & p, std::uint32_t near)
+  {
+    const Point q = ToPhysical(p);
+    const std::uint32_t id = m_Delaunay.Insert(q[0], q[1], q[2], near);
+    if (id != m_Points.size() / 3)
+    {
+      throw std::logic_error("Steiner point ids out of step");
+    }
+    m_Points.insert(m_Points.end(), p.begin(), p.end());
+    inserted.push_back(id);
+    return id;
+  }
+
+  /** Adds the points in turn; stops at one that is a vertex already (fewer ids than points). */
+  std::vector<std::uint32_t> AddPoints(const std::vector<Point> & points, std::uint32_t near)
+  {
+    std::vector<std::uint32_t> ids;
+    for (const Point & p : points)
+    {
+      try
+      {
+        ids.push_back(AddPoint(p, near));
+      }
+      catch (const std::invalid_argument &)
+      {
+        break; // on a vertex already
+      }
+    }
+    return ids;
+  }
+
+  /** Takes back the points `ids`, which were added last, and empties it. */
+  void DropLast(std::vector<std::uint32_t> & ids)
+  {
+    for (; !ids.empty(); ids.pop_back())
+    {
+      DropLast();
+    }
+  }
+
+  /** Takes back the point added last (a rejected candidate). */
+  void DropLast()
+  {
+    m_Delaunay.RemoveLast();
+    m_Points.resize(m_Points.size() - 3);
+    inserted.pop_back();
+  }
+
+  Point Position(std::uint32_t id) const { return Positions()(id); }
+  /** The points' index coordinates now (the array moves as points are added). */
+  PointPositions Positions() const { return { m_Points.data() }; }
+
+  bool AllFacets(const LoopState & loop) const
+  {
+    for (const auto & t : loop.triangles)
+    {
+      if (!m_Delaunay.IsFacet(t[0], t[1], t[2]))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool AllFacets(std::size_t i) const
+  {
+    bool all = true;
+    ForTriangles(i, [&](const Triangle & t) { all = all && m_Delaunay.IsFacet(t[0], t[1], t[2]); });
+    return all;
+  }
+
+  /** Records which loops use the Steiner points of loop i (C-vertices are found through their
+   * cubes). */
+  void Register(std::size_t i)
+  {
+    const LoopState & loop = Loop(i);
+    auto add = [&](std::uint32_t v)
+    {
+      if (v >= m_SurfaceVertices)
+      {
+        auto & list = m_LoopsOfSteinerPoint[v];
+        if (std::find(list.begin(), list.end(), std::uint32_t(i)) == list.end())
+        {
+          list.push_back(std::uint32_t(i));
+        }
+      }
+    };
+    for (const auto & t : loop.triangles)
+    {
+      for (const std::uint32_t v : t)
+      {
+        add(v);
+      }
+    }
+    for (const auto & cycle : loop.cycles)
+    {
+      for (const std::uint32_t v : cycle)
+      {
+        add(v);
+      }
+    }
+  }
+
+  /** Calls f(j) for every loop j that may use vertex v (some more than once). */
+  template<typename TFunction>
+  void ForLoopsOfVertex(std::uint32_t v, TFunction && f) const
+  {
+    if (v < m_SurfaceVertices)
+    {
+      for (std::uint64_t k = m_CubesOfVertexStart[v]; k < m_CubesOfVertexStart[v + 1]; ++k)
+      {
+        const std::uint32_t c = m_CubesOfVertex[k];
+        for (std::uint64_t j = m_LoopStart[c]; j < m_LoopStart[c + 1]; ++j)
+        {
+          f(std::uint32_t(j));
+        }
+      }
+      return;
+    }
+    const auto found = m_LoopsOfSteinerPoint.find(v);
+    if (found != m_LoopsOfSteinerPoint.end())
+    {
+      for (const std::uint32_t j : found->second)
+      {
+        f(j);
+      }
+    }
+  }
+
+  /** The loops around vertex `id`'s Delaunay neighbours. */
+  template<typename TFunction>
+  void ForLoopsAround(std::uint32_t id, TFunction && f) const
+  {
+    for (const std::uint32_t v : m_Delaunay.Neighbours(id))
+    {
+      ForLoopsOfVertex(v, f);
+    }
+  }
+
+  /** The triangles, loop after loop. */
+  TriangleVector Rebuild() const
+  {
+    // The cubes of the held loops, in output order; the triangles between them are copied as the
+    // extractor wrote them.
+    std::vector<std::uint32_t> heldCubes;
+    heldCubes.reserve(m_Held.size());
+    for (const auto & entry : m_Held)
+    {
+      heldCubes.push_back(m_CubeOfLoop[entry.first]);
+    }
+    std::sort(heldCubes.begin(), heldCubes.end());
+    heldCubes.erase(std::unique(heldCubes.begin(), heldCubes.end()), heldCubes.end());
+    TriangleVector rebuilt;
+    rebuilt.reserve(m_Triangles.size() + 16 * m_Held.size());
+    std::uint64_t copied = 0; // triangles of the extractor copied so far
+    for (const std::uint32_t c : heldCubes)
+    {
+      const SurfaceCubeRecord & cube = m_Cubes[c];
+      rebuilt.insert(rebuilt.end(),
+                     m_Triangles.begin() + std::ptrdiff_t(3 * copied),
+                     m_Triangles.begin() + std::ptrdiff_t(3 * cube.firstTriangle));
+      for (std::uint64_t i = m_LoopStart[c]; i < m_LoopStart[c + 1]; ++i)
+      {
+        ForTriangles(i, [&](const Triangle & t) { rebuilt.insert(rebuilt.end(), t.begin(), t.end()); });
+      }
+      copied = cube.firstTriangle + m_Table[cube.configuration].numberOfTriangles;
+    }
+    rebuilt.insert(rebuilt.end(), m_Triangles.begin() + std::ptrdiff_t(3 * copied), m_Triangles.end());
+    return rebuilt;
+  }
+
+  /** Did inserting `ids` for loop `self` keep every settled loop made of facets, or can those they
+   * broke be triangulated again with facets on the points they have? An insertion only destroys
+   * facets between the new point's neighbours. The new triangulations go to `mended`. */
+  bool Mendable(const std::vector<std::uint32_t> & ids,
+                std::size_t self,
+                std::vector<std::pair<std::size_t, std::vector<Triangle>>> & mended,
+                std::vector<std::uint32_t> & unmended);
+
+  /** Gives loop `i` a surface of facets over its boundary: its interior points are taken out, then
+   * the facet programme (disks) or the facet surface search (tubes), then the search around one new
+   * point inside the cube, taken from a list of candidates; a candidate is kept only if it breaks
+   * no settled loop. If nothing works, the loop is put back as it was. */
+  bool Repair(std::size_t i);
+
+  /** The last resort for a loop left with triangles that are not facets: the patch of it and the
+   * loops around it, grown one loop at a time across its boundary edges (across a triangle that is
+   * not a facet first), is triangulated again with facets: on the patch's own vertices, else
+   * without its inner Steiner points (a removal destroys no facet elsewhere), and while the patch
+   * has at most 3 loops, with new points in the first loop's cube, the loops they break joining the
+   * patch. The new patch has the same boundary and Euler characteristic and is one piece, so the
+   * surface keeps its topology; it uses no edge of the surface around it. No loop outside the patch
+   * changes. The patch's triangles go to the first loop of the region, the others are left empty. */
+  bool MergeWithNeighbours(std::size_t i, std::size_t maximumVertices, std::size_t nodeLimit);
+
+  /** New points inside the cube of the region's first loop: the first 40 places a repair tries one
+   * point at, then for a tube its rings and corner stacks. The loops outside the region that a set
+   * of points breaks join the region (at most 8 loops in all), and the search looks for the surface
+   * over the grown patch and the points; else the points are taken back. On success `region` is
+   * the grown one and the points stay. */
+  bool MergeWithPoints(std::vector<std::uint32_t> & region,
+                       std::vector<Triangle> & found,
+                       std::size_t nodeLimit,
+                       std::size_t maximumVertices);
+
+  /** The last resort after the merge: a conforming Delaunay refinement of the surface itself. The
+   * loop's triangles are subdivided (SubdividedPatch), with points on them, until each piece is a
+   * facet, the largest piece that is not a facet first (SubdivisionPoint says where). The loop
+   * across a split edge joins the patch, and so does every loop a new point breaks (an insertion
+   * destroys facets between its Delaunay neighbours only). The surface keeps its shape and its
+   * topology by construction. After `maximumPoints` points, or at a point that is a vertex already
+   * (the pieces have shrunk to rounding), everything is taken back. */
+  bool Subdivide(std::size_t i, std::size_t maximumPoints);
+
+  /** Where a subdivision puts its next point for piece t (index coordinates); `edge` is the edge
+   * split (t[edge] to t[edge + 1]), or -1 for a point inside t. The longest edge of t that is not
+   * a Delaunay edge; else t's circumcentre if it lies inside t and in no edge's diametral ball
+   * (else a sliver); else the edge whose ball it is in, or t's longest edge. Edges are split at
+   * their midpoints. */
+  Point SubdivisionPoint(const Triangle & t, int & edge) const;
+
+  /** Vertex v in physical coordinates, as the triangulation holds it. */
+  Point Physical(std::uint32_t v) const { return ToPhysical(Position(v)); }
+
+  /** A point in index coordinates where the triangulation puts it, and the output will: the one
+   * index-to-physical function. */
+  Point ToPhysical(const Point & p) const { return m_Geometry.Apply(p); }
+
+  /** The surface problem of the patch made of the region's loops: its boundary (false if it is not
+   * simple, or if there is none: a closed component is left to the subdivision), its vertices,
+   * its Euler characteristic, and the edges of the surface around it. Also the patch's Steiner
+   * points off its boundary, and the loops across its boundary edges, those across a triangle
+   * that is not a facet first. */
+  bool PatchProblem(const std::vector<std::uint32_t> & region,
+                    FacetSurfaceProblem & problem,
+                    std::vector<std::uint32_t> & inner,
+                    std::vector<std::uint32_t> & next) const;
+
+  /** Inserts the removed points again (under new ids) and renames them in the region's loops: the
+   * same points give the same triangulation. */
+  void PutBack(const std::vector<std::uint32_t> & region,
+               const std::vector<std::uint32_t> & removed,
+               std::uint32_t near)
+  {
+    m_Removed.insert(m_Removed.end(), removed.begin(), removed.end());
+    const auto renamed = Reinsert(removed, near);
+    for (const std::uint32_t j : region)
+    {
+      Rename(Loop(j).triangles, renamed);
+      Register(j);
+    }
+  }
+
+  /** Inserts the points `removed` (taken out of the triangulation, still in m_Points) again, in
+   * order, under new ids: old id to new. They change nothing around them, so the loops near them
+   * are not checked again. */
+  std::map<std::uint32_t, std::uint32_t> Reinsert(const std::vector<std::uint32_t> & removed, std::uint32_t near)
+  {
+    std::map<std::uint32_t, std::uint32_t> renamed;
+    for (const std::uint32_t old : removed)
+    {
+      renamed[old] = AddPoint(Position(old), near);
+      inserted.pop_back();
+    }
+    return renamed;
+  }
+
+  static void Rename(std::vector<Triangle> & triangles, const std::map<std::uint32_t, std::uint32_t> & renamed)
+  {
+    for (auto & t : triangles)
+    {
+      for (auto & v : t)
+      {
+        const auto it = renamed.find(v);
+        v = it == renamed.end() ? v : it->second;
+      }
+    }
+  }
+
+  /** The loop that holds loop j's triangles since a merge (j itself if none). */
+  std::uint32_t Absorber(std::uint32_t j) const
+  {
+    for (auto found = m_AbsorbedInto.find(j); found != m_AbsorbedInto.end(); found = m_AbsorbedInto.find(j))
+    {
+      j = found->second;
+    }
+    return j;
+  }
+
+  /** Drops the removed points from `points`, renumbers the rest (and the triangulation). */
+  void Compact(TriangleVector & triangles)
+  {
+    if (m_Removed.empty())
+    {
+      return;
+    }
+    // Only Steiner points are removed: the ids below the first removed one stay, and only the
+    // triangles of held loops have larger ones.
+    const std::size_t n = m_Points.size() / 3;
+    const std::uint32_t first = *std::min_element(m_Removed.begin(), m_Removed.end());
+    std::vector<char> removed(n, 0);
+    for (const std::uint32_t id : m_Removed)
+    {
+      removed[id] = 1;
+    }
+    std::vector<std::uint32_t> newId(n);
+    std::iota(newId.begin(), newId.begin() + first, 0u);
+    std::size_t next = first;
+    for (std::size_t old = first; old < n; ++old)
+    {
+      newId[old] = std::uint32_t(next);
+      if (!removed[old])
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          m_Points[3 * next + a] = m_Points[3 * old + a];
+        }
+        ++next;
+      }
+    }
+    m_Points.resize(3 * next);
+    for (auto & v : triangles)
+    {
+      if (v < first)
+      {
+        continue;
+      }
+      if (removed[v])
+      {
+        throw std::logic_error("a removed Steiner point is still in a triangle");
+      }
+      v = newId[v];
+    }
+    m_Delaunay.Renumber(newId);
+  }
+
+private:
+  /** The loop's boundary, oriented as its triangles traverse it, and its vertices. */
+  FacetSurfaceProblem BoundaryProblem(const LoopState & loop) const
+  {
+    FacetSurfaceProblem problem;
+    problem.eulerCharacteristic = loop.tube ? 0 : 1;
+    for (std::size_t c = 0; c < loop.cycles.size(); ++c)
+    {
+      problem.vertices.insert(problem.vertices.end(), loop.cycles[c].begin(), loop.cycles[c].end());
+      problem.faces.insert(problem.faces.end(), loop.faces[c].begin(), loop.faces[c].end());
+    }
+    if (!loop.Local())
+    {
+      // A disk's triangles run along its cycle.
+      const auto & cycle = loop.cycles[0];
+      for (std::size_t j = 0; j < cycle.size(); ++j)
+      {
+        problem.boundary.emplace_back(cycle[j], cycle[(j + 1) % cycle.size()]);
+      }
+      return problem;
+    }
+    problem.boundary = BoundaryHalfEdges(loop.triangles);
+    return problem;
+  }
+
+  const CubeConfigurationTable & m_Table;
+  const SurfaceCubeRecords & m_Cubes;
+  const TriangleVector & m_Triangles;
+  const IndexToPhysical m_Geometry;
+  DelaunayTriangulation & m_Delaunay;
+  PointVector & m_Points;
+  const std::size_t m_SurfaceVertices;
+  LargeArray<std::uint64_t> m_LoopStart;          // by cube; one more at the end
+  LargeArray<std::uint32_t> m_CubeOfLoop;         // by loop
+  LargeArray<std::uint64_t> m_CubesOfVertexStart; // by C-vertex; one more at the end
+  LargeArray<std::uint32_t> m_CubesOfVertex;
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_LoopsOfSteinerPoint;
+  std::unordered_map<std::uint32_t, LoopState> m_Held;
+  std::unordered_map<std::uint32_t, std::uint32_t> m_AbsorbedInto;
+  std::vector<std::uint32_t> m_Removed;
+};
+} // namespace dciso
+
+#endif
