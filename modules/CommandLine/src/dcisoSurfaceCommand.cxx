@@ -195,7 +195,9 @@ int RunSurface(const std::vector<std::string> & argv)
     j["delaunay_edge_share"] = conformity.EdgeShare();
     j["timings_s"] = { { "read", stage.log.Seconds("read") },
                        { "surface", stage.log.Seconds("surface") },
-                       { "delaunay_within_surface", counts.delaunaySeconds },
+                       { "conforming_within_surface", counts.conformingSeconds },
+                       { "triangulation_within_surface", counts.triangulationSeconds },
+                       { "refinement_within_surface", counts.refinementSeconds },
                        { "analysis", analysisSeconds },
                        { "write", writeSeconds } };
     j["peak_memory_mb"] = PeakResidentMegabytes();

@@ -85,7 +85,9 @@ struct SurfaceJob
     c.mergedPatches = filter->GetNumberOfMergedPatches();
     c.subdividedPatches = filter->GetNumberOfSubdividedPatches();
     c.delaunayFacets = filter->GetNumberOfDelaunayFacets();
-    c.delaunaySeconds = filter->GetDelaunaySeconds();
+    c.conformingSeconds = filter->GetConformingSeconds();
+    c.triangulationSeconds = filter->GetTriangulationSeconds();
+    c.refinementSeconds = filter->GetRefinementSeconds();
     // The grid and the inner voxels, for the medial balls (thickness, reconstruction).
     const auto size = image->GetLargestPossibleRegion().GetSize();
     std::array<double, 3> spacing, origin;

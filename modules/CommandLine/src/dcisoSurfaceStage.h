@@ -57,7 +57,7 @@ struct SurfaceCounts
   std::uint64_t surfaceCubes{ 0 }, tubes{ 0 }, tieTriangles{ 0 }, triangulationFailures{ 0 };
   std::uint64_t conformingLoops{ 0 }, nonConformingLoops{ 0 }, steinerPoints{ 0 }, mergedPatches{ 0 },
     subdividedPatches{ 0 }, delaunayFacets{ 0 };
-  double delaunaySeconds{ 0 };
+  double conformingSeconds{ 0 }, triangulationSeconds{ 0 }, refinementSeconds{ 0 };
 };
 
 /** The surface of an image, and what the later stages need from the image: its grid and which

@@ -90,9 +90,9 @@ struct IsoSurfaceMesh
   /** The share of the final triangles that are Delaunay facets (triangles and facets; the edge
    * counts are left at 0 here, MeasureDelaunayConformity gives them). */
   DelaunayConformity conformity;
-  /** The whole conforming step, and in it the triangulation with its facet index and the Steiner
-   * refinement. */
-  double delaunaySeconds{ 0.0 };
+  /** The whole conforming step (the triangulation, the cubes' loops on it, the Steiner refinement),
+   * and in it the triangulation with its facet index, and the refinement. */
+  double conformingSeconds{ 0.0 };
   double triangulationSeconds{ 0.0 };
   double refinementSeconds{ 0.0 };
 

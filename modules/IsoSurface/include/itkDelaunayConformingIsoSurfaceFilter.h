@@ -106,7 +106,15 @@ public:
   itkGetConstMacro(NumberOfMergesWithNewPoints, SizeValueType);
   itkGetConstMacro(NumberOfNonConformingLoops, SizeValueType);
   itkGetConstMacro(NumberOfDelaunayFacets, SizeValueType);
-  itkGetConstMacro(DelaunaySeconds, double);
+  /** Conforming mode, seconds: the whole conforming step (the triangulation, the loops on it and
+   * the Steiner refinement), and two parts of it: the triangulation with its facet index, and the
+   * refinement. */
+  itkGetConstMacro(ConformingSeconds, double);
+  itkGetConstMacro(TriangulationSeconds, double);
+  itkGetConstMacro(RefinementSeconds, double);
+  /** The old name of GetConformingSeconds: it timed the whole conforming step, not the
+   * triangulation alone. */
+  [[deprecated("use GetConformingSeconds")]] double GetDelaunaySeconds() const { return m_ConformingSeconds; }
   /** Conforming mode: the Delaunay triangulation of the output points, in physical coordinates:
    * its vertex i is output point i, the same doubles. The volume and skeleton stages take it. */
   std::shared_ptr<const dciso::DelaunayTriangulation> GetDelaunayTriangulation() const
@@ -140,7 +148,9 @@ private:
   SizeValueType m_NumberOfCornerRingRepairs{ 0 };
   SizeValueType m_NumberOfMergesWithNewPoints{ 0 };
   SizeValueType m_NumberOfDelaunayFacets{ 0 };
-  double m_DelaunaySeconds{ 0.0 };
+  double m_ConformingSeconds{ 0.0 };
+  double m_TriangulationSeconds{ 0.0 };
+  double m_RefinementSeconds{ 0.0 };
   std::shared_ptr<const dciso::DelaunayTriangulation> m_DelaunayTriangulation;
 };
 } // namespace itk

@@ -97,7 +97,9 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
   m_NumberOfCornerRingRepairs = surface.cornerRingRepairs;
   m_NumberOfMergesWithNewPoints = surface.mergesWithNewPoints;
   m_NumberOfDelaunayFacets = surface.conformity.facets;
-  m_DelaunaySeconds = surface.delaunaySeconds;
+  m_ConformingSeconds = surface.conformingSeconds;
+  m_TriangulationSeconds = surface.triangulationSeconds;
+  m_RefinementSeconds = surface.refinementSeconds;
   m_DelaunayTriangulation = surface.delaunay;
   if (m_NumberOfNonConformingLoops > 0)
   {

@@ -327,7 +327,7 @@ private:
       mesh.conformity.facets = mesh.NumberOfTriangles() - refined.nonFacetTriangles;
     }
     ReportProgress(progress, ConformingProgress::RefinementEnd);
-    mesh.delaunaySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    mesh.conformingSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
   /** Index coordinates to physical ones with the one IndexToPhysical::Apply, in parallel; `index`
