@@ -5,43 +5,97 @@
 
 namespace dciso
 {
-template<typename TPointVector, typename TTriangleVector>
-SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & table,
-                                                 const SurfaceCubeRecords & cubes,
-                                                 const IndexToPhysical & geometry,
-                                                 DelaunayTriangulation & delaunay,
-                                                 TPointVector & points,
-                                                 TTriangleVector & triangles,
-                                                 int maximumRounds)
+namespace
 {
-  const std::size_t surfaceVertices = points.size() / 3;
-  Refinement r(table, cubes, triangles, geometry, delaunay, points);
-  const std::size_t numberOfLoops = r.NumberOfLoops();
-  // The first round checks the loops of the cubes that are not made of facets; the others are
-  // settled. From then on, the loops around new points are checked again: an insertion only
-  // destroys facets between the new point's Delaunay neighbours.
-  r.settled.assign(numberOfLoops, 1);
-  LargeArray<char> candidate(numberOfLoops, 0);
-  for (std::size_t i = 0; i < numberOfLoops; ++i)
+/** The rounds of the refinement over Refinement's loops: which loops are checked, the edge
+ * splits, and each changed loop's facet programme or repair; then the merges and subdivisions. */
+class Rounds
+{
+public:
+  Rounds(Refinement & r, const DelaunayTriangulation & delaunay)
+    : r(r)
+    , delaunay(delaunay)
+    , candidate(r.NumberOfLoops(), 0)
+    , changed(r.NumberOfLoops(), 0)
   {
-    candidate[i] = r.CubeOfLoop(i).allFacets ? 0 : 1;
+    // The first round checks the loops of the cubes that are not made of facets; the others are
+    // settled. From then on, the loops around new points are checked again: an insertion only
+    // destroys facets between the new point's Delaunay neighbours.
+    r.settled.assign(r.NumberOfLoops(), 1);
+    for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
+    {
+      candidate[i] = r.CubeOfLoop(i).allFacets ? 0 : 1;
+    }
   }
-  auto markAroundInserted = [&]()
+
+  /** One round; false when no loop was left to fix. */
+  bool Run()
+  {
+    const std::vector<std::size_t> defective = Defective();
+    if (defective.empty())
+    {
+      return false;
+    }
+    RetriangulateInOrder(SplitAndInsert(SplitNonDelaunayEdges(defective), defective));
+    return true;
+  }
+
+  /** After the rounds: the loops around the last round's points, checked once more (every other
+   * loop's state is known). A loop still not made of facets is triangulated again with its
+   * neighbours (a merge changes no loop outside its patch), else subdivided. */
+  void MergeAndSubdivide(SteinerRefinementOutcome & outcome)
+  {
+    MarkAroundInserted();
+    for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
+    {
+      if (candidate[i])
+      {
+        r.settled[i] = r.AllFacets(i);
+      }
+      if (!r.settled[i] &&
+          r.MergeWithNeighbours(i, RefinementLimits::MergeMaximumVertices, RefinementLimits::MergeNodeLimit))
+      {
+        ++outcome.mergedPatches;
+      }
+      if (!r.settled[i] && r.Subdivide(i, RefinementLimits::SubdivisionNodeLimit))
+      {
+        ++outcome.subdividedPatches;
+      }
+    }
+  }
+
+  /** The loops left, and their triangles that are not facets. */
+  void CountResidual(SteinerRefinementOutcome & outcome) const
+  {
+    for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
+    {
+      if (!r.settled[i])
+      {
+        ++outcome.residualLoops;
+        r.ForTriangles(
+          i, [&](const Triangle & t) { outcome.nonFacetTriangles += delaunay.IsFacet(t[0], t[1], t[2]) ? 0 : 1; });
+      }
+    }
+  }
+
+private:
+  using Split = std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t>;
+
+  void MarkAroundInserted()
   {
     for (const std::uint32_t s : r.inserted)
     {
       r.ForLoopsAround(s, [&](std::uint32_t j) { candidate[j] = 1; });
     }
     r.inserted.clear();
-  };
+  }
 
-  SteinerRefinementOutcome outcome;
-  LargeArray<char> changed(numberOfLoops, 0);
-  for (int round = 0; round < maximumRounds; ++round)
+  /** The candidate loops checked: those not made of facets. */
+  std::vector<std::size_t> Defective()
   {
-    markAroundInserted();
+    MarkAroundInserted();
     std::vector<std::size_t> defective;
-    for (std::size_t i = 0; i < numberOfLoops; ++i)
+    for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
     {
       if (candidate[i])
       {
@@ -53,13 +107,14 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
       }
       candidate[i] = 0;
     }
-    if (defective.empty())
-    {
-      break;
-    }
-    outcome.rounds = round + 1;
-    // 1. Split the C-edges that are not Delaunay edges, once for both cubes that share them.
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> split;
+    return defective;
+  }
+
+  /** 1. The C-edges of the defective loops that are not Delaunay edges (or that a repair asked to
+   * split), each split once at its midpoint on the face, for both cubes that share it. */
+  Split SplitNonDelaunayEdges(const std::vector<std::size_t> & defective)
+  {
+    Split split;
     for (const std::size_t i : defective)
     {
       for (const auto & cycle : r.Loop(i).cycles)
@@ -84,14 +139,20 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
       }
     }
     r.toSplit.clear();
+    return split;
+  }
+
+  /** The split points go into the cycle of every loop that has the edge (both cubes), and into
+   * the triangle on that edge: a disk whose repair fails later keeps triangles that match its
+   * cycle and its neighbour's, so the surface stays a closed manifold. Returns the loops to
+   * triangulate again: the defective ones and those split. */
+  std::vector<std::size_t> SplitAndInsert(const Split & split, const std::vector<std::size_t> & defective)
+  {
     std::vector<std::size_t> changedList(defective);
     for (const std::size_t i : defective)
     {
       changed[i] = 1;
     }
-    // The split point goes into the cycle of every loop that has the edge (both cubes), and into
-    // the triangle on that edge: a disk whose repair fails later keeps triangles that match its
-    // cycle and its neighbour's, so the surface stays a closed manifold.
     for (const auto & [key, s] : split)
     {
       std::vector<std::uint32_t> around;
@@ -103,27 +164,14 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
         LoopState & loop = r.Loop(i);
         for (std::size_t c = 0; c < loop.cycles.size(); ++c)
         {
-          auto & cycle = loop.cycles[c];
-          auto & faces = loop.faces[c];
-          for (std::size_t j = 0; j < cycle.size(); ++j)
+          if (InsertInCycle(loop, c, key, s))
           {
-            const std::size_t next = (j + 1) % cycle.size();
-            const std::uint32_t u = cycle[j], v = cycle[next];
-            if (std::make_pair(std::min(u, v), std::max(u, v)) != key)
-            {
-              continue;
-            }
-            SplitTriangleAtEdge(loop, u, v, s);
-            const std::uint8_t face = faces[j] & faces[next];
-            cycle.insert(cycle.begin() + static_cast<std::ptrdiff_t>(j + 1), s);
-            faces.insert(faces.begin() + static_cast<std::ptrdiff_t>(j + 1), face);
             if (!changed[i])
             {
               changed[i] = 1;
               changedList.push_back(i);
             }
             r.Register(i);
-            break;
           }
         }
       }
@@ -140,8 +188,39 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
                          }
                        });
     }
-    // 2. Every loop that is defective or was split, in loop order: the facet programme on its new
-    //    cycle, else a repair around points inside its cube.
+    return changedList;
+  }
+
+  /** Puts split point s on edge `key` of the loop's cycle c (and into its triangle there), if
+   * the cycle has that edge. */
+  static bool InsertInCycle(LoopState & loop,
+                            std::size_t c,
+                            const std::pair<std::uint32_t, std::uint32_t> & key,
+                            std::uint32_t s)
+  {
+    auto & cycle = loop.cycles[c];
+    auto & faces = loop.faces[c];
+    for (std::size_t j = 0; j < cycle.size(); ++j)
+    {
+      const std::size_t next = (j + 1) % cycle.size();
+      const std::uint32_t u = cycle[j], v = cycle[next];
+      if (std::make_pair(std::min(u, v), std::max(u, v)) != key)
+      {
+        continue;
+      }
+      SplitTriangleAtEdge(loop, u, v, s);
+      const std::uint8_t face = faces[j] & faces[next];
+      cycle.insert(cycle.begin() + static_cast<std::ptrdiff_t>(j + 1), s);
+      faces.insert(faces.begin() + static_cast<std::ptrdiff_t>(j + 1), face);
+      return true;
+    }
+    return false;
+  }
+
+  /** 2. Every loop that is defective or was split, in loop order: the facet programme on its new
+   *    cycle, else a repair around points inside its cube. */
+  void RetriangulateInOrder(std::vector<std::size_t> changedList)
+  {
     std::sort(changedList.begin(), changedList.end());
     for (const std::size_t i : changedList)
     {
@@ -159,35 +238,32 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
       r.Register(i);
     }
   }
-  // The loops around the last round's points, checked once more; every other loop's state is
-  // known. A loop still not made of facets is triangulated again with its neighbours (a merge
-  // changes no loop outside its patch); then the loops left are counted.
-  markAroundInserted();
-  for (std::size_t i = 0; i < numberOfLoops; ++i)
+
+  Refinement & r;
+  const DelaunayTriangulation & delaunay;
+  LargeArray<char> candidate, changed;
+};
+} // namespace
+
+template<typename TPointVector, typename TTriangleVector>
+SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & table,
+                                                 const SurfaceCubeRecords & cubes,
+                                                 const IndexToPhysical & geometry,
+                                                 DelaunayTriangulation & delaunay,
+                                                 TPointVector & points,
+                                                 TTriangleVector & triangles,
+                                                 int maximumRounds)
+{
+  const std::size_t surfaceVertices = points.size() / 3;
+  Refinement r(table, cubes, triangles, geometry, delaunay, points);
+  Rounds rounds(r, delaunay);
+  SteinerRefinementOutcome outcome;
+  for (int round = 0; round < maximumRounds && rounds.Run(); ++round)
   {
-    if (candidate[i])
-    {
-      r.settled[i] = r.AllFacets(i);
-    }
-    if (!r.settled[i] &&
-        r.MergeWithNeighbours(i, RefinementLimits::MergeMaximumVertices, RefinementLimits::MergeNodeLimit))
-    {
-      ++outcome.mergedPatches;
-    }
-    if (!r.settled[i] && r.Subdivide(i, RefinementLimits::SubdivisionNodeLimit))
-    {
-      ++outcome.subdividedPatches;
-    }
+    outcome.rounds = round + 1;
   }
-  for (std::size_t i = 0; i < numberOfLoops; ++i)
-  {
-    if (!r.settled[i])
-    {
-      ++outcome.residualLoops;
-      r.ForTriangles(
-        i, [&](const Triangle & t) { outcome.nonFacetTriangles += delaunay.IsFacet(t[0], t[1], t[2]) ? 0 : 1; });
-    }
-  }
+  rounds.MergeAndSubdivide(outcome);
+  rounds.CountResidual(outcome);
   TTriangleVector rebuilt = r.Rebuild();
   triangles.swap(rebuilt);
   r.Compact(triangles);
