@@ -527,6 +527,34 @@ public:
   }
 
 private:
+  /** What one repair of loop i has learnt so far, shared by its tries (dcisoRefinementRepair.cxx). */
+  struct RepairState
+  {
+    RepairState(std::size_t loopId, LoopState & held, FacetSurfaceProblem boundary, std::vector<Point> places)
+      : i(loopId)
+      , loop(held)
+      , problem(std::move(boundary))
+      , candidates(std::move(places))
+    {
+    }
+    std::size_t i;
+    LoopState & loop;
+    FacetSurfaceProblem problem;
+    std::vector<Point> candidates;
+    /** How many single candidates make a facet with each boundary edge. */
+    std::vector<std::size_t> reach;
+    /** The loops the last kept try broke: mended ones with their new triangles, the others. */
+    std::vector<std::pair<std::size_t, std::vector<Triangle>>> mended;
+    std::vector<std::uint32_t> unmended;
+    std::vector<Triangle> found;
+    /** Tries that found a surface (kept or not), and the search work left. */
+    std::size_t surfaces{ 0 };
+    std::size_t budget{ RefinementLimits::RepairBudget };
+  };
+  bool TryRepairs(RepairState & st);
+  bool TryRepairPoints(RepairState & st, const std::vector<Point> & points);
+  void AskForSplits(const RepairState & st);
+
   /** The loop's boundary, oriented as its triangles traverse it, and its vertices. */
   FacetSurfaceProblem BoundaryProblem(const LoopState & loop) const
   {
