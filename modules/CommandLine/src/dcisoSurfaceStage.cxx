@@ -83,6 +83,9 @@ struct SurfaceJob
     c.nonConformingLoops = filter->GetNumberOfNonConformingLoops();
     c.steinerPoints = filter->GetNumberOfSteinerPoints();
     c.mergedPatches = filter->GetNumberOfMergedPatches();
+    c.edgeSplits = filter->GetNumberOfEdgeSplits();
+    c.cornerRingRepairs = filter->GetNumberOfCornerRingRepairs();
+    c.mergesWithNewPoints = filter->GetNumberOfMergesWithNewPoints();
     c.subdividedPatches = filter->GetNumberOfSubdividedPatches();
     c.delaunayFacets = filter->GetNumberOfDelaunayFacets();
     c.conformingSeconds = filter->GetConformingSeconds();
@@ -238,7 +241,10 @@ void ReportSurfaceStage(const SurfaceStage & stage, nlohmann::json & j)
   if (stage.mode == TriangulationMode::Conforming)
   {
     j["steiner_points"] = c.steinerPoints;
+    j["edge_splits"] = c.edgeSplits;
+    j["corner_ring_repairs"] = c.cornerRingRepairs;
     j["merged_patches"] = c.mergedPatches;
+    j["merges_with_new_points"] = c.mergesWithNewPoints;
     j["subdivided_patches"] = c.subdividedPatches;
     j["non_conforming_loops"] = c.nonConformingLoops;
     j["conforming_loops"] = c.conformingLoops;

@@ -67,6 +67,8 @@ struct SteinerRefinementOutcome
    * strategies look for. */
   std::uint64_t cornerRingRepairs{ 0 };
   std::uint64_t mergesWithNewPoints{ 0 };
+  /** C-edges split at their midpoint in the rounds (the first strategy). */
+  std::uint64_t edgeSplits{ 0 };
   int rounds{ 0 };
 };
 

@@ -86,6 +86,7 @@ struct IsoSurfaceMesh
   /** Two of the refinement's strategies at work (SteinerRefinementOutcome). */
   std::uint64_t cornerRingRepairs{ 0 };
   std::uint64_t mergesWithNewPoints{ 0 };
+  std::uint64_t edgeSplits{ 0 };
   int refinementRounds{ 0 };
   /** The share of the final triangles that are Delaunay facets (triangles and facets; the edge
    * counts are left at 0 here, MeasureDelaunayConformity gives them). */

@@ -104,6 +104,8 @@ public:
    * and merges that needed new points (docs/conformity.md). */
   itkGetConstMacro(NumberOfCornerRingRepairs, SizeValueType);
   itkGetConstMacro(NumberOfMergesWithNewPoints, SizeValueType);
+  /** C-edges split at their midpoint (the refinement's first strategy). */
+  itkGetConstMacro(NumberOfEdgeSplits, SizeValueType);
   itkGetConstMacro(NumberOfNonConformingLoops, SizeValueType);
   itkGetConstMacro(NumberOfDelaunayFacets, SizeValueType);
   /** Conforming mode, seconds: the whole conforming step (the triangulation, the loops on it and
@@ -147,6 +149,7 @@ private:
   SizeValueType m_NumberOfSubdividedPatches{ 0 };
   SizeValueType m_NumberOfCornerRingRepairs{ 0 };
   SizeValueType m_NumberOfMergesWithNewPoints{ 0 };
+  SizeValueType m_NumberOfEdgeSplits{ 0 };
   SizeValueType m_NumberOfDelaunayFacets{ 0 };
   double m_ConformingSeconds{ 0.0 };
   double m_TriangulationSeconds{ 0.0 };

@@ -320,6 +320,7 @@ private:
       mesh.mergedPatches = refined.mergedPatches;
       mesh.subdividedPatches = refined.subdividedPatches;
       mesh.cornerRingRepairs = refined.cornerRingRepairs;
+      mesh.edgeSplits = refined.edgeSplits;
       mesh.mergesWithNewPoints = refined.mergesWithNewPoints;
       mesh.refinementSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - refinementStart).count();

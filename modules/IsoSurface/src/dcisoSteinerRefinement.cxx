@@ -29,14 +29,16 @@ public:
   }
 
   /** One round; false when no loop was left to fix. */
-  bool Run()
+  bool Run(SteinerRefinementOutcome & outcome)
   {
     const std::vector<std::size_t> defective = Defective();
     if (defective.empty())
     {
       return false;
     }
-    RetriangulateInOrder(SplitAndInsert(SplitNonDelaunayEdges(defective), defective));
+    const Split split = SplitNonDelaunayEdges(defective);
+    outcome.edgeSplits += split.size();
+    RetriangulateInOrder(SplitAndInsert(split, defective));
     return true;
   }
 
@@ -258,7 +260,7 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
   Refinement r(table, cubes, triangles, geometry, delaunay, points);
   Rounds rounds(r, delaunay);
   SteinerRefinementOutcome outcome;
-  for (int round = 0; round < maximumRounds && rounds.Run(); ++round)
+  for (int round = 0; round < maximumRounds && rounds.Run(outcome); ++round)
   {
     outcome.rounds = round + 1;
   }

@@ -285,6 +285,21 @@ Surface ExpectConformingNoise48(std::uint64_t seed, ConnectednessPair pair)
   return conforming;
 }
 
+TEST(ConformingMode, ConformsNoiseInItsRoundsOfEdgeSplitsAndRepairsWithoutALastResort)
+{
+  // Seed 1, (6,18): the rounds' two strategies alone make every triangle a facet. The C-edges that
+  // are not Delaunay edges are split (about 200), and the loops are repaired with points inside
+  // their cubes (the Steiner points beyond the splits); no merge and no subdivision is needed.
+  // With the splits switched off, 77 merges and 4 subdivisions take their place; with the repairs
+  // switched off, the merges do too.
+  const Surface conforming = ExpectConformingNoise48(1, ConnectednessPair::Pair6_18);
+  const auto & filter = *conforming.filter;
+  EXPECT_GT(filter.GetNumberOfEdgeSplits(), 0u);
+  EXPECT_GT(filter.GetNumberOfSteinerPoints(), filter.GetNumberOfEdgeSplits());
+  EXPECT_EQ(filter.GetNumberOfMergedPatches(), 0u);
+  EXPECT_EQ(filter.GetNumberOfSubdividedPatches(), 0u);
+}
+
 TEST(ConformingMode, GrowsAThinTubeFromTheCornerItsCycleHugs)
 {
   // Seed 6, (6,26): a tube whose end cycle has C-vertices 0.008 voxel from its corner. No Steiner
