@@ -527,6 +527,9 @@ public:
   }
 
 private:
+  /** One subdivision of a loop's patch (dcisoRefinementSubdivision.cxx). */
+  class Subdivision;
+
   /** What one repair of loop i has learnt so far, shared by its tries (dcisoRefinementRepair.cxx). */
   struct RepairState
   {

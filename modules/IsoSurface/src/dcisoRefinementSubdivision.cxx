@@ -2,81 +2,49 @@
 #include "dcisoRefinement.h"
 #include "dcisoSubdividedPatch.h"
 
+#include <map>
 #include <queue>
 
 namespace dciso
 {
-/** The last resort after the merge: a conforming Delaunay refinement of the surface itself. The
- * loop's triangles are subdivided (SubdividedPatch), with points on them, until each piece is a
- * facet, the largest piece that is not a facet first (SubdivisionPoint says where). The loop
- * across a split edge joins the patch, and so does every loop a new point breaks (an insertion
- * destroys facets between its Delaunay neighbours only). The surface keeps its shape and its
- * topology by construction. After `maximumPoints` points, or at a point that is a vertex already
- * (the pieces have shrunk to rounding), everything is taken back. */
-bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints)
+/** One subdivision of a loop's patch: the patch's pieces, the loops it took in (as they were),
+ * the pieces that are not facets, largest first, and the points it added. */
+class Refinement::Subdivision
 {
-  SubdividedPatch patch([&](std::uint32_t v) { return Physical(v); });
-  std::map<std::uint32_t, LoopState> saved;
-  // Per piece: its circumradius if it is not a facet, else -1; and the pieces that are not
-  // facets, largest first (lowest index among equals; entries whose piece changed are skipped).
-  std::vector<double> defect;
-  std::priority_queue<std::pair<double, long>> queue;
-  auto check = [&](std::size_t k)
+public:
+  explicit Subdivision(Refinement & refinement)
+    : r(refinement)
+    , patch([&](std::uint32_t v) { return r.Physical(v); })
   {
-    double radius = -1;
-    if (!m_Delaunay.IsFacet(patch[k][0], patch[k][1], patch[k][2]))
-    {
-      SubdividedPatch::Circumcentre(Physical(patch[k][0]), Physical(patch[k][1]), Physical(patch[k][2]), radius);
-      queue.emplace(radius, -long(k));
-    }
-    defect[k] = radius;
-  };
-  auto checkChanged = [&]()
+  }
+
+  /** Takes loop j into the patch (its absorber, once). */
+  void Pull(std::uint32_t j)
   {
-    defect.resize(patch.Size(), -1);
-    for (const std::size_t k : patch.TakeChanged())
+    j = r.Absorber(j);
+    if (saved.emplace(j, r.Loop(j)).second)
     {
-      check(k);
-    }
-  };
-  auto pull = [&](std::uint32_t j)
-  {
-    j = Absorber(j);
-    if (saved.emplace(j, Loop(j)).second)
-    {
-      for (const Triangle & t : Loop(j).triangles)
+      for (const Triangle & t : r.Loop(j).triangles)
       {
         patch.Add(t, j);
       }
     }
-  };
-  // Pulls the loop outside the patch with the half-edge b -> a.
-  auto pullAcross = [&](std::uint32_t a, std::uint32_t b)
+  }
+
+  /** Checks the pieces the patch changed. */
+  void CheckChanged()
   {
-    ForLoopsOfVertex(a,
-                     [&](std::uint32_t j)
-                     {
-                       bool has = false;
-                       ForTriangles(Absorber(j),
-                                    [&](const Triangle & t)
-                                    {
-                                      for (int k = 0; k < 3; ++k)
-                                      {
-                                        has = has || (t[k] == b && t[(k + 1) % 3] == a);
-                                      }
-                                    });
-                       if (has && patch.Find(b, a) < 0)
-                       {
-                         pull(j);
-                       }
-                     });
-    return patch.Find(b, a) >= 0;
-  };
-  std::vector<std::uint32_t> added;
-  bool ok = true;
-  pull(std::uint32_t(i));
-  checkChanged();
-  for (;;)
+    defect.resize(patch.Size(), -1);
+    for (const std::size_t k : patch.TakeChanged())
+    {
+      Check(k);
+    }
+  }
+
+  /** Puts one point on the largest piece that is not a facet. Returns false when none is left
+   * (ok) or when the point cannot be placed (not ok: over `maximumPoints`, an edge whose other
+   * side is not in the patch, or a point that is a vertex already). */
+  bool Step(std::size_t maximumPoints, bool & ok)
   {
     while (!queue.empty() && defect[std::size_t(-queue.top().second)] != queue.top().first)
     {
@@ -84,17 +52,17 @@ bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints)
     }
     if (queue.empty())
     {
-      break;
+      return false;
     }
     const std::size_t k = std::size_t(-queue.top().second);
     const Triangle t = patch[k];
     int edge = -1;
-    const Point at = SubdivisionPoint(t, edge);
+    const Point at = r.SubdivisionPoint(t, edge);
     std::uint32_t id = 0;
-    ok = added.size() < maximumPoints && (edge < 0 || pullAcross(t[edge], t[(edge + 1) % 3]));
+    ok = added.size() < maximumPoints && (edge < 0 || PullAcross(t[edge], t[(edge + 1) % 3]));
     try
     {
-      id = ok ? AddPoint(at, t[0]) : 0;
+      id = ok ? r.AddPoint(at, t[0]) : 0;
     }
     catch (const std::invalid_argument &)
     {
@@ -102,7 +70,7 @@ bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints)
     }
     if (!ok)
     {
-      break;
+      return false;
     }
     added.push_back(id);
     if (edge >= 0)
@@ -113,9 +81,81 @@ bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints)
     {
       patch.SplitTriangle(k, id);
     }
-    checkChanged();
-    // The facets the point destroyed were between its neighbours (in id order).
-    const std::vector<std::uint32_t> around = m_Delaunay.Neighbours(id);
+    CheckChanged();
+    CheckAround(id);
+    CheckChanged();
+    return true;
+  }
+
+  /** Puts every loop back as it was, and takes the points out. */
+  void TakeBack()
+  {
+    for (auto & [j, loop] : saved)
+    {
+      r.Loop(j) = std::move(loop);
+    }
+    r.DropLast(added);
+  }
+
+  /** Hands the pieces to the loops that own them. */
+  void Keep()
+  {
+    for (auto & entry : saved)
+    {
+      r.Loop(entry.first).triangles.clear();
+    }
+    for (std::size_t k = 0; k < patch.Size(); ++k)
+    {
+      r.Loop(patch.Owner(k)).triangles.push_back(patch[k]);
+    }
+    for (const auto & entry : saved)
+    {
+      r.Register(entry.first);
+      r.settled[entry.first] = 1;
+    }
+  }
+
+private:
+  /** Piece k: its circumradius queued if it is not a facet, else -1. */
+  void Check(std::size_t k)
+  {
+    double radius = -1;
+    if (!r.m_Delaunay.IsFacet(patch[k][0], patch[k][1], patch[k][2]))
+    {
+      SubdividedPatch::Circumcentre(r.Physical(patch[k][0]), r.Physical(patch[k][1]), r.Physical(patch[k][2]), radius);
+      queue.emplace(radius, -long(k));
+    }
+    defect[k] = radius;
+  }
+
+  /** Pulls the loop outside the patch with the half-edge b -> a; true if the patch has it now. */
+  bool PullAcross(std::uint32_t a, std::uint32_t b)
+  {
+    r.ForLoopsOfVertex(a,
+                       [&](std::uint32_t j)
+                       {
+                         bool has = false;
+                         r.ForTriangles(r.Absorber(j),
+                                        [&](const Triangle & t)
+                                        {
+                                          for (int k = 0; k < 3; ++k)
+                                          {
+                                            has = has || (t[k] == b && t[(k + 1) % 3] == a);
+                                          }
+                                        });
+                         if (has && patch.Find(b, a) < 0)
+                         {
+                           Pull(j);
+                         }
+                       });
+    return patch.Find(b, a) >= 0;
+  }
+
+  /** After point id: the pieces whose facets it may have destroyed (those between its Delaunay
+   * neighbours, in id order) are checked again, and the loops it broke join the patch. */
+  void CheckAround(std::uint32_t id)
+  {
+    const std::vector<std::uint32_t> around = r.m_Delaunay.Neighbours(id);
     auto near = [&](std::uint32_t v) { return std::binary_search(around.begin(), around.end(), v); };
     for (const std::uint32_t v : around)
     {
@@ -123,42 +163,52 @@ bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints)
       {
         if (defect[n] < 0 && near(patch[n][0]) && near(patch[n][1]) && near(patch[n][2]))
         {
-          check(n);
+          Check(n);
         }
       }
     }
-    ForLoopsAround(id,
-                   [&](std::uint32_t j)
-                   {
-                     if (saved.count(Absorber(j)) == 0 && !AllFacets(std::size_t(Absorber(j))))
+    r.ForLoopsAround(id,
+                     [&](std::uint32_t j)
                      {
-                       pull(j);
-                     }
-                   });
-    checkChanged();
+                       if (saved.count(r.Absorber(j)) == 0 && !r.AllFacets(std::size_t(r.Absorber(j))))
+                       {
+                         Pull(j);
+                       }
+                     });
+  }
+
+  Refinement & r;
+  SubdividedPatch patch;
+  std::map<std::uint32_t, LoopState> saved;
+  /** Per piece: its circumradius if it is not a facet, else -1; and the pieces that are not
+   * facets, largest first (lowest index among equals; entries whose piece changed are skipped). */
+  std::vector<double> defect;
+  std::priority_queue<std::pair<double, long>> queue;
+  std::vector<std::uint32_t> added;
+};
+
+/** The last resort after the merge: a conforming Delaunay refinement of the surface itself. The
+ * loop's triangles are subdivided (SubdividedPatch), with points on them, until each piece is a
+ * facet, the largest piece that is not a facet first (SubdivisionPoint says where). The loop
+ * across a split edge joins the patch, and so does every loop a new point breaks (an insertion
+ * destroys facets between its Delaunay neighbours only). The surface keeps its shape and its
+ * topology by construction. After `maximumPoints` points, or at a point that is a vertex already
+ * (the pieces have shrunk to rounding), everything is taken back. */
+bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints)
+{
+  Subdivision subdivision(*this);
+  subdivision.Pull(std::uint32_t(i));
+  subdivision.CheckChanged();
+  bool ok = true;
+  while (subdivision.Step(maximumPoints, ok))
+  {
   }
   if (!ok)
   {
-    for (auto & [j, loop] : saved)
-    {
-      Loop(j) = std::move(loop);
-    }
-    DropLast(added);
+    subdivision.TakeBack();
     return false;
   }
-  for (auto & entry : saved)
-  {
-    Loop(entry.first).triangles.clear();
-  }
-  for (std::size_t k = 0; k < patch.Size(); ++k)
-  {
-    Loop(patch.Owner(k)).triangles.push_back(patch[k]);
-  }
-  for (const auto & entry : saved)
-  {
-    Register(entry.first);
-    settled[entry.first] = 1;
-  }
+  subdivision.Keep();
   return true;
 }
 
