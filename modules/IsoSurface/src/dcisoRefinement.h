@@ -427,6 +427,11 @@ public:
                     FacetSurfaceProblem & problem,
                     std::vector<std::uint32_t> & inner,
                     std::vector<std::uint32_t> & next) const;
+  struct PatchEdges;
+  std::vector<std::uint32_t> LoopsAcross(const std::vector<std::uint32_t> & region,
+                                         const std::set<std::uint32_t> & starts,
+                                         const PatchEdges & edges,
+                                         FacetSurfaceProblem & problem) const;
 
   /** Inserts the removed points again (under new ids) and renames them in the region's loops: the
    * same points give the same triangulation. */

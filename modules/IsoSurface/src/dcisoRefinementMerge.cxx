@@ -139,6 +139,37 @@ bool Refinement::MergeWithPoints(std::vector<std::uint32_t> & region,
   return false;
 }
 
+/** The edges of a patch: its half-edges, the twins of those of its triangles that are not facets,
+ * and the Delaunay neighbours of those triangles' vertices (some of them stand in the way). */
+struct Refinement::PatchEdges
+{
+  std::set<std::pair<std::uint32_t, std::uint32_t>> halfEdges, defectEdges;
+  std::set<std::uint32_t> near;
+  std::vector<char> facet; // per triangle of the patch
+
+  PatchEdges(const std::vector<Triangle> & patch, const DelaunayTriangulation & delaunay)
+    : facet(patch.size())
+  {
+    for (std::size_t n = 0; n < patch.size(); ++n)
+    {
+      const Triangle & t = patch[n];
+      facet[n] = delaunay.IsFacet(t[0], t[1], t[2]) ? 1 : 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        halfEdges.emplace(t[k], t[(k + 1) % 3]);
+        if (!facet[n])
+        {
+          defectEdges.emplace(t[(k + 1) % 3], t[k]);
+          for (const std::uint32_t w : delaunay.Neighbours(t[k]))
+          {
+            near.insert(w);
+          }
+        }
+      }
+    }
+  }
+};
+
 /** The surface problem of the patch made of the region's loops: its boundary (false if it is not
  * simple, or if there is none: a closed component is left to the subdivision), its vertices,
  * its Euler characteristic, and the edges of the surface around it. Also the patch's Steiner
@@ -154,27 +185,7 @@ bool Refinement::PatchProblem(const std::vector<std::uint32_t> & region,
   {
     ForTriangles(j, [&](const Triangle & t) { patch.push_back(t); });
   }
-  std::set<std::pair<std::uint32_t, std::uint32_t>> halfEdges, defectEdges;
-  // The Delaunay neighbours of the triangles that are not facets: some of them stand in the way.
-  std::set<std::uint32_t> near;
-  std::vector<char> facet(patch.size());
-  for (std::size_t n = 0; n < patch.size(); ++n)
-  {
-    const Triangle & t = patch[n];
-    facet[n] = m_Delaunay.IsFacet(t[0], t[1], t[2]) ? 1 : 0;
-    for (int k = 0; k < 3; ++k)
-    {
-      halfEdges.emplace(t[k], t[(k + 1) % 3]);
-      if (!facet[n])
-      {
-        defectEdges.emplace(t[(k + 1) % 3], t[k]);
-        for (const std::uint32_t w : m_Delaunay.Neighbours(t[k]))
-        {
-          near.insert(w);
-        }
-      }
-    }
-  }
+  const PatchEdges edges(patch, m_Delaunay);
   problem.boundary = BoundaryHalfEdges(patch);
   std::set<std::uint32_t> starts;
   for (const auto & [u, v] : problem.boundary)
@@ -191,7 +202,7 @@ bool Refinement::PatchProblem(const std::vector<std::uint32_t> & region,
   for (std::size_t n = 0; n < patch.size(); ++n)
   {
     problem.vertices.insert(problem.vertices.end(), patch[n].begin(), patch[n].end());
-    if (facet[n])
+    if (edges.facet[n])
     {
       problem.preferred.push_back(patch[n]);
     }
@@ -199,8 +210,8 @@ bool Refinement::PatchProblem(const std::vector<std::uint32_t> & region,
   std::sort(problem.vertices.begin(), problem.vertices.end());
   problem.vertices.erase(std::unique(problem.vertices.begin(), problem.vertices.end()), problem.vertices.end());
   problem.faces.assign(problem.vertices.size(), 0);
-  const std::size_t edges = (halfEdges.size() + problem.boundary.size()) / 2;
-  problem.eulerCharacteristic = int(long(problem.vertices.size()) - long(edges) + long(patch.size()));
+  const std::size_t edgeCount = (edges.halfEdges.size() + problem.boundary.size()) / 2;
+  problem.eulerCharacteristic = int(long(problem.vertices.size()) - long(edgeCount) + long(patch.size()));
   for (const std::uint32_t v : problem.vertices)
   {
     if (v >= m_SurfaceVertices && starts.count(v) == 0)
@@ -208,6 +219,18 @@ bool Refinement::PatchProblem(const std::vector<std::uint32_t> & region,
       inner.push_back(v);
     }
   }
+  next = LoopsAcross(region, starts, edges, problem);
+  return true;
+}
+
+/** The loops outside the region with an edge across its boundary, those across a triangle that
+ * is not a facet (or across an edge with a vertex in the way) first, each list in loop order; the
+ * edges of every loop around the boundary's vertices go to problem.forbidden. */
+std::vector<std::uint32_t> Refinement::LoopsAcross(const std::vector<std::uint32_t> & region,
+                                                   const std::set<std::uint32_t> & starts,
+                                                   const PatchEdges & edges,
+                                                   FacetSurfaceProblem & problem) const
+{
   std::vector<std::uint32_t> urgent, other;
   for (const std::uint32_t v : starts)
   {
@@ -227,11 +250,11 @@ bool Refinement::PatchProblem(const std::vector<std::uint32_t> & region,
                                       {
                                         const std::uint32_t a = t[k], b = t[(k + 1) % 3];
                                         problem.forbidden.emplace_back(a, b);
-                                        across = across || halfEdges.count({ b, a }) != 0;
-                                        defect = defect || defectEdges.count({ a, b }) != 0;
+                                        across = across || edges.halfEdges.count({ b, a }) != 0;
+                                        defect = defect || edges.defectEdges.count({ a, b }) != 0;
                                         inTheWay =
                                           inTheWay ||
-                                          (near.count(a) != 0 &&
+                                          (edges.near.count(a) != 0 &&
                                            !std::binary_search(problem.vertices.begin(), problem.vertices.end(), a));
                                       }
                                     });
@@ -244,7 +267,7 @@ bool Refinement::PatchProblem(const std::vector<std::uint32_t> & region,
   }
   std::sort(urgent.begin(), urgent.end());
   std::sort(other.begin(), other.end());
-  next = urgent;
+  std::vector<std::uint32_t> next = urgent;
   for (const std::uint32_t j : other)
   {
     if (std::find(next.begin(), next.end(), j) == next.end())
@@ -252,6 +275,6 @@ bool Refinement::PatchProblem(const std::vector<std::uint32_t> & region,
       next.push_back(j);
     }
   }
-  return true;
+  return next;
 }
 } // namespace dciso
