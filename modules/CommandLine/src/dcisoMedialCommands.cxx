@@ -2,6 +2,7 @@
 // (section 4 of Attali & Lachaud), on the surface's own Delaunay triangulation.
 #include "dcisoArguments.h"
 #include "dcisoAtomicOutput.h"
+#include "dcisoLargeArrayAllocator.h"
 #include "dcisoCommands.h"
 #include "dcisoMedialBalls.h"
 #include "dcisoMeshBridge.h"
@@ -286,7 +287,7 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
   auto start = std::chrono::steady_clock::now();
   VoronoiSkeleton skeleton = BuildVoronoiSkeleton(*inner, points.data());
   inner.reset();
-  points = {};
+  FreeStorage(points);
   r.skeletonCounts = SkeletonCounts(skeleton);
   r.unprunedPolygons = skeleton.NumberOfPolygons();
   r.log.Mark("skeleton", start);

@@ -71,6 +71,14 @@ struct LargeArrayAllocator : std::allocator<T>
 /** A vector with that allocator. */
 template<typename T>
 using LargeArray = std::vector<T, LargeArrayAllocator<T>>;
+
+/** Frees a vector's storage now. `v = {}` does not: it assigns an empty list, and the vector keeps
+ * its capacity until it is destroyed. */
+template<typename V>
+void FreeStorage(V & v) noexcept
+{
+  V().swap(v);
+}
 } // namespace dciso
 
 #endif

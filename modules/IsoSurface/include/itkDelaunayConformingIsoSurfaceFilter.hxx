@@ -128,7 +128,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
       p[i] = q[i];
     }
   }
-  surface.points = {};
+  dciso::FreeStorage(surface.points);
   const auto cells = dciso::CellBlockContainer<OutputMeshType, TriangleType>::New(numberOfTriangles);
   for (std::size_t t = 0; t < numberOfTriangles; ++t)
   {

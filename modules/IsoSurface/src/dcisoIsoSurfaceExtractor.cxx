@@ -254,7 +254,7 @@ private:
     // in a cube's physical bounding box are indexed.
     const auto extent = m_Parameters.geometry.CubeExtent();
     mesh.delaunay = DelaunayTriangulation::Build(physical.data(), n, true, threads, extent.data());
-    physical = {};
+    FreeStorage(physical);
     mesh.triangulationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ReportProgress(progress, ConformingProgress::TriangulationEnd);
     const DelaunayTriangulation & delaunay = *mesh.delaunay;

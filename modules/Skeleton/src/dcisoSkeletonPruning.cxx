@@ -1,5 +1,6 @@
 // Pruning by elementary collapses: a polygon with a free edge goes with that edge, a dangling edge
 // with a free end goes with that vertex. Each collapse keeps the homotopy type.
+#include "dcisoLargeArrayAllocator.h"
 #include "dcisoVoronoiSkeleton.h"
 
 #include <algorithm>
@@ -114,10 +115,10 @@ public:
     m_Queue = Queue();
     m_EdgePolygons = Incidence();
     m_VertexEdges = Incidence();
-    for (auto * v : { &m_PolygonQueued, &m_EdgeQueued })
-      *v = {};
-    for (auto * v : { &m_EdgeUses, &m_VertexDegree })
-      *v = {};
+    FreeStorage(m_PolygonQueued);
+    FreeStorage(m_EdgeQueued);
+    FreeStorage(m_EdgeUses);
+    FreeStorage(m_VertexDegree);
     return Compact();
   }
 

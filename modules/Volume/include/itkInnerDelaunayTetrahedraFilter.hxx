@@ -4,6 +4,7 @@
 #include "itkInnerDelaunayTetrahedraFilter.h"
 
 #include "dcisoCellBlock.h"
+#include "dcisoLargeArrayAllocator.h"
 
 #include <itkProgressReporter.h>
 #include <itkTetrahedronCell.h>
@@ -50,7 +51,7 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
   {
     itkExceptionMacro(<< e.what());
   }
-  triangles = {};
+  dciso::FreeStorage(triangles);
   if (m_ReleaseDelaunayTriangulation)
   {
     m_DelaunayTriangulation.reset();

@@ -312,7 +312,7 @@ void KeepOnlyInnerCells(InnerCells & r)
               [&](std::uint32_t a, std::uint32_t b)
               { return std::lexicographical_compare(&v[4 * a + 1], &v[4 * a + 4], &v[4 * b + 1], &v[4 * b + 4]); });
   }
-  start = {};
+  FreeStorage(start);
   std::vector<std::uint32_t> newId(n, DelaunayCells::Infinite);
   for (std::size_t i = 0; i < kept; ++i)
   {
