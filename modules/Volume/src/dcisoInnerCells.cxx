@@ -287,7 +287,10 @@ void KeepOnlyInnerCells(InnerCells & r)
   std::vector<std::uint64_t> start(std::size_t(vertices) + 1, 0);
   for (std::size_t c = 0; c < n; ++c)
   {
-    start[v[4 * c] + 1] += r.inner[c];
+    if (r.inner[c])
+    {
+      ++start[v[4 * c] + 1]; // an outer cell's first corner may be beyond `vertices`
+    }
   }
   for (std::size_t i = 0; i < vertices; ++i)
   {
