@@ -61,6 +61,11 @@ public:
    * facets around it change: no other facet is destroyed. Not thread-safe. */
   void Remove(std::uint32_t id);
 
+  /** Frees the facet index (Build's `facetIndex`): IsFacet then asks CGAL, with the same answers.
+   * For a triangulation whose facet queries are over (the surface is final) and which is handed
+   * on: at 256^3 the index is about 50 bytes per vertex. Not thread-safe. */
+  void ReleaseFacetIndex();
+
   /** Gives the vertices the ids `newId[old]`, which must number the vertices still present
    * 0, 1, ... in order (removed ones map to any value). Not thread-safe. */
   void Renumber(const std::vector<std::uint32_t> & newId);

@@ -353,6 +353,15 @@ void DelaunayTriangulation::Renumber(const std::vector<std::uint32_t> & newId)
   }
 }
 
+void DelaunayTriangulation::ReleaseFacetIndex()
+{
+  Impl & impl = *m_Impl;
+  impl.facetIndexValid = false;
+  FreeStorage(impl.facetOffsets);
+  FreeStorage(impl.facetEntries);
+  FreeStorage(impl.changed);
+}
+
 std::vector<std::uint32_t> DelaunayTriangulation::Neighbours(std::uint32_t id) const
 {
   // CGAL's finite_adjacent_vertices marks the vertices it visits; its thread-safe variant keeps

@@ -235,6 +235,20 @@ TEST(DelaunayTriangulation, AnIndexOfTheSmallFacetsAnswersLikeCGALForAllTriangle
                        ++checked;
                      });
   EXPECT_GT(checked, 10000u);
+
+  // Once the index is freed, CGAL answers every query, the same way.
+  indexed->ReleaseFacetIndex();
+  std::size_t afterRelease = 0;
+  ForTrianglesAround(*plain,
+                     touched,
+                     [&](std::uint32_t a, std::uint32_t b, std::uint32_t c)
+                     {
+                       const bool expected = plain->IsFacet(a, b, c);
+                       ASSERT_EQ(indexed->IsFacet(c, a, b), expected) << a << " " << b << " " << c;
+                       ASSERT_EQ(indexed->IsFacetInIndexedExtent(b, c, a), expected) << a << " " << b << " " << c;
+                       afterRelease += expected;
+                     });
+  EXPECT_GT(afterRelease, 1000u);
 }
 
 TEST(DelaunayTriangulation, AConflictZoneHasTheFacetsOfTheInsertion)

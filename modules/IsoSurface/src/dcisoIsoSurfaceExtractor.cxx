@@ -327,6 +327,9 @@ private:
       mesh.conformity.triangles = mesh.NumberOfTriangles();
       mesh.conformity.facets = mesh.NumberOfTriangles() - refined.nonFacetTriangles;
     }
+    // The surface is final: the stages after it (the inner cells) walk CGAL's cells, never ask
+    // about facets through the index.
+    mesh.delaunay->ReleaseFacetIndex();
     ReportProgress(progress, ConformingProgress::RefinementEnd);
     mesh.conformingSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
