@@ -11,6 +11,8 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace dciso
@@ -46,6 +48,282 @@ DelaunayCells ExportCells(const DelaunayTriangulation & delaunay)
     {
       cells.vertices[4 * i + k] = c->vertex(k)->info();
       cells.neighbours[4 * i + k] = c->neighbor(k)->info();
+    }
+    ++i;
+  }
+  return cells;
+}
+
+namespace
+{
+/** The surface triangles by their smallest vertex: the pairs (b, c), b < c, of the triangles
+ * whose smallest vertex is a are entries[offsets[a] .. offsets[a + 1]). */
+struct TriangleIndex
+{
+  std::vector<std::uint64_t> offsets;
+  std::vector<std::array<std::uint32_t, 2>> entries;
+  std::vector<std::uint32_t> triangleOf;
+
+  TriangleIndex(const std::uint32_t * triangles, std::size_t n, std::size_t vertices)
+    : offsets(vertices + 1, 0)
+  {
+    for (std::size_t t = 0; t < n; ++t)
+    {
+      ++offsets[*std::min_element(triangles + 3 * t, triangles + 3 * t + 3) + 1];
+    }
+    for (std::size_t v = 0; v < vertices; ++v)
+    {
+      offsets[v + 1] += offsets[v];
+    }
+    entries.resize(n);
+    triangleOf.resize(n);
+    std::vector<std::uint64_t> next(offsets.begin(), offsets.end() - 1);
+    for (std::size_t t = 0; t < n; ++t)
+    {
+      std::array<std::uint32_t, 3> s{ triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] };
+      std::sort(s.begin(), s.end());
+      if (s[0] == s[1] || s[1] == s[2])
+      {
+        throw std::invalid_argument("surface triangle " + std::to_string(t) + " repeats a vertex");
+      }
+      entries[next[s[0]]] = { s[1], s[2] };
+      triangleOf[next[s[0]]++] = static_cast<std::uint32_t>(t);
+    }
+  }
+
+  /** The index of triangle (a, b, c) in the input, in any vertex order, or -1. */
+  long long Find(std::uint32_t a, std::uint32_t b, std::uint32_t c) const
+  {
+    std::array<std::uint32_t, 3> s{ a, b, c };
+    std::sort(s.begin(), s.end());
+    if (s[0] + 1 >= offsets.size())
+    {
+      return -1;
+    }
+    for (std::uint64_t e = offsets[s[0]]; e < offsets[s[0] + 1]; ++e)
+    {
+      if (entries[e][0] == s[1] && entries[e][1] == s[2])
+      {
+        return triangleOf[e];
+      }
+    }
+    return -1;
+  }
+};
+
+/** Does the outward surface triangle `corners`, facet k of a cell with the vertex ids `cell`, have
+ * the cell on its outer side? The cell's fourth vertex d is on the normal's side when
+ * orientation(a, b, c, d) > 0; the cells are positively oriented, so that sign is the parity of
+ * the permutation taking the cell's corners to (a, b, c, d): no geometry is needed. */
+bool OnOuterSide(const std::array<std::uint32_t, 4> & cell, int k, const std::uint32_t * corners)
+{
+  std::array<int, 4> position{ 0, 0, 0, k };
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      position[i] = cell[j] == corners[i] ? j : position[i];
+    }
+  }
+  int inversions = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      inversions += position[i] > position[j];
+    }
+  }
+  return inversions % 2 == 0;
+}
+
+/** A cell's info() while ExportInnerCells classifies: bit k says that its facet k is a surface
+ * facet, the bits from SideShift up its side. */
+constexpr int SideShift = 4;
+enum : std::uint32_t
+{
+  Unknown = 0,
+  Inner = 1,
+  Outer = 2
+};
+
+using CellHandle = CgalDelaunay::Cell_handle;
+
+/** The classification's labels and flood fill, on the triangulation's own cells. */
+class CellSides
+{
+public:
+  CellSides(const CgalDelaunay & t, SurfaceSides & counts)
+    : m_Triangulation(t)
+    , m_Counts(counts)
+  {
+  }
+
+  static std::uint32_t Side(CellHandle c) { return c->info() >> SideShift; }
+  static bool IsSurfaceFacet(CellHandle c, int k) { return (c->info() >> k & 1u) != 0; }
+
+  /** Seeds from both sides of every surface facet: a flood from the infinite cell alone would call
+   * the cavities (outer cells enclosed by the solid) inner. Returns the triangles that are not
+   * facets. */
+  std::size_t SeedFromSurfaceFacets(const TriangleIndex & index, const std::uint32_t * triangles, std::size_t n)
+  {
+    std::vector<std::uint8_t> sidesFound(n, 0);
+    for (const CellHandle c : m_Triangulation.finite_cell_handles())
+    {
+      c->info() = 0;
+    }
+    for (const CellHandle c : m_Triangulation.finite_cell_handles())
+    {
+      const std::array<std::uint32_t, 4> v{
+        c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()
+      };
+      for (int k = 0; k < 4; ++k)
+      {
+        const long long t = index.Find(v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4]);
+        if (t < 0)
+        {
+          continue;
+        }
+        c->info() |= 1u << k;
+        // A facet on the convex hull has its other side in the infinite cell, which is outer.
+        const bool onHull = m_Triangulation.is_infinite(c->neighbor(k));
+        sidesFound[t] += onHull ? 2 : 1;
+        const bool outer = OnOuterSide(v, k, triangles + 3 * t);
+        Assign(c, outer ? Outer : Inner);
+        m_Counts.conflicts += onHull && outer ? 1 : 0;
+      }
+    }
+    return std::size_t(std::count_if(sidesFound.begin(), sidesFound.end(), [](std::uint8_t s) { return s < 2; }));
+  }
+
+  /** The cells beyond a convex hull facet that is not a surface facet are outer; then each side
+   * floods its region without crossing a surface facet. */
+  void Flood()
+  {
+    for (const CellHandle c : m_Triangulation.finite_cell_handles())
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        if (!IsSurfaceFacet(c, k) && m_Triangulation.is_infinite(c->neighbor(k)))
+        {
+          Assign(c, Outer);
+        }
+      }
+    }
+    while (!m_Stack.empty())
+    {
+      const CellHandle c = m_Stack.back();
+      m_Stack.pop_back();
+      for (int k = 0; k < 4; ++k)
+      {
+        if (IsSurfaceFacet(c, k))
+        {
+          continue;
+        }
+        const CellHandle m = c->neighbor(k);
+        if (!m_Triangulation.is_infinite(m))
+        {
+          Assign(m, Side(c));
+        }
+        else
+        {
+          m_Counts.conflicts += Side(c) == Inner ? 1 : 0;
+        }
+      }
+    }
+    FreeStorage(m_Stack);
+  }
+
+  /** Counts the cells, and the surface facets between an inner and an outer cell. A cell no flood
+   * reached (none can be: every region touches a surface facet or the hull) counts as outer. */
+  void Count()
+  {
+    std::size_t betweenFiniteCells = 0; // seen from both sides
+    for (const CellHandle c : m_Triangulation.finite_cell_handles())
+    {
+      const bool inner = Side(c) == Inner;
+      ++(inner ? m_Counts.innerCells : m_Counts.outerCells);
+      for (int k = 0; k < 4; ++k)
+      {
+        if (IsSurfaceFacet(c, k))
+        {
+          const CellHandle m = c->neighbor(k);
+          const bool hull = m_Triangulation.is_infinite(m);
+          const bool separates = inner != (!hull && Side(m) == Inner);
+          (hull ? m_Counts.separatingFacets : betweenFiniteCells) += separates ? 1 : 0;
+        }
+      }
+    }
+    m_Counts.separatingFacets += betweenFiniteCells / 2;
+  }
+
+private:
+  void Assign(CellHandle c, std::uint32_t side)
+  {
+    const std::uint32_t now = Side(c);
+    if (now == Unknown)
+    {
+      c->info() |= side << SideShift;
+      m_Stack.push_back(c);
+    }
+    else if (now != side)
+    {
+      ++m_Counts.conflicts;
+    }
+  }
+
+  const CgalDelaunay & m_Triangulation;
+  SurfaceSides & m_Counts;
+  std::vector<CellHandle> m_Stack;
+};
+} // namespace
+
+DelaunayCells ExportInnerCells(const DelaunayTriangulation & delaunay,
+                               const std::uint32_t * triangles,
+                               std::size_t numberOfTriangles,
+                               SurfaceSides & sides)
+{
+  sides = {};
+  DelaunayCells cells;
+  const TriangleIndex index(triangles, numberOfTriangles, delaunay.NumberOfVertices());
+  const CgalDelaunay & t = delaunay.Implementation().triangulation;
+  if (t.dimension() < 3)
+  {
+    sides.nonFacets = numberOfTriangles;
+    return cells;
+  }
+  CellSides classification(t, sides);
+  sides.nonFacets = classification.SeedFromSurfaceFacets(index, triangles, numberOfTriangles);
+  if (sides.nonFacets > 0)
+  {
+    return cells;
+  }
+  classification.Flood();
+  if (sides.conflicts > 0)
+  {
+    return cells;
+  }
+  classification.Count();
+  // The inner cells numbered in CGAL's order, the others Infinite; then exported.
+  CheckAllocationFits(sides.innerCells * 8 * sizeof(std::uint32_t), "the inner cells of the Delaunay triangulation");
+  std::uint32_t id = 0;
+  for (const CellHandle c : t.finite_cell_handles())
+  {
+    c->info() = CellSides::Side(c) == Inner ? id++ : DelaunayCells::Infinite;
+  }
+  cells.vertices.resize(4 * std::size_t(id));
+  cells.neighbours.resize(4 * std::size_t(id));
+  std::size_t i = 0;
+  for (const CellHandle c : t.finite_cell_handles())
+  {
+    if (c->info() == DelaunayCells::Infinite)
+    {
+      continue;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      const CellHandle m = c->neighbor(k);
+      cells.vertices[4 * i + k] = c->vertex(k)->info();
+      cells.neighbours[4 * i + k] = t.is_infinite(m) ? DelaunayCells::Infinite : m->info();
     }
     ++i;
   }

@@ -27,14 +27,16 @@ private:
  *
  * Section 4 of Attali & Lachaud: once every surface triangle is a facet, the cells reached from
  * the infinite cell without crossing a surface facet are outer, the others inner. The inner
- * cells partition the solid the surface bounds. */
+ * cells partition the solid the surface bounds. ClassifyInnerCells keeps the inner cells only
+ * (a neighbour that is not inner is Infinite); a caller may build one with outer cells too, which
+ * `inner` tells apart. */
 struct InnerCells
 {
   DelaunayCells cells;
-  /** 1 for an inner cell, by cell id. */
+  /** 1 for an inner cell, by cell id (all of them, from ClassifyInnerCells). */
   LargeArray<std::uint8_t> inner;
   std::size_t numberOfInnerCells{ 0 };
-  /** The finite outer cells, counted before KeepOnlyInnerCells drops them. */
+  /** The finite outer cells, counted by the classification, which does not export them. */
   std::size_t numberOfOuterCells{ 0 };
   /** Surface facets with one inner and one outer cell (all of them, on a closed surface). */
   std::size_t separatingFacets{ 0 };
@@ -44,19 +46,20 @@ struct InnerCells
 };
 
 /** Classifies the cells of `delaunay` (the triangulation of the surface's points, point i being
- * vertex i) against the surface `triangles` (three point ids each). The cells' geometry is left
- * to ComputeCellGeometry (it needs no triangulation). Throws SurfaceNotConformingError if some
+ * vertex i) against the surface `triangles` (three point ids each), on the triangulation itself,
+ * and exports the inner ones (ExportInnerCells). The cells' geometry is left to
+ * ComputeCellGeometry (it needs no triangulation). Throws SurfaceNotConformingError if some
  * triangle is not a facet, std::invalid_argument if a triangle repeats a vertex or the surface
  * does not separate (a facet with the same side on both sides). */
 std::shared_ptr<InnerCells> ClassifyInnerCells(const DelaunayTriangulation & delaunay,
                                                const std::uint32_t * triangles,
                                                std::size_t numberOfTriangles);
-/** Drops the outer cells, and puts the inner ones in an order that depends on their vertex ids
- * alone (CGAL's order changes from run to run, and the skeleton follows it): each cell turned, by
+/** Drops the outer cells if there are any, and puts the inner ones in an order that depends on
+ * their vertex ids alone (CGAL's order changes from run to run, and the skeleton follows it): each cell turned, by
  * an even permutation, to its smallest vertex id first and the smallest of the others next, the
  * cells sorted by their corners. A neighbour that was an outer cell becomes Infinite (not inner,
- * as before). The skeleton needs no other cell, and the outer ones are about two in five. Call it
- * before ComputeCellGeometry, which then computes the geometry of the inner cells only. */
+ * as before). The skeleton needs no other cell. Call it before ComputeCellGeometry, which then computes the geometry of
+ * the inner cells only. */
 void KeepOnlyInnerCells(InnerCells & cells);
 } // namespace dciso
 

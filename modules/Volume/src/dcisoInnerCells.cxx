@@ -16,61 +16,6 @@ std::string NotConformingMessage(std::size_t nonFacets, std::size_t triangles)
          " surface triangles are not Delaunay facets; the inner cells are not defined. Use the conforming "
          "triangulation (the default) and check its non_conforming_loops";
 }
-
-/** The surface triangles by their smallest vertex: the pairs (b, c), b < c, of the triangles
- * whose smallest vertex is a are entries[offsets[a] .. offsets[a + 1]). */
-struct TriangleIndex
-{
-  std::vector<std::uint64_t> offsets;
-  std::vector<std::array<std::uint32_t, 2>> entries;
-  std::vector<std::uint32_t> triangleOf;
-
-  TriangleIndex(const std::uint32_t * triangles, std::size_t n, std::size_t vertices)
-    : offsets(vertices + 1, 0)
-  {
-    for (std::size_t t = 0; t < n; ++t)
-    {
-      ++offsets[*std::min_element(triangles + 3 * t, triangles + 3 * t + 3) + 1];
-    }
-    for (std::size_t v = 0; v < vertices; ++v)
-    {
-      offsets[v + 1] += offsets[v];
-    }
-    entries.resize(n);
-    triangleOf.resize(n);
-    std::vector<std::uint64_t> next(offsets.begin(), offsets.end() - 1);
-    for (std::size_t t = 0; t < n; ++t)
-    {
-      std::array<std::uint32_t, 3> s{ triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] };
-      std::sort(s.begin(), s.end());
-      if (s[0] == s[1] || s[1] == s[2])
-      {
-        throw std::invalid_argument("surface triangle " + std::to_string(t) + " repeats a vertex");
-      }
-      entries[next[s[0]]] = { s[1], s[2] };
-      triangleOf[next[s[0]]++] = static_cast<std::uint32_t>(t);
-    }
-  }
-
-  /** The index of triangle (a, b, c) in the input, in any vertex order, or -1. */
-  long long Find(std::uint32_t a, std::uint32_t b, std::uint32_t c) const
-  {
-    std::array<std::uint32_t, 3> s{ a, b, c };
-    std::sort(s.begin(), s.end());
-    if (s[0] + 1 >= offsets.size())
-    {
-      return -1;
-    }
-    for (std::uint64_t e = offsets[s[0]]; e < offsets[s[0] + 1]; ++e)
-    {
-      if (entries[e][0] == s[1] && entries[e][1] == s[2])
-      {
-        return triangleOf[e];
-      }
-    }
-    return -1;
-  }
-};
 } // namespace
 
 SurfaceNotConformingError::SurfaceNotConformingError(std::size_t nonFacets, std::size_t triangles)
@@ -85,148 +30,29 @@ std::shared_ptr<InnerCells> ClassifyInnerCells(const DelaunayTriangulation & del
 {
   auto result = std::make_shared<InnerCells>();
   InnerCells & r = *result;
-  r.cells = ExportCells(delaunay);
+  SurfaceSides sides;
+  r.cells = ExportInnerCells(delaunay, triangles, numberOfTriangles, sides);
   r.surfaceTriangles = numberOfTriangles;
-  const std::size_t n = r.cells.NumberOfCells();
-  const TriangleIndex index(triangles, numberOfTriangles, delaunay.NumberOfVertices());
-  // Which facets are surface triangles, and how many sides of each triangle were found. The
-  // surface is oriented outward, so each of its facets says which of its two cells is inner: the
-  // cell whose fourth vertex d lies against the triangle's normal, orientation(a, b, c, d) < 0.
-  // The cells are positively oriented, so that sign is the parity of the permutation taking the
-  // cell's corners to (a, b, c, d): no geometry is needed. Seeding from both sides of every facet
-  // finds the cavities too (outer cells enclosed by the solid), which a flood from the infinite
-  // cell alone would call inner.
-  LargeArray<std::uint8_t> surfaceFacet(4 * n, 0); // by cell and facet k: 4c + k
-  std::vector<std::uint8_t> sides(numberOfTriangles, 0);
-  enum : std::uint8_t
+  if (sides.nonFacets > 0)
   {
-    Unknown = 0,
-    Inner = 1,
-    Outer = 2
-  };
-  std::vector<std::uint8_t> label(n, Unknown);
-  std::size_t conflicts = 0;
-  std::vector<std::uint32_t> stack;
-  auto assign = [&](std::uint32_t cell, std::uint8_t side)
-  {
-    if (label[cell] == Unknown)
-    {
-      label[cell] = side;
-      stack.push_back(cell);
-    }
-    else if (label[cell] != side)
-    {
-      ++conflicts;
-    }
-  };
-  const auto & v = r.cells.vertices;
-  for (std::uint32_t c = 0; c < n; ++c)
-  {
-    for (int k = 0; k < 4; ++k)
-    {
-      const std::uint32_t a = v[4 * c + (k + 1) % 4], b = v[4 * c + (k + 2) % 4], d = v[4 * c + (k + 3) % 4];
-      const long long t = index.Find(a, b, d);
-      if (t < 0)
-      {
-        continue;
-      }
-      surfaceFacet[4 * c + k] = 1;
-      const bool onHull = r.cells.neighbours[4 * c + k] == DelaunayCells::Infinite;
-      // A facet on the convex hull has its other side in the infinite cell.
-      sides[t] += onHull ? 2 : 1;
-      // The positions in the cell of the triangle's corners, then of the fourth vertex.
-      std::array<int, 4> position{ 0, 0, 0, k };
-      for (int i = 0; i < 3; ++i)
-      {
-        const std::uint32_t corner = triangles[3 * t + i];
-        for (int j = 0; j < 4; ++j)
-        {
-          position[i] = v[4 * c + j] == corner ? j : position[i];
-        }
-      }
-      int inversions = 0;
-      for (int i = 0; i < 4; ++i)
-      {
-        for (int j = i + 1; j < 4; ++j)
-        {
-          inversions += position[i] > position[j];
-        }
-      }
-      const bool outerSide = inversions % 2 == 0; // orientation(a, b, c, d) > 0: d on the normal's side
-      assign(c, outerSide ? Outer : Inner);
-      conflicts += onHull && outerSide ? 1 : 0; // the infinite cell is outer: this cell cannot be too
-    }
+    throw SurfaceNotConformingError(sides.nonFacets, numberOfTriangles);
   }
-  const std::size_t found = std::count_if(sides.begin(), sides.end(), [](std::uint8_t s) { return s >= 2; });
-  if (found != numberOfTriangles)
-  {
-    throw SurfaceNotConformingError(numberOfTriangles - found, numberOfTriangles);
-  }
-  // The cells beyond a convex hull facet that is not a surface facet are outer.
-  for (std::uint32_t c = 0; c < n; ++c)
-  {
-    for (int k = 0; k < 4; ++k)
-    {
-      if (r.cells.neighbours[4 * c + k] == DelaunayCells::Infinite && !surfaceFacet[4 * c + k])
-      {
-        assign(c, Outer);
-      }
-    }
-  }
-  // Each side floods its region without crossing a surface facet; a cell reached from both sides
-  // means the surface does not bound a solid the way its orientation says.
-  while (!stack.empty())
-  {
-    const std::uint32_t c = stack.back();
-    stack.pop_back();
-    for (int k = 0; k < 4; ++k)
-    {
-      const std::uint32_t m = r.cells.neighbours[4 * c + k];
-      if (!surfaceFacet[4 * c + k])
-      {
-        if (m != DelaunayCells::Infinite)
-        {
-          assign(m, label[c]);
-        }
-        else
-        {
-          conflicts += label[c] == Inner ? 1 : 0;
-        }
-      }
-    }
-  }
-  if (conflicts > 0)
+  if (sides.conflicts > 0)
   {
     throw std::invalid_argument("the surface does not bound a solid as its orientation says (" +
-                                std::to_string(conflicts) +
+                                std::to_string(sides.conflicts) +
                                 " cells are on the inner side of one facet and the outer side of another)");
   }
-  r.inner.resize(n);
-  for (std::uint32_t c = 0; c < n; ++c)
-  {
-    r.inner[c] = label[c] == Inner ? 1 : 0; // a region no facet and no hull facet reaches cannot exist
-    r.numberOfOuterCells += 1 - r.inner[c];
-  }
-  // Every surface facet must separate an inner from an outer cell.
-  for (std::size_t c = 0; c < n; ++c)
-  {
-    r.numberOfInnerCells += r.inner[c];
-    for (int k = 0; k < 4; ++k)
-    {
-      const std::uint32_t m = r.cells.neighbours[4 * c + k];
-      if (surfaceFacet[4 * c + k] && (m == DelaunayCells::Infinite || c < m))
-      {
-        const bool other = m != DelaunayCells::Infinite && r.inner[m];
-        r.separatingFacets += (r.inner[c] != 0) != other ? 1 : 0;
-      }
-    }
-  }
+  r.numberOfInnerCells = sides.innerCells;
+  r.numberOfOuterCells = sides.outerCells;
+  r.separatingFacets = sides.separatingFacets;
   if (r.separatingFacets != numberOfTriangles)
   {
     throw std::invalid_argument(std::to_string(numberOfTriangles - r.separatingFacets) +
                                 " surface facets have the same side (inner or outer) on both sides: the surface does "
                                 "not bound a solid");
   }
+  r.inner.assign(r.cells.NumberOfCells(), 1);
   return result;
 }
 
