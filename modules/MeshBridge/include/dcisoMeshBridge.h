@@ -5,6 +5,8 @@
 
 #include <vtkSmartPointer.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,15 @@ const std::vector<std::string> & SupportedMeshExtensions();
 /** Writes the mesh in the format its extension names, atomically (no partial file on failure).
  * Throws std::runtime_error for an unknown extension or a failed write. */
 void WriteMesh(const OutputMesh * mesh, const std::string & path, const std::string & pointDataName = "PointData");
+
+/** Writes tetrahedra given as flat vertex ids (four per cell, ids of the points of `points`,
+ * whose cells are not read) as .vtu, atomically: the file WriteMesh writes for the same tetrahedra
+ * as itk::TetrahedronCell cells, without ITK's cells in memory (about 90 bytes each). Throws
+ * std::runtime_error for another extension or a failed write. */
+void WriteTetrahedra(const OutputMesh * points,
+                     const std::uint32_t * vertices,
+                     std::size_t numberOfCells,
+                     const std::string & path);
 
 /** Reads a mesh written by WriteMesh (or any file of those formats). */
 OutputMesh::Pointer ReadMesh(const std::string & path);

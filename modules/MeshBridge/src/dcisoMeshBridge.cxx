@@ -25,6 +25,7 @@
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
+#include <vtkXMLWriter.h>
 
 #include <filesystem>
 #include <fstream>
@@ -122,7 +123,14 @@ vtkSmartPointer<vtkUnstructuredGrid> ToUnstructuredGrid(const OutputMesh * mesh,
 {
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   grid->SetPoints(ToVtkPoints(mesh));
-  grid->Allocate(static_cast<vtkIdType>(mesh->GetNumberOfCells()));
+  // Exactly: Allocate(cells) reserves one id per cell, and the ids then grow by doubling (twice
+  // the tetrahedra's connectivity at once, on the way).
+  vtkIdType connectivity = 0;
+  for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it)
+  {
+    connectivity += static_cast<vtkIdType>(it.Value()->GetNumberOfPoints());
+  }
+  grid->AllocateExact(static_cast<vtkIdType>(mesh->GetNumberOfCells()), connectivity);
   std::vector<vtkIdType> ids;
   for (auto it = mesh->GetCells()->Begin(); it != mesh->GetCells()->End(); ++it)
   {
@@ -199,6 +207,49 @@ OutputMesh::Pointer FromPolyData(vtkPolyData * poly)
   return mesh;
 }
 
+namespace
+{
+/** The XML writers: appended data, zlib at level 1. On the bone phantom 256^3 (2.4 M points) that
+ * writes in 4.0 s instead of 8.7 s at VTK's default level, for 72.5 MB instead of 67.1 MB (LZ4:
+ * 2.0 s, 130 MB). */
+int WriteXml(vtkXMLWriter * writer, const char * file)
+{
+  writer->SetFileName(file);
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  writer->SetCompressionLevel(1);
+  return writer->Write();
+}
+} // namespace
+
+void WriteTetrahedra(const OutputMesh * points,
+                     const std::uint32_t * vertices,
+                     std::size_t numberOfCells,
+                     const std::string & path)
+{
+  if (LowerCaseExtension(path) != ".vtu")
+  {
+    throw WriteError(path, "tetrahedra are written as .vtu");
+  }
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(ToVtkPoints(points));
+  grid->AllocateExact(static_cast<vtkIdType>(numberOfCells), 4 * static_cast<vtkIdType>(numberOfCells));
+  for (std::size_t c = 0; c < numberOfCells; ++c)
+  {
+    const vtkIdType ids[4]{ vertices[4 * c], vertices[4 * c + 1], vertices[4 * c + 2], vertices[4 * c + 3] };
+    grid->InsertNextCell(VTK_TETRA, 4, ids);
+  }
+  AddPointData(points, "PointData", grid);
+  AtomicOutput output(path);
+  auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+  writer->SetInputData(grid);
+  if (WriteXml(writer, output.TemporaryPath().c_str()) != 1)
+  {
+    throw WriteError(path, "VTK could not write the file");
+  }
+  output.Commit();
+}
+
 const std::vector<std::string> & SupportedMeshExtensions()
 {
   static const std::vector<std::string> extensions{ ".vtp", ".vtu", ".vtk", ".obj", ".ply", ".stl", ".off" };
@@ -216,17 +267,7 @@ void WriteMesh(const OutputMesh * mesh, const std::string & path, const std::str
   AtomicOutput output(path);
   const char * file = output.TemporaryPath().c_str();
   int ok = 1;
-  // The XML writers: appended data, zlib at level 1. On the bone phantom 256^3 (2.4 M points) that
-  // writes in 4.0 s instead of 8.7 s at VTK's default level, for 72.5 MB instead of 67.1 MB (LZ4:
-  // 2.0 s, 130 MB).
-  auto writeXml = [&](auto & writer)
-  {
-    writer->SetFileName(file);
-    writer->SetDataModeToAppended();
-    writer->SetCompressorTypeToZLib();
-    writer->SetCompressionLevel(1);
-    return writer->Write();
-  };
+  auto writeXml = [&](auto & writer) { return WriteXml(writer, file); };
   if (ext == ".vtu")
   {
     auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();

@@ -1,5 +1,6 @@
 #include "dcisoMeshBridge.h"
 
+#include <itkTetrahedronCell.h>
 #include <itkTriangleCell.h>
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
@@ -8,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -98,6 +100,50 @@ TEST(MeshBridge, EveryFormatRoundTripsPointsAndCells)
   }
   EXPECT_EQ(dciso::ToUnstructuredGrid(mesh)->GetNumberOfCells(), 8);
   EXPECT_EQ(dciso::ToPolyData(mesh)->GetNumberOfPolys(), 8);
+}
+
+TEST(MeshBridge, TetrahedraFromFlatIdsWriteTheFileTheirItkCellsWrite)
+{
+  // The octahedron cut into four tetrahedra around its axis 4-5: written from flat ids (what
+  // `dciso volume` does, without ITK's cells) and from itk::TetrahedronCell cells, the same bytes.
+  const fs::path dir = fs::temp_directory_path() / "dciso-meshbridge-tetrahedra";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto points = Octahedron();
+  const std::vector<std::uint32_t> flat{ 0, 2, 4, 5, 2, 1, 4, 5, 1, 3, 4, 5, 3, 0, 4, 5 };
+  auto cells = OutputMesh::New();
+  cells->SetPoints(points->GetPoints());
+  cells->SetPointData(points->GetPointData());
+  for (std::size_t c = 0; c < 4; ++c)
+  {
+    OutputMesh::CellType::CellAutoPointer cell;
+    cell.TakeOwnership(new itk::TetrahedronCell<OutputMesh::CellType>);
+    for (int k = 0; k < 4; ++k)
+    {
+      cell->SetPointId(k, flat[4 * c + k]);
+    }
+    cells->SetCell(c, cell);
+  }
+  const std::string fromCells = (dir / "cells.vtu").string(), fromFlat = (dir / "flat.vtu").string();
+  dciso::WriteMesh(cells, fromCells);
+  dciso::WriteTetrahedra(points, flat.data(), 4, fromFlat);
+  auto bytes = [](const std::string & path)
+  {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_GT(bytes(fromFlat).size(), 0u);
+  EXPECT_EQ(bytes(fromFlat), bytes(fromCells));
+  const auto back = dciso::ReadMesh(fromFlat);
+  ASSERT_EQ(back->GetNumberOfCells(), 4u);
+  std::vector<std::uint32_t> ids;
+  for (auto it = back->GetCells()->Begin(); it != back->GetCells()->End(); ++it)
+  {
+    ids.insert(ids.end(), it.Value()->PointIdsBegin(), it.Value()->PointIdsEnd());
+  }
+  EXPECT_EQ(ids, flat);
+  EXPECT_THROW(dciso::WriteTetrahedra(points, flat.data(), 4, (dir / "flat.vtp").string()), std::runtime_error);
+  EXPECT_FALSE(fs::exists(dir / "flat.vtp"));
 }
 
 TEST(MeshBridge, FailedWritesLeaveNoFile)

@@ -6,7 +6,9 @@
 
 #include <itkMeshToMeshFilter.h>
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace dciso
 {
@@ -20,8 +22,8 @@ namespace itk
  *
  * Input: the surface of itk::DelaunayConformingIsoSurfaceFilter and the Delaunay triangulation
  * that filter hands on (SetDelaunayTriangulation; its vertex i is surface point i). The cells
- * reached from the infinite cell without crossing a surface facet are outer; the others are the
- * output, as tetrahedron cells on the surface's points, every one positively oriented
+ * on the inner side of the surface (each side of every surface facet floods its region without
+ * crossing one) are the output, as tetrahedron cells on the surface's points, every one positively oriented
  * (det(p1 - p0, p2 - p0, p3 - p0) > 0). Every surface facet has one inner and one outer cell, and
  * the tetrahedra's volumes add up to the volume the surface encloses.
  *
@@ -29,7 +31,7 @@ namespace itk
  * count: the inner cells are not defined then, and the filter does not guess.
  *
  * GetInnerCells hands the inner cells on to the skeleton (never triangulate again); the outer
- * ones are dropped once classified (see KeepOnlyInnerCells), and counted.
+ * ones are counted, never exported (see ClassifyInnerCells).
  *
  * \ingroup DcisoVolume
  */
@@ -66,6 +68,14 @@ public:
   itkGetConstMacro(ReleaseDelaunayTriangulation, bool);
   itkBooleanMacro(ReleaseDelaunayTriangulation);
 
+  /** Build the output's tetrahedron cells (default on). Off, the output mesh has the points and no
+   * cells, and the tetrahedra are GetInnerCells' flat arrays only (the counts and GetVolume are
+   * the same): for a pipeline that reads or writes those (the skeleton, `dciso run`), as ITK's
+   * cells cost about 90 bytes per tetrahedron, against 16 for the flat vertex ids. */
+  itkSetMacro(BuildTetrahedronCells, bool);
+  itkGetConstMacro(BuildTetrahedronCells, bool);
+  itkBooleanMacro(BuildTetrahedronCells);
+
   /** The classified cells of the last update, for VoronoiSkeletonFilter. */
   std::shared_ptr<const dciso::InnerCells> GetInnerCells() const { return m_InnerCells; }
 
@@ -82,8 +92,16 @@ protected:
   void PrintSelf(std::ostream & os, Indent indent) const override;
 
 private:
+  /** The input's triangles, three point ids each; throws if a cell is not a triangle. */
+  static std::vector<std::uint32_t> SurfaceTriangles(const MeshType * input);
+  /** The output mesh: the input's points, and the inner cells as tetrahedra if asked for. */
+  void MakeOutput(const MeshType * input);
+  /** The sum of the inner cells' signed volumes, over `points` (x, y, z per vertex id). */
+  static double TotalVolume(const dciso::InnerCells & inner, const double * points);
+
   std::shared_ptr<const dciso::DelaunayTriangulation> m_DelaunayTriangulation;
   bool m_ReleaseDelaunayTriangulation{ false };
+  bool m_BuildTetrahedronCells{ true };
   std::shared_ptr<const dciso::InnerCells> m_InnerCells;
   SizeValueType m_NumberOfInnerTetrahedra{ 0 };
   SizeValueType m_NumberOfOuterTetrahedra{ 0 };

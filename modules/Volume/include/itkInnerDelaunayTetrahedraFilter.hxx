@@ -18,7 +18,6 @@ template<typename TMesh>
 void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
 {
   const MeshType * input = this->GetInput();
-  MeshType * output = this->GetOutput();
   if (input == nullptr)
   {
     itkExceptionMacro(<< "no input surface");
@@ -29,29 +28,18 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
                          "(GetDelaunayTriangulation), in conforming mode");
   }
   ProgressReporter progress(this, 0, 2);
-  std::vector<std::uint32_t> triangles;
-  triangles.reserve(3 * input->GetNumberOfCells());
-  for (auto it = input->GetCells()->Begin(); it != input->GetCells()->End(); ++it)
-  {
-    if (it.Value()->GetNumberOfPoints() != 3)
-    {
-      itkExceptionMacro(<< "the input surface must be made of triangles");
-    }
-    for (auto id = it.Value()->PointIdsBegin(); id != it.Value()->PointIdsEnd(); ++id)
-    {
-      triangles.push_back(static_cast<std::uint32_t>(*id));
-    }
-  }
   std::shared_ptr<dciso::InnerCells> classified;
-  try
   {
-    classified = dciso::ClassifyInnerCells(*m_DelaunayTriangulation, triangles.data(), triangles.size() / 3);
+    const std::vector<std::uint32_t> triangles = SurfaceTriangles(input);
+    try
+    {
+      classified = dciso::ClassifyInnerCells(*m_DelaunayTriangulation, triangles.data(), triangles.size() / 3);
+    }
+    catch (const std::exception & e)
+    {
+      itkExceptionMacro(<< e.what());
+    }
   }
-  catch (const std::exception & e)
-  {
-    itkExceptionMacro(<< e.what());
-  }
-  dciso::FreeStorage(triangles);
   if (m_ReleaseDelaunayTriangulation)
   {
     m_DelaunayTriangulation.reset();
@@ -68,9 +56,39 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
       }
     }
     dciso::ComputeCellGeometry(classified->cells, flat.data(), classified->inner.data());
+    m_Volume = TotalVolume(*classified, flat.data());
   }
   m_InnerCells = classified;
+  m_NumberOfInnerTetrahedra = classified->numberOfInnerCells;
+  m_NumberOfOuterTetrahedra = classified->numberOfOuterCells;
   progress.CompletedPixel();
+  MakeOutput(input);
+  progress.CompletedPixel();
+}
+
+template<typename TMesh>
+std::vector<std::uint32_t> InnerDelaunayTetrahedraFilter<TMesh>::SurfaceTriangles(const MeshType * input)
+{
+  std::vector<std::uint32_t> triangles;
+  triangles.reserve(3 * input->GetNumberOfCells());
+  for (auto it = input->GetCells()->Begin(); it != input->GetCells()->End(); ++it)
+  {
+    if (it.Value()->GetNumberOfPoints() != 3)
+    {
+      itkGenericExceptionMacro(<< "the input surface must be made of triangles");
+    }
+    for (auto id = it.Value()->PointIdsBegin(); id != it.Value()->PointIdsEnd(); ++id)
+    {
+      triangles.push_back(static_cast<std::uint32_t>(*id));
+    }
+  }
+  return triangles;
+}
+
+template<typename TMesh>
+void InnerDelaunayTetrahedraFilter<TMesh>::MakeOutput(const MeshType * input)
+{
+  MeshType * output = this->GetOutput();
   const dciso::InnerCells & inner = *m_InnerCells;
   using CellType = typename MeshType::CellType;
   using TetrahedronType = TetrahedronCell<CellType>;
@@ -80,9 +98,32 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
   {
     points->SetElement(it.Index(), it.Value());
   }
-  const auto cells = dciso::CellBlockContainer<MeshType, TetrahedronType>::New(inner.numberOfInnerCells);
-  m_Volume = 0.0;
-  typename MeshType::CellIdentifier id = 0;
+  output->Initialize();
+  output->SetPoints(points);
+  if (m_BuildTetrahedronCells)
+  {
+    const auto cells = dciso::CellBlockContainer<MeshType, TetrahedronType>::New(inner.numberOfInnerCells);
+    typename MeshType::CellIdentifier id = 0;
+    for (std::size_t c = 0; c < inner.cells.NumberOfCells(); ++c)
+    {
+      if (inner.inner[c])
+      {
+        TetrahedronType & tetrahedron = cells->Cell(id++);
+        for (int k = 0; k < 4; ++k)
+        {
+          tetrahedron.SetPointId(k, inner.cells.vertices[4 * c + k]);
+        }
+      }
+    }
+    dciso::SetCellBlock(output, cells.GetPointer());
+  }
+  dciso::MarkOutputBuffered(output);
+}
+
+template<typename TMesh>
+double InnerDelaunayTetrahedraFilter<TMesh>::TotalVolume(const dciso::InnerCells & inner, const double * points)
+{
+  double volume = 0.0;
   for (std::size_t c = 0; c < inner.cells.NumberOfCells(); ++c)
   {
     if (!inner.inner[c])
@@ -90,24 +131,21 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
       continue;
     }
     const std::uint32_t * v = &inner.cells.vertices[4 * c];
-    TetrahedronType & tetrahedron = cells->Cell(id++);
-    for (int k = 0; k < 4; ++k)
+    const double * p0 = points + 3 * std::size_t(v[0]);
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
     {
-      tetrahedron.SetPointId(k, v[k]);
+      for (int a = 0; a < 3; ++a)
+      {
+        e[k][a] = points[3 * std::size_t(v[k + 1]) + a] - p0[a];
+      }
     }
-    const auto & p0 = points->ElementAt(v[0]);
-    const auto a = points->ElementAt(v[1]) - p0, b = points->ElementAt(v[2]) - p0, d = points->ElementAt(v[3]) - p0;
-    m_Volume +=
+    const double(&a)[3] = e[0], (&b)[3] = e[1], (&d)[3] = e[2];
+    volume +=
       (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) + a[2] * (b[0] * d[1] - b[1] * d[0])) /
       6.0;
   }
-  m_NumberOfInnerTetrahedra = inner.numberOfInnerCells;
-  m_NumberOfOuterTetrahedra = inner.numberOfOuterCells;
-  output->Initialize();
-  output->SetPoints(points);
-  dciso::SetCellBlock(output, cells.GetPointer());
-  dciso::MarkOutputBuffered(output);
-  progress.CompletedPixel();
+  return volume;
 }
 
 template<typename TMesh>
@@ -116,6 +154,7 @@ void InnerDelaunayTetrahedraFilter<TMesh>::PrintSelf(std::ostream & os, Indent i
   Superclass::PrintSelf(os, indent);
   os << indent << "DelaunayTriangulation: " << (m_DelaunayTriangulation ? "set" : "none") << std::endl;
   os << indent << "ReleaseDelaunayTriangulation: " << m_ReleaseDelaunayTriangulation << std::endl;
+  os << indent << "BuildTetrahedronCells: " << m_BuildTetrahedronCells << std::endl;
   os << indent << "NumberOfInnerTetrahedra: " << m_NumberOfInnerTetrahedra << std::endl;
   os << indent << "NumberOfOuterTetrahedra: " << m_NumberOfOuterTetrahedra << std::endl;
   os << indent << "Volume: " << m_Volume << std::endl;

@@ -8,7 +8,11 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -52,6 +56,40 @@ double SignedVolume(const dciso::SurfaceMesh * mesh, const itk::IdentifierType *
           a[2] * (b[0] * d[1] - b[1] * d[0])) /
          6.0;
 }
+
+/** The surface triangles (outward) that are a facet of exactly one of the tetrahedra, with the
+ * tetrahedron on their inner side (CGAL's exact orientation): read from the output mesh alone. */
+std::size_t SurfaceTrianglesWithOneInnerTetrahedron(const dciso::SurfaceMesh * tetrahedra,
+                                                    const std::vector<std::uint32_t> & triangles)
+{
+  using Facet = std::array<itk::IdentifierType, 3>;
+  std::vector<std::pair<Facet, itk::IdentifierType>> facets; // sorted corners, the fourth vertex
+  for (auto it = tetrahedra->GetCells()->Begin(); it != tetrahedra->GetCells()->End(); ++it)
+  {
+    const itk::IdentifierType * v = it.Value()->GetPointIds();
+    for (int k = 0; k < 4; ++k)
+    {
+      Facet f{ v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4] };
+      std::sort(f.begin(), f.end());
+      facets.push_back({ f, v[k] });
+    }
+  }
+  std::sort(facets.begin(), facets.end());
+  std::size_t found = 0;
+  for (std::size_t t = 0; t < triangles.size(); t += 3)
+  {
+    Facet f{ triangles[t], triangles[t + 1], triangles[t + 2] };
+    std::sort(f.begin(), f.end());
+    const auto first = std::lower_bound(facets.begin(), facets.end(), std::make_pair(f, itk::IdentifierType(0)));
+    if (first == facets.end() || first->first != f || (first + 1 != facets.end() && (first + 1)->first == f))
+    {
+      continue;
+    }
+    const itk::IdentifierType ids[4]{ triangles[t], triangles[t + 1], triangles[t + 2], first->second };
+    found += ExactOrientation(tetrahedra, ids) == CGAL::NEGATIVE ? 1 : 0;
+  }
+  return found;
+}
 } // namespace
 
 // Every member compiles (CGAL's habit, the style guide's too).
@@ -85,6 +123,8 @@ TEST(InnerDelaunayTetrahedra, PartitionTheSolidTheSurfaceEncloses)
         sum += SignedVolume(tetrahedra, it.Value()->GetPointIds());
       }
       EXPECT_EQ(negative, 0u) << "tetrahedra that are not positively oriented";
+      EXPECT_EQ(SurfaceTrianglesWithOneInnerTetrahedron(tetrahedra, surface.arrays.triangles),
+                surface.arrays.triangles.size() / 3);
       // The divergence theorem: the enclosed volume of the closed surface.
       EXPECT_NEAR(sum / surface.report.volume, 1.0, 1e-9) << sum << " " << surface.report.volume;
       EXPECT_NEAR(volume->GetVolume() / surface.report.volume, 1.0, 1e-9);
@@ -93,6 +133,39 @@ TEST(InnerDelaunayTetrahedra, PartitionTheSolidTheSurfaceEncloses)
                 surface.filter->GetDelaunayTriangulation()->NumberOfFiniteCells());
     }
   }
+}
+
+TEST(InnerDelaunayTetrahedra, WithoutTheirItkCellsGiveTheSameCellsCountsAndVolume)
+{
+  const auto & entry = *std::find_if(Corpus().begin(), Corpus().end(), [](const auto & e) { return e.name == "bone"; });
+  const Surface surface = Extract(entry, ConnectednessPair::Pair6_18, TriangulationMode::Conforming);
+  auto run = [&](bool cells)
+  {
+    auto volume = VolumeFilter::New();
+    volume->SetInput(surface.filter->GetOutput());
+    volume->SetDelaunayTriangulation(surface.filter->GetDelaunayTriangulation());
+    volume->SetBuildTetrahedronCells(cells);
+    volume->Update();
+    return volume;
+  };
+  const auto with = run(true), without = run(false);
+  ASSERT_GT(with->GetOutput()->GetNumberOfCells(), 0u);
+  EXPECT_EQ(without->GetOutput()->GetNumberOfCells(), 0u);
+  EXPECT_EQ(without->GetOutput()->GetNumberOfPoints(), surface.filter->GetOutput()->GetNumberOfPoints());
+  EXPECT_EQ(without->GetNumberOfInnerTetrahedra(), with->GetOutput()->GetNumberOfCells());
+  EXPECT_EQ(without->GetNumberOfOuterTetrahedra(), with->GetNumberOfOuterTetrahedra());
+  EXPECT_EQ(without->GetVolume(), with->GetVolume());
+  EXPECT_EQ(without->GetInnerCells()->cells.vertices, with->GetInnerCells()->cells.vertices);
+  // The flat arrays are the output's cells, in order.
+  std::size_t c = 0, mismatches = 0;
+  for (auto it = with->GetOutput()->GetCells()->Begin(); it != with->GetOutput()->GetCells()->End(); ++it, ++c)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      mismatches += it.Value()->GetPointIds()[k] != without->GetInnerCells()->cells.vertices[4 * c + k] ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(mismatches, 0u);
 }
 
 TEST(InnerDelaunayTetrahedra, RefuseASurfaceWhoseTrianglesAreNotAllFacetsNamingTheCount)
