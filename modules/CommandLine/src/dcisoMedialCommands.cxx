@@ -35,13 +35,15 @@ namespace dciso::cli
 namespace
 {
 /** The inner tetrahedra of the stage's surface, on its own triangulation, which the filter frees
- * once the cells are classified (the stages after it read the cells' flat arrays). */
+ * once the cells are classified, as flat arrays only (the stages after it read those, and
+ * WriteTetrahedra writes them). */
 itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::Pointer InnerTetrahedra(SurfaceStage & stage)
 {
   auto volume = itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::New();
   volume->SetInput(stage.mesh);
   volume->SetDelaunayTriangulation(std::move(stage.delaunay)); // the stage keeps no reference
   volume->ReleaseDelaunayTriangulationOn();
+  volume->BuildTetrahedronCellsOff(); // written from the flat arrays
   volume->Update();
   return volume;
 }
@@ -243,12 +245,20 @@ void ReportThickness(const MedialResults & r, nlohmann::json & j)
                           { "agreement", r.reconstruction.Share() } };
 }
 
-/** What a command computes beyond the surface, and where the tetrahedra go as soon as they exist
- * (they are released before the skeleton is built). */
+/** What a command computes beyond the surface, where the tetrahedra go as soon as they exist
+ * (they are released before the skeleton is built), and what is done with the surface mesh once
+ * the triangulation is freed. */
 struct Wanted
 {
   bool skeleton{ false }, thickness{ false };
-  std::function<void(const SurfaceMesh *)> writeVolume;
+  /** Gets the mesh of the points and the cells. */
+  std::function<void(const SurfaceMesh *, const InnerCells &)> writeVolume;
+  /** Runs after the volume stage, with the surface mesh still there: `run` writes it here, where
+   * its conversion to VTK no longer adds to the triangulation's memory. */
+  std::function<void(StageLog &)> afterVolume;
+  /** The command reads nothing more from the surface mesh: it is released after the volume stage
+   * (at about 200 bytes per vertex, ITK's cells, it would sit through the skeleton's build). */
+  bool releaseSurface{ false };
 };
 
 /** The tetrahedra, written as soon as they exist and released before the skeleton. */
@@ -263,7 +273,7 @@ std::shared_ptr<const InnerCells> RunVolumeStage(SurfaceStage & stage, MedialRes
   if (wanted.writeVolume)
   {
     start = std::chrono::steady_clock::now();
-    wanted.writeVolume(volume->GetOutput());
+    wanted.writeVolume(volume->GetOutput(), *inner);
     r.log.Mark("write_volume", start);
   }
   return inner;
@@ -273,21 +283,32 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
 {
   MedialResults r;
   r.log = stage.log;
-  std::vector<double> points;
-  {
-    MeshArrays arrays = ToArrays(stage.mesh);
-    r.surface = AnalyzeSurfaceMesh(arrays.points, arrays.triangles);
-    points = std::move(arrays.points);
-  }
   std::shared_ptr<const InnerCells> inner = RunVolumeStage(stage, r, wanted);
+  // The surface's points and triangles, for the skeleton and for the surface's measures (the
+  // tetrahedra's volume is checked against them). The measures come last, when the least is held.
+  MeshArrays arrays = ToArrays(stage.mesh);
+  auto measureSurface = [&]
+  {
+    r.surface = AnalyzeSurfaceMesh(arrays.points, arrays.triangles);
+    FreeStorage(arrays.points);
+    FreeStorage(arrays.triangles);
+  };
+  if (wanted.afterVolume)
+  {
+    wanted.afterVolume(r.log);
+  }
+  if (wanted.releaseSurface)
+  {
+    stage.mesh = nullptr;
+  }
   if (!wanted.skeleton && !wanted.thickness)
   {
+    measureSurface();
     return r;
   }
   auto start = std::chrono::steady_clock::now();
-  VoronoiSkeleton skeleton = BuildVoronoiSkeleton(*inner, points.data());
+  VoronoiSkeleton skeleton = BuildVoronoiSkeleton(*inner, arrays.points.data());
   inner.reset();
-  FreeStorage(points);
   r.skeletonCounts = SkeletonCounts(skeleton);
   r.unprunedPolygons = skeleton.NumberOfPolygons();
   r.log.Mark("skeleton", start);
@@ -318,6 +339,7 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
       CompareReconstruction(RasterizeMedialBalls(r.pruned, stage.grid, stage.inner, stage.threads), stage.inner);
     r.log.Mark("reconstruction", start);
   }
+  measureSurface();
   return r;
 }
 
@@ -396,7 +418,9 @@ int RunVolume(const std::vector<std::string> & argv)
   Pruning none;
   none.enabled = false;
   Wanted wanted;
-  wanted.writeVolume = [&](const SurfaceMesh * mesh) { WriteMesh(mesh, output); };
+  wanted.writeVolume = [&](const SurfaceMesh * points, const InnerCells & cells)
+  { WriteTetrahedra(points, cells.cells.vertices.data(), cells.cells.NumberOfCells(), output); };
+  wanted.releaseSurface = true;
   const MedialResults r = RunMedialStages(stage, none, wanted);
   std::cout << "wrote " << output << ": " << r.tetrahedra << " tetrahedra, volume " << r.tetrahedraVolume
             << " mm^3 (the surface encloses " << r.surface.volume << " mm^3)\n";
@@ -422,6 +446,7 @@ int RunSkeleton(const std::vector<std::string> & argv)
   Pruning pruning = ParsePruning(args, stage.voxelSize);
   Wanted wanted;
   wanted.skeleton = true;
+  wanted.releaseSurface = true;
   const MedialResults r = RunMedialStages(stage, pruning, wanted);
   WriteSkeleton(r.pruned, output);
   std::cout << "wrote " << output << ": " << r.pruned.NumberOfVertices() << " vertices, " << r.pruned.NumberOfEdges()
@@ -454,6 +479,7 @@ int RunThickness(const std::vector<std::string> & argv)
   Pruning pruning = ParsePruning(args, stage.voxelSize);
   Wanted wanted;
   wanted.skeleton = wanted.thickness = true;
+  wanted.releaseSurface = !args.Has("--surface-out");
   const MedialResults r = RunMedialStages(stage, pruning, wanted);
   WriteThicknessImage(stage, r.raster, output);
   std::cout << "wrote " << output << ": mean thickness " << r.thickness.mean << " mm (sd "
@@ -490,14 +516,19 @@ int RunAll(const std::vector<std::string> & argv)
   SurfaceStage stage = RunSurfaceStage(args, "run", true);
   Pruning pruning = ParsePruning(args, stage.voxelSize);
   std::filesystem::create_directories(dir);
-  auto start = std::chrono::steady_clock::now();
-  WriteMesh(stage.mesh, (dir / "surface.vtp").string());
-  stage.log.Mark("write_surface", start);
   Wanted wanted;
   wanted.skeleton = wanted.thickness = true;
-  wanted.writeVolume = [&](const SurfaceMesh * mesh) { WriteMesh(mesh, (dir / "volume.vtu").string()); };
+  wanted.writeVolume = [&](const SurfaceMesh * points, const InnerCells & cells)
+  { WriteTetrahedra(points, cells.cells.vertices.data(), cells.cells.NumberOfCells(), (dir / "volume.vtu").string()); };
+  wanted.afterVolume = [&](StageLog & log)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    WriteMesh(stage.mesh, (dir / "surface.vtp").string());
+    log.Mark("write_surface", start);
+  };
+  wanted.releaseSurface = true;
   MedialResults r = RunMedialStages(stage, pruning, wanted);
-  start = std::chrono::steady_clock::now();
+  auto start = std::chrono::steady_clock::now();
   WriteSkeleton(r.pruned, (dir / "skeleton.vtp").string());
   WriteThicknessImage(stage, r.raster, (dir / "thickness.nrrd").string());
   nlohmann::json j;
