@@ -2,6 +2,7 @@
 
 #include "dcisoDisjointSets.h"
 #include "dcisoInnerCells.h"
+#include "dcisoLargeArrayAllocator.h"
 #include "dcisoVector3.h"
 
 #include <algorithm>
@@ -232,7 +233,17 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
       }
     }
   }
+  // Every array below is reserved at its size, counted first: grown by doubling, the largest ones
+  // (the edges' records, the points) would hold up to three times that for a moment, at the
+  // pipeline's peak.
   VoronoiSkeleton s;
+  std::size_t groupCount = 0;
+  for (std::uint32_t c = 0; c < n; ++c)
+  {
+    groupCount += inner.inner[c] && groups.Find(c) == c ? 1 : 0;
+  }
+  s.points.reserve(3 * groupCount);
+  s.radii.reserve(groupCount);
   std::vector<std::uint32_t> vertexOf(n, DelaunayCells::Infinite);
   for (std::uint32_t c = 0; c < n; ++c)
   {
@@ -252,19 +263,31 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
     }
     vertexOf[c] = vertexOf[root];
   }
+  groups = DisjointSets(0);
   // Edges: dual to the facets between two inner cells with different vertices.
   struct EdgeRecord
   {
     std::array<std::uint32_t, 2> pair;
     std::array<std::uint32_t, 3> facet;
   };
+  auto isEdge = [&](std::uint32_t c, std::uint32_t m)
+  { return inner.IsInner(m) && c < m && vertexOf[c] != vertexOf[m]; };
+  std::size_t recordCount = 0;
+  for (std::uint32_t c = 0; c < n; ++c)
+  {
+    for (int k = 0; inner.inner[c] && k < 4; ++k)
+    {
+      recordCount += isEdge(c, cells.neighbours[4 * c + k]) ? 1 : 0;
+    }
+  }
   std::vector<EdgeRecord> records;
+  records.reserve(recordCount);
   for (std::uint32_t c = 0; c < n; ++c)
   {
     for (int k = 0; inner.inner[c] && k < 4; ++k)
     {
       const std::uint32_t m = cells.neighbours[4 * c + k];
-      if (inner.IsInner(m) && c < m && vertexOf[c] != vertexOf[m])
+      if (isEdge(c, m))
       {
         const std::uint32_t * v = &cells.vertices[4 * c];
         records.push_back({ { std::min(vertexOf[c], vertexOf[m]), std::max(vertexOf[c], vertexOf[m]) },
@@ -276,6 +299,14 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
             records.end(),
             [](const EdgeRecord & x, const EdgeRecord & y)
             { return x.pair < y.pair || (x.pair == y.pair && x.facet < y.facet); });
+  std::size_t edgeCount = 0;
+  for (std::size_t i = 0; i < records.size(); ++i)
+  {
+    edgeCount += i == 0 || records[i].pair != records[i - 1].pair ? 1 : 0;
+  }
+  s.edges.reserve(edgeCount);
+  s.edgeLambda.reserve(edgeCount);
+  s.edgeAngle.reserve(edgeCount);
   for (std::size_t i = 0; i < records.size(); ++i)
   {
     if (i > 0 && records[i].pair == records[i - 1].pair)
@@ -297,6 +328,7 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
     }
     s.edgeAngle.push_back(angle.Degrees());
   }
+  FreeStorage(records);
   // Polygons: dual to the Delaunay edges whose cells are all inner.
   std::vector<std::uint32_t> ring, polygon;
   std::vector<std::uint8_t> walked(n, 0); // by cell: bit e, its local edge e has been walked
