@@ -122,6 +122,12 @@ VoronoiSkeleton PruneSkeleton(const VoronoiSkeleton & skeleton,
                               PruningScore score,
                               double threshold,
                               PruningStatistics * statistics = nullptr);
+/** The same pruning, in the arrays of a skeleton that is not needed afterwards: the same result,
+ * without a second skeleton in memory. */
+VoronoiSkeleton PruneSkeleton(VoronoiSkeleton && skeleton,
+                              PruningScore score,
+                              double threshold,
+                              PruningStatistics * statistics = nullptr);
 } // namespace dciso
 
 #endif

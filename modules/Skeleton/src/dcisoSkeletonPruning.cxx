@@ -80,7 +80,8 @@ public:
     }
   }
 
-  VoronoiSkeleton Run(PruningStatistics & statistics)
+  /** Runs the collapses; then the alive flags say what is left, for Compact or CompactInPlace. */
+  void Collapse(PruningStatistics & statistics)
   {
     // The first candidates go into one heap build, not one push each.
     std::vector<Entry> seeds;
@@ -119,7 +120,6 @@ public:
     FreeStorage(m_EdgeQueued);
     FreeStorage(m_EdgeUses);
     FreeStorage(m_VertexDegree);
-    return Compact();
   }
 
 private:
@@ -268,6 +268,7 @@ private:
     RemoveEdge(e, statistics);
   }
 
+public:
   VoronoiSkeleton Compact() const
   {
     VoronoiSkeleton out;
@@ -328,6 +329,77 @@ private:
     return out;
   }
 
+  /** Compact's result, built in the arrays of `s`, the skeleton this pruning ran on: each
+   * element moves to a place at or before its own, so no second skeleton is held (on bone at
+   * 256^3 the pruning keeps four fifths of a skeleton of 1.6 GB). */
+  void CompactInPlace(VoronoiSkeleton & s) const
+  {
+    if (&s != &m_S)
+    {
+      throw std::logic_error("CompactInPlace runs on the pruned skeleton itself");
+    }
+    std::vector<std::uint32_t> newId(s.NumberOfVertices(), 0);
+    std::size_t kept = 0;
+    for (std::uint32_t v = 0; v < newId.size(); ++v)
+    {
+      if (m_VertexAlive[v])
+      {
+        newId[v] = static_cast<std::uint32_t>(kept);
+        std::copy_n(s.points.begin() + 3 * std::ptrdiff_t(v), 3, s.points.begin() + 3 * std::ptrdiff_t(kept));
+        s.radii[kept++] = s.radii[v];
+      }
+    }
+    Truncate(s.points, 3 * kept);
+    Truncate(s.radii, kept);
+    kept = 0;
+    for (std::uint32_t e = 0; e < m_EdgeAlive.size(); ++e)
+    {
+      if (m_EdgeAlive[e])
+      {
+        s.edges[kept] = { newId[s.edges[e][0]], newId[s.edges[e][1]] };
+        s.edgeLambda[kept] = s.edgeLambda[e];
+        s.edgeAngle[kept++] = s.edgeAngle[e];
+      }
+    }
+    Truncate(s.edges, kept);
+    Truncate(s.edgeLambda, kept);
+    Truncate(s.edgeAngle, kept);
+    kept = 0;
+    std::uint64_t corner = 0, begin = s.polygonOffsets[0];
+    for (std::uint32_t f = 0; f < m_PolygonAlive.size(); ++f)
+    {
+      const std::uint64_t end = s.polygonOffsets[f + 1]; // read before kept + 1 <= f + 1 is written
+      if (m_PolygonAlive[f])
+      {
+        for (std::uint64_t k = begin; k < end; ++k)
+        {
+          s.polygonVertices[corner++] = newId[s.polygonVertices[k]];
+        }
+        s.polygonOffsets[kept + 1] = corner;
+        s.polygonGenerators[kept] = s.polygonGenerators[f];
+        s.polygonLambda[kept] = s.polygonLambda[f];
+        s.polygonAngle[kept++] = s.polygonAngle[f];
+      }
+      begin = end;
+    }
+    Truncate(s.polygonVertices, corner);
+    Truncate(s.polygonOffsets, kept + 1);
+    Truncate(s.polygonGenerators, kept);
+    Truncate(s.polygonLambda, kept);
+    Truncate(s.polygonAngle, kept);
+    s.IndexPolygonSides();
+    s.polygonSides.shrink_to_fit();
+  }
+
+private:
+  /** Resizes down and gives the rest of the storage back (one array's copy at a time). */
+  template<typename V>
+  static void Truncate(V & v, std::size_t n)
+  {
+    v.resize(n);
+    v.shrink_to_fit();
+  }
+
   const VoronoiSkeleton & m_S;
   const double m_Threshold;
   const std::vector<double> & m_PolygonScore;
@@ -356,7 +428,21 @@ VoronoiSkeleton PruneSkeleton(const VoronoiSkeleton & skeleton,
 {
   PruningStatistics local;
   Pruning pruning(skeleton, score, threshold);
-  VoronoiSkeleton pruned = pruning.Run(statistics ? *statistics : local);
-  return pruned;
+  pruning.Collapse(statistics ? *statistics : local);
+  return pruning.Compact();
+}
+
+VoronoiSkeleton PruneSkeleton(VoronoiSkeleton && skeleton,
+                              PruningScore score,
+                              double threshold,
+                              PruningStatistics * statistics)
+{
+  PruningStatistics local;
+  {
+    Pruning pruning(skeleton, score, threshold);
+    pruning.Collapse(statistics ? *statistics : local);
+    pruning.CompactInPlace(skeleton);
+  }
+  return std::move(skeleton);
 }
 } // namespace dciso

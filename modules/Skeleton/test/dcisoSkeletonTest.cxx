@@ -17,6 +17,8 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <string>
+#include <utility>
 
 namespace
 {
@@ -316,6 +318,41 @@ TEST(SkeletonPruning, CollapsesKeepTheHomotopyTypeWhereThresholdingAloneDoesNot)
   EXPECT_EQ(pruned.NumberOfPolygons() + statistics.removedPolygons, k.NumberOfPolygons());
   EXPECT_EQ(pruned.NumberOfEdges() + statistics.removedEdges, k.NumberOfEdges());
   EXPECT_EQ(pruned.NumberOfVertices() + statistics.removedVertices, k.NumberOfVertices());
+}
+
+TEST(SkeletonPruning, InTheSkeletonsOwnArraysGivesTheSameSkeletonAsACopy)
+{
+  // The in-place compaction (a skeleton handed over with std::move) moves every element forward
+  // in its own arrays; it must give the out-of-place result, array for array, whether the pruning
+  // removes little or most of the skeleton.
+  for (const auto & entry : Corpus())
+  {
+    if (entry.name != "bone" && entry.name != "integer ties" && entry.name != "noise")
+      continue;
+    const Stages s = RunStages(entry, ConnectednessPair::Pair6_18);
+    for (const double threshold : { 0.3, 1.0, 3.0 })
+    {
+      SCOPED_TRACE(entry.name + " lambda " + std::to_string(threshold));
+      dciso::PruningStatistics copied, moved;
+      const auto a = dciso::PruneSkeleton(s.skeleton, dciso::PruningScore::Lambda, threshold, &copied);
+      dciso::VoronoiSkeleton handedOver = s.skeleton;
+      const auto b = dciso::PruneSkeleton(std::move(handedOver), dciso::PruningScore::Lambda, threshold, &moved);
+      EXPECT_GT(copied.removedPolygons, 0u);
+      EXPECT_EQ(copied.removedPolygons, moved.removedPolygons);
+      EXPECT_EQ(copied.removedVertices, moved.removedVertices);
+      EXPECT_EQ(a.points, b.points);
+      EXPECT_EQ(a.radii, b.radii);
+      EXPECT_EQ(a.edges, b.edges);
+      EXPECT_EQ(a.edgeLambda, b.edgeLambda);
+      EXPECT_EQ(a.edgeAngle, b.edgeAngle);
+      EXPECT_EQ(a.polygonOffsets, b.polygonOffsets);
+      EXPECT_EQ(a.polygonVertices, b.polygonVertices);
+      EXPECT_EQ(a.polygonSides, b.polygonSides);
+      EXPECT_EQ(a.polygonGenerators, b.polygonGenerators);
+      EXPECT_EQ(a.polygonLambda, b.polygonLambda);
+      EXPECT_EQ(a.polygonAngle, b.polygonAngle);
+    }
+  }
 }
 
 // Every member compiles.
