@@ -137,8 +137,10 @@ bool OnOuterSide(const std::array<std::uint32_t, 4> & cell, int k, const std::ui
 }
 
 /** A cell's info() while ExportInnerCells classifies: bit k says that its facet k is a surface
- * facet, the bits from SideShift up its side. */
+ * facet, two bits from SideShift its side, and the Spread bit that its side has been passed on to
+ * its neighbours. */
 constexpr int SideShift = 4;
+constexpr std::uint32_t Spread = 1u << 6;
 enum : std::uint32_t
 {
   Unknown = 0,
@@ -158,7 +160,7 @@ public:
   {
   }
 
-  static std::uint32_t Side(CellHandle c) { return c->info() >> SideShift; }
+  static std::uint32_t Side(CellHandle c) { return c->info() >> SideShift & 3u; }
   static bool IsSurfaceFacet(CellHandle c, int k) { return (c->info() >> k & 1u) != 0; }
 
   /** Seeds from both sides of every surface facet: a flood from the infinite cell alone would call
@@ -196,7 +198,9 @@ public:
   }
 
   /** The cells beyond a convex hull facet that is not a surface facet are outer; then each side
-   * floods its region without crossing a surface facet. */
+   * floods its region without crossing a surface facet. The flood starts from one labelled cell
+   * at a time, so that its stack holds the cells reached through other cells only: pushing every
+   * seed (the cells along the surface) would hold about one handle per surface triangle. */
   void Flood()
   {
     for (const CellHandle c : m_Triangulation.finite_cell_handles())
@@ -209,25 +213,18 @@ public:
         }
       }
     }
-    while (!m_Stack.empty())
+    for (const CellHandle seed : m_Triangulation.finite_cell_handles())
     {
-      const CellHandle c = m_Stack.back();
-      m_Stack.pop_back();
-      for (int k = 0; k < 4; ++k)
+      if (Side(seed) == Unknown || (seed->info() & Spread) != 0)
       {
-        if (IsSurfaceFacet(c, k))
-        {
-          continue;
-        }
-        const CellHandle m = c->neighbor(k);
-        if (!m_Triangulation.is_infinite(m))
-        {
-          Assign(m, Side(c));
-        }
-        else
-        {
-          m_Counts.conflicts += Side(c) == Inner ? 1 : 0;
-        }
+        continue;
+      }
+      m_Stack.push_back(seed);
+      while (!m_Stack.empty())
+      {
+        const CellHandle c = m_Stack.back();
+        m_Stack.pop_back();
+        SpreadSide(c);
       }
     }
     FreeStorage(m_Stack);
@@ -257,17 +254,39 @@ public:
   }
 
 private:
-  void Assign(CellHandle c, std::uint32_t side)
+  /** Gives an unlabelled cell its side (and a labelled one a conflict if the sides differ). The
+   * cells labelled after the seeds go on the stack, to spread their side in turn. */
+  bool Assign(CellHandle c, std::uint32_t side)
   {
     const std::uint32_t now = Side(c);
     if (now == Unknown)
     {
       c->info() |= side << SideShift;
-      m_Stack.push_back(c);
+      return true;
     }
-    else if (now != side)
+    m_Counts.conflicts += now != side ? 1 : 0;
+    return false;
+  }
+
+  /** Passes the side of `c` on across its facets that are not surface facets, once per cell. */
+  void SpreadSide(CellHandle c)
+  {
+    c->info() |= Spread;
+    for (int k = 0; k < 4; ++k)
     {
-      ++m_Counts.conflicts;
+      if (IsSurfaceFacet(c, k))
+      {
+        continue;
+      }
+      const CellHandle m = c->neighbor(k);
+      if (m_Triangulation.is_infinite(m))
+      {
+        m_Counts.conflicts += Side(c) == Inner ? 1 : 0;
+      }
+      else if (Assign(m, Side(c)))
+      {
+        m_Stack.push_back(m);
+      }
     }
   }
 
