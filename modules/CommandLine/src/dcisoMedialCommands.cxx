@@ -284,15 +284,14 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
   MedialResults r;
   r.log = stage.log;
   std::shared_ptr<const InnerCells> inner = RunVolumeStage(stage, r, wanted);
-  // The surface's points and triangles, for the skeleton and for the surface's measures (the
-  // tetrahedra's volume is checked against them). The measures come last, when the least is held.
-  MeshArrays arrays = ToArrays(stage.mesh);
-  auto measureSurface = [&]
+  // The surface's measures (the tetrahedra's volume is checked against them) and its points for
+  // the skeleton, once the triangulation is freed: next to it they would raise the peak.
+  std::vector<double> points;
   {
+    MeshArrays arrays = ToArrays(stage.mesh);
     r.surface = AnalyzeSurfaceMesh(arrays.points, arrays.triangles);
-    FreeStorage(arrays.points);
-    FreeStorage(arrays.triangles);
-  };
+    points = std::move(arrays.points);
+  }
   if (wanted.afterVolume)
   {
     wanted.afterVolume(r.log);
@@ -303,12 +302,12 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
   }
   if (!wanted.skeleton && !wanted.thickness)
   {
-    measureSurface();
     return r;
   }
   auto start = std::chrono::steady_clock::now();
-  VoronoiSkeleton skeleton = BuildVoronoiSkeleton(*inner, arrays.points.data());
+  VoronoiSkeleton skeleton = BuildVoronoiSkeleton(*inner, points.data());
   inner.reset();
+  FreeStorage(points);
   r.skeletonCounts = SkeletonCounts(skeleton);
   r.unprunedPolygons = skeleton.NumberOfPolygons();
   r.log.Mark("skeleton", start);
@@ -327,8 +326,8 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
     }
   }
   start = std::chrono::steady_clock::now();
-  r.pruned =
-    pruning.enabled ? PruneSkeleton(skeleton, pruning.score, pruning.threshold, &r.pruning) : std::move(skeleton);
+  r.pruned = pruning.enabled ? PruneSkeleton(std::move(skeleton), pruning.score, pruning.threshold, &r.pruning)
+                             : std::move(skeleton);
   skeleton = {};
   r.log.Mark("pruning", start);
   if (wanted.thickness)
@@ -339,7 +338,6 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
       CompareReconstruction(RasterizeMedialBalls(r.pruned, stage.grid, stage.inner, stage.threads), stage.inner);
     r.log.Mark("reconstruction", start);
   }
-  measureSurface();
   return r;
 }
 
