@@ -60,32 +60,6 @@ double Interpolate(const ImageType * image, const std::array<double, 3> & x)
   return value;
 }
 
-double InnerCellsVolume(const InnerCells & inner, const double * points)
-{
-  double sum = 0;
-  for (std::size_t c = 0; c < inner.cells.NumberOfCells(); ++c)
-  {
-    if (!inner.inner[c])
-    {
-      continue;
-    }
-    const std::uint32_t * v = &inner.cells.vertices[4 * c];
-    const double * p = &points[3 * v[0]];
-    double e[3][3];
-    for (int k = 0; k < 3; ++k)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        e[k][a] = points[3 * v[k + 1] + a] - p[a];
-      }
-    }
-    sum += (e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) - e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-            e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0])) /
-           6.0;
-  }
-  return sum;
-}
-
 void DescribeSurface(SkeletonRun & run,
                      const std::vector<double> & points,
                      const std::vector<std::uint32_t> & triangles)

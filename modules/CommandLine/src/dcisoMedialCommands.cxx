@@ -10,7 +10,7 @@
 #include "dcisoSurfaceStage.h"
 #include "dcisoThicknessImage.h"
 #include "dcisoVoronoiSkeleton.h"
-#include "itkInnerDelaunayTetrahedraFilter.h"
+#include "dcisoInnerCells.h"
 
 #include <itkImage.h>
 #include <itkImageFileWriter.h>
@@ -34,20 +34,6 @@ namespace dciso::cli
 {
 namespace
 {
-/** The inner tetrahedra of the stage's surface, on its own triangulation, which the filter frees
- * once the cells are classified, as flat arrays only (the stages after it read those, and
- * WriteTetrahedra writes them). */
-itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::Pointer InnerTetrahedra(SurfaceStage & stage)
-{
-  auto volume = itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::New();
-  volume->SetInput(stage.mesh);
-  volume->SetDelaunayTriangulation(std::move(stage.delaunay)); // the stage keeps no reference
-  volume->ReleaseDelaunayTriangulationOn();
-  volume->BuildTetrahedronCellsOff(); // written from the flat arrays
-  volume->Update();
-  return volume;
-}
-
 /** How the skeleton is pruned: by lambda (mm), by angle (degrees), or not at all. Without a
  * threshold given, the default lambda, capped by the object's mean thickness once it is known. */
 struct Pruning
@@ -246,34 +232,55 @@ void ReportThickness(const MedialResults & r, nlohmann::json & j)
 }
 
 /** What a command computes beyond the surface, where the tetrahedra go as soon as they exist
- * (they are released before the skeleton is built), and what is done with the surface mesh once
- * the triangulation is freed. */
+ * (they are released before the skeleton is built), and what is done with the surface once the
+ * triangulation is freed. */
 struct Wanted
 {
   bool skeleton{ false }, thickness{ false };
-  /** Gets the mesh of the points and the cells. */
+  /** Gets a mesh of the surface's points (no cells) and the inner cells. */
   std::function<void(const SurfaceMesh *, const InnerCells &)> writeVolume;
-  /** Runs after the volume stage, with the surface mesh still there: `run` writes it here, where
-   * its conversion to VTK no longer adds to the triangulation's memory. */
-  std::function<void(StageLog &)> afterVolume;
-  /** The command reads nothing more from the surface mesh: it is released after the volume stage
-   * (at about 200 bytes per vertex, ITK's cells, it would sit through the skeleton's build). */
+  /** Runs after the volume stage with the surface's points (no cells if releaseSurface) and its
+   * triangles: `run` writes it here, where its conversion to VTK no longer adds to the
+   * triangulation's memory. */
+  std::function<void(StageLog &, const SurfaceMesh *, const std::vector<std::uint32_t> &)> afterVolume;
+  /** The command reads nothing more from the surface's ITK mesh: its cells (about 80 bytes per
+   * triangle, 200 per vertex) are released before the classification, the volume stage's peak. */
   bool releaseSurface{ false };
 };
 
-/** The tetrahedra, written as soon as they exist and released before the skeleton. */
-std::shared_ptr<const InnerCells> RunVolumeStage(SurfaceStage & stage, MedialResults & r, const Wanted & wanted)
+/** The surface's points as a mesh without cells (the points container is shared, not copied). */
+SurfaceMesh::Pointer PointsOnly(const SurfaceMesh * mesh)
+{
+  auto points = SurfaceMesh::New();
+  points->SetPoints(const_cast<SurfaceMesh::PointsContainer *>(mesh->GetPoints()));
+  return points;
+}
+
+/** The inner tetrahedra of the stage's surface on its own triangulation, which is freed once the
+ * cells are classified, as flat arrays only (the stages after it read those, and WriteTetrahedra
+ * writes them): itk::InnerDelaunayTetrahedraFilter's computation, on the surface's flat arrays, so
+ * that ITK's triangle cells can go first. Written as soon as they exist. */
+std::shared_ptr<const InnerCells> RunVolumeStage(SurfaceStage & stage,
+                                                 MedialResults & r,
+                                                 const Wanted & wanted,
+                                                 MeshArrays & surface)
 {
   auto start = std::chrono::steady_clock::now();
-  auto volume = InnerTetrahedra(stage);
-  r.tetrahedra = volume->GetNumberOfInnerTetrahedra();
-  r.tetrahedraVolume = volume->GetVolume();
-  auto inner = volume->GetInnerCells();
+  surface = ToArrays(stage.mesh);
+  const SurfaceMesh::Pointer points = PointsOnly(stage.mesh);
+  if (wanted.releaseSurface)
+  {
+    stage.mesh = points;
+  }
+  std::shared_ptr<const InnerCells> inner = ComputeInnerTetrahedra(
+    std::move(stage.delaunay), surface.triangles.data(), surface.triangles.size() / 3, surface.points.data());
+  r.tetrahedra = inner->numberOfInnerCells;
+  r.tetrahedraVolume = InnerCellsVolume(*inner, surface.points.data());
   r.log.Mark("volume", start);
   if (wanted.writeVolume)
   {
     start = std::chrono::steady_clock::now();
-    wanted.writeVolume(volume->GetOutput(), *inner);
+    wanted.writeVolume(points, *inner);
     r.log.Mark("write_volume", start);
   }
   return inner;
@@ -283,19 +290,16 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
 {
   MedialResults r;
   r.log = stage.log;
-  std::shared_ptr<const InnerCells> inner = RunVolumeStage(stage, r, wanted);
-  // The surface's measures (the tetrahedra's volume is checked against them) and its points for
-  // the skeleton, once the triangulation is freed: next to it they would raise the peak.
-  std::vector<double> points;
-  {
-    MeshArrays arrays = ToArrays(stage.mesh);
-    r.surface = AnalyzeSurfaceMesh(arrays.points, arrays.triangles);
-    points = std::move(arrays.points);
-  }
+  // The surface as flat arrays: its measures (the tetrahedra's volume is checked against them),
+  // its triangles for afterVolume, its points for the skeleton.
+  MeshArrays surface;
+  std::shared_ptr<const InnerCells> inner = RunVolumeStage(stage, r, wanted, surface);
+  r.surface = AnalyzeSurfaceMesh(surface.points, surface.triangles);
   if (wanted.afterVolume)
   {
-    wanted.afterVolume(r.log);
+    wanted.afterVolume(r.log, stage.mesh, surface.triangles);
   }
+  FreeStorage(surface.triangles);
   if (wanted.releaseSurface)
   {
     stage.mesh = nullptr;
@@ -305,9 +309,9 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
     return r;
   }
   auto start = std::chrono::steady_clock::now();
-  VoronoiSkeleton skeleton = BuildVoronoiSkeleton(*inner, points.data());
+  VoronoiSkeleton skeleton = BuildVoronoiSkeleton(*inner, surface.points.data());
   inner.reset();
-  FreeStorage(points);
+  FreeStorage(surface.points);
   r.skeletonCounts = SkeletonCounts(skeleton);
   r.unprunedPolygons = skeleton.NumberOfPolygons();
   r.log.Mark("skeleton", start);
@@ -518,10 +522,10 @@ int RunAll(const std::vector<std::string> & argv)
   wanted.skeleton = wanted.thickness = true;
   wanted.writeVolume = [&](const SurfaceMesh * points, const InnerCells & cells)
   { WriteTetrahedra(points, cells.cells.vertices.data(), cells.cells.NumberOfCells(), (dir / "volume.vtu").string()); };
-  wanted.afterVolume = [&](StageLog & log)
+  wanted.afterVolume = [&](StageLog & log, const SurfaceMesh * points, const std::vector<std::uint32_t> & triangles)
   {
     const auto start = std::chrono::steady_clock::now();
-    WriteMesh(stage.mesh, (dir / "surface.vtp").string());
+    WriteTriangles(points, triangles.data(), triangles.size() / 3, (dir / "surface.vtp").string());
     log.Mark("write_surface", start);
   };
   wanted.releaseSurface = true;

@@ -305,6 +305,11 @@ TEST(CommandLine, VolumeSkeletonThicknessAndRunWriteTheirFilesAndReports)
   {
     EXPECT_TRUE(fs::exists(Scratch() / "out" / file)) << file;
   }
+  // `run` writes its surface from flat arrays, once ITK's cells are released: the same file as
+  // `dciso surface`, which writes them.
+  const Result s = RunDciso("surface " + common + " -o " + P("t-surface.vtp"));
+  ASSERT_EQ(s.exitCode, 0) << s.err;
+  EXPECT_EQ(Slurp(Scratch() / "out" / "surface.vtp"), Slurp(P("t-surface.vtp")));
   const auto report = nlohmann::json::parse(Slurp(Scratch() / "out" / "report.json"));
   EXPECT_EQ(report["pruned_skeleton"], skeleton["pruned_skeleton"]);
   EXPECT_EQ(report["tetrahedra"], volume["tetrahedra"]);

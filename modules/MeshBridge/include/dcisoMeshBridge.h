@@ -45,6 +45,15 @@ void WriteTetrahedra(const OutputMesh * points,
                      std::size_t numberOfCells,
                      const std::string & path);
 
+/** Writes triangles given as flat vertex ids (three per triangle, ids of the points of `points`,
+ * whose cells are not read) in any format of SupportedMeshExtensions, atomically: the file
+ * WriteMesh writes for the same triangles as itk::TriangleCell cells, without ITK's cells in
+ * memory (about 80 bytes each). Throws as WriteMesh. */
+void WriteTriangles(const OutputMesh * points,
+                    const std::uint32_t * vertices,
+                    std::size_t numberOfTriangles,
+                    const std::string & path);
+
 /** Reads a mesh written by WriteMesh (or any file of those formats). */
 OutputMesh::Pointer ReadMesh(const std::string & path);
 

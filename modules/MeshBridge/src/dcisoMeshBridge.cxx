@@ -27,7 +27,9 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 #include <vtkXMLWriter.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -222,6 +224,109 @@ int WriteXml(vtkXMLWriter * writer, const char * file)
 }
 } // namespace
 
+namespace
+{
+/** The unstructured grid of `points` (and their point data) with cells of `corners` vertices of
+ * VTK type `type`, from flat vertex ids: what ToUnstructuredGrid builds from ITK's cells. */
+vtkSmartPointer<vtkUnstructuredGrid> FlatGrid(const OutputMesh * points,
+                                              const std::uint32_t * vertices,
+                                              std::size_t numberOfCells,
+                                              int corners,
+                                              int type)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(ToVtkPoints(points));
+  grid->AllocateExact(static_cast<vtkIdType>(numberOfCells), corners * static_cast<vtkIdType>(numberOfCells));
+  vtkIdType ids[4];
+  for (std::size_t c = 0; c < numberOfCells; ++c)
+  {
+    std::copy_n(vertices + corners * c, corners, ids);
+    grid->InsertNextCell(type, corners, ids);
+  }
+  AddPointData(points, "PointData", grid);
+  return grid;
+}
+
+/** Throws unless WriteMesh knows the format of `path`; returns its extension. */
+std::string MeshExtension(const std::string & path)
+{
+  const std::string ext = LowerCaseExtension(path);
+  const auto & known = SupportedMeshExtensions();
+  if (std::find(known.begin(), known.end(), ext) == known.end())
+  {
+    throw WriteError(path, "unknown mesh format '" + ext + "' (use .vtp, .vtu, .vtk, .obj, .ply, .stl or .off)");
+  }
+  return ext;
+}
+
+/** Writes `poly` to `file` in a surface format (any of SupportedMeshExtensions but .vtu); 1 if
+ * the writer succeeded (the formats of dcisoMeshFormats.h throw instead). */
+int WritePolyDataAs(vtkPolyData * poly, const std::string & ext, const char * file)
+{
+  if (ext == ".vtp")
+  {
+    auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    writer->SetInputData(poly);
+    return WriteXml(writer, file);
+  }
+  if (ext == ".vtk")
+  {
+    auto writer = vtkSmartPointer<vtkPolyDataWriter>::New();
+    writer->SetInputData(poly);
+    writer->SetFileName(file);
+    writer->SetFileTypeToBinary();
+    return writer->Write();
+  }
+  if (ext == ".stl")
+  {
+    auto writer = vtkSmartPointer<vtkSTLWriter>::New();
+    writer->SetInputData(poly);
+    writer->SetFileName(file);
+    writer->SetFileTypeToBinary();
+    return writer->Write();
+  }
+  if (ext == ".obj")
+  {
+    formats::WriteObj(poly, file);
+  }
+  else if (ext == ".ply")
+  {
+    formats::WritePly(poly, file);
+  }
+  else
+  {
+    formats::WriteOff(poly, file);
+  }
+  return 1;
+}
+
+/** Writes an unstructured grid as .vtu or a polydata in its format, atomically. */
+void WriteAtomically(const std::string & path,
+                     const std::string & ext,
+                     const std::function<vtkSmartPointer<vtkUnstructuredGrid>()> & grid,
+                     const std::function<vtkSmartPointer<vtkPolyData>()> & poly)
+{
+  AtomicOutput output(path);
+  const char * file = output.TemporaryPath().c_str();
+  int ok = 1;
+  if (ext == ".vtu")
+  {
+    auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+    writer->SetInputData(grid());
+    ok = WriteXml(writer, file);
+  }
+  else
+  {
+    ok = WritePolyDataAs(poly(), ext, file);
+  }
+  if (ok != 1)
+  {
+    throw WriteError(path, "VTK could not write the file");
+  }
+  output.Commit();
+}
+} // namespace
+
 void WriteTetrahedra(const OutputMesh * points,
                      const std::uint32_t * vertices,
                      std::size_t numberOfCells,
@@ -231,23 +336,33 @@ void WriteTetrahedra(const OutputMesh * points,
   {
     throw WriteError(path, "tetrahedra are written as .vtu");
   }
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->SetPoints(ToVtkPoints(points));
-  grid->AllocateExact(static_cast<vtkIdType>(numberOfCells), 4 * static_cast<vtkIdType>(numberOfCells));
-  for (std::size_t c = 0; c < numberOfCells; ++c)
+  WriteAtomically(
+    path, ".vtu", [&] { return FlatGrid(points, vertices, numberOfCells, 4, VTK_TETRA); }, nullptr);
+}
+
+void WriteTriangles(const OutputMesh * points,
+                    const std::uint32_t * vertices,
+                    std::size_t numberOfTriangles,
+                    const std::string & path)
+{
+  const std::string ext = MeshExtension(path);
+  auto poly = [&]
   {
-    const vtkIdType ids[4]{ vertices[4 * c], vertices[4 * c + 1], vertices[4 * c + 2], vertices[4 * c + 3] };
-    grid->InsertNextCell(VTK_TETRA, 4, ids);
-  }
-  AddPointData(points, "PointData", grid);
-  AtomicOutput output(path);
-  auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
-  writer->SetInputData(grid);
-  if (WriteXml(writer, output.TemporaryPath().c_str()) != 1)
-  {
-    throw WriteError(path, "VTK could not write the file");
-  }
-  output.Commit();
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    out->SetPoints(ToVtkPoints(points));
+    auto polys = vtkSmartPointer<vtkCellArray>::New();
+    polys->AllocateExact(static_cast<vtkIdType>(numberOfTriangles), 3 * static_cast<vtkIdType>(numberOfTriangles));
+    for (std::size_t t = 0; t < numberOfTriangles; ++t)
+    {
+      const vtkIdType ids[3]{ vertices[3 * t], vertices[3 * t + 1], vertices[3 * t + 2] };
+      polys->InsertNextCell(3, ids);
+    }
+    out->SetPolys(polys);
+    AddPointData(points, "PointData", out);
+    return out;
+  };
+  WriteAtomically(
+    path, ext, [&] { return FlatGrid(points, vertices, numberOfTriangles, 3, VTK_TRIANGLE); }, poly);
 }
 
 const std::vector<std::string> & SupportedMeshExtensions()
@@ -258,65 +373,11 @@ const std::vector<std::string> & SupportedMeshExtensions()
 
 void WriteMesh(const OutputMesh * mesh, const std::string & path, const std::string & pointDataName)
 {
-  const std::string ext = LowerCaseExtension(path);
-  const auto & known = SupportedMeshExtensions();
-  if (std::find(known.begin(), known.end(), ext) == known.end())
-  {
-    throw WriteError(path, "unknown mesh format '" + ext + "' (use .vtp, .vtu, .vtk, .obj, .ply, .stl or .off)");
-  }
-  AtomicOutput output(path);
-  const char * file = output.TemporaryPath().c_str();
-  int ok = 1;
-  auto writeXml = [&](auto & writer) { return WriteXml(writer, file); };
-  if (ext == ".vtu")
-  {
-    auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
-    writer->SetInputData(ToUnstructuredGrid(mesh, pointDataName));
-    ok = writeXml(writer);
-  }
-  else
-  {
-    auto poly = ToPolyData(mesh, pointDataName);
-    if (ext == ".vtp")
-    {
-      auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-      writer->SetInputData(poly);
-      ok = writeXml(writer);
-    }
-    else if (ext == ".vtk")
-    {
-      auto writer = vtkSmartPointer<vtkPolyDataWriter>::New();
-      writer->SetInputData(poly);
-      writer->SetFileName(file);
-      writer->SetFileTypeToBinary();
-      ok = writer->Write();
-    }
-    else if (ext == ".obj")
-    {
-      formats::WriteObj(poly, file);
-    }
-    else if (ext == ".ply")
-    {
-      formats::WritePly(poly, file);
-    }
-    else if (ext == ".stl")
-    {
-      auto writer = vtkSmartPointer<vtkSTLWriter>::New();
-      writer->SetInputData(poly);
-      writer->SetFileName(file);
-      writer->SetFileTypeToBinary();
-      ok = writer->Write();
-    }
-    else
-    {
-      formats::WriteOff(poly, file);
-    }
-  }
-  if (ok != 1)
-  {
-    throw WriteError(path, "VTK could not write the file");
-  }
-  output.Commit();
+  WriteAtomically(
+    path,
+    MeshExtension(path),
+    [&] { return ToUnstructuredGrid(mesh, pointDataName); },
+    [&] { return ToPolyData(mesh, pointDataName); });
 }
 
 OutputMesh::Pointer ReadMesh(const std::string & path)

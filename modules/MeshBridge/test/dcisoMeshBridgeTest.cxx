@@ -48,6 +48,13 @@ OutputMesh::Pointer Octahedron()
   return mesh;
 }
 
+/** A file's bytes. */
+std::string Bytes(const std::string & path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 /** Triangles as cyclically canonical triples of rounded coordinates: independent of point order. */
 std::multiset<std::vector<long long>> Geometry(const OutputMesh * mesh, double resolution)
 {
@@ -127,13 +134,8 @@ TEST(MeshBridge, TetrahedraFromFlatIdsWriteTheFileTheirItkCellsWrite)
   const std::string fromCells = (dir / "cells.vtu").string(), fromFlat = (dir / "flat.vtu").string();
   dciso::WriteMesh(cells, fromCells);
   dciso::WriteTetrahedra(points, flat.data(), 4, fromFlat);
-  auto bytes = [](const std::string & path)
-  {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  EXPECT_GT(bytes(fromFlat).size(), 0u);
-  EXPECT_EQ(bytes(fromFlat), bytes(fromCells));
+  EXPECT_GT(Bytes(fromFlat).size(), 0u);
+  EXPECT_EQ(Bytes(fromFlat), Bytes(fromCells));
   const auto back = dciso::ReadMesh(fromFlat);
   ASSERT_EQ(back->GetNumberOfCells(), 4u);
   std::vector<std::uint32_t> ids;
@@ -144,6 +146,37 @@ TEST(MeshBridge, TetrahedraFromFlatIdsWriteTheFileTheirItkCellsWrite)
   EXPECT_EQ(ids, flat);
   EXPECT_THROW(dciso::WriteTetrahedra(points, flat.data(), 4, (dir / "flat.vtp").string()), std::runtime_error);
   EXPECT_FALSE(fs::exists(dir / "flat.vtp"));
+}
+
+TEST(MeshBridge, TrianglesFromFlatIdsWriteTheFileTheirItkCellsWrite)
+{
+  // What `dciso run` does with the surface once ITK's cells are released: in every format, the
+  // same bytes as WriteMesh writes from itk::TriangleCell cells, point data included.
+  const fs::path dir = fs::temp_directory_path() / "dciso-meshbridge-triangles";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto cells = Octahedron();
+  auto points = OutputMesh::New();
+  points->SetPoints(cells->GetPoints());
+  points->SetPointData(cells->GetPointData());
+  std::vector<std::uint32_t> flat;
+  for (auto it = cells->GetCells()->Begin(); it != cells->GetCells()->End(); ++it)
+  {
+    flat.insert(flat.end(), it.Value()->PointIdsBegin(), it.Value()->PointIdsEnd());
+  }
+  ASSERT_EQ(flat.size(), 24u);
+  for (const std::string & ext : dciso::SupportedMeshExtensions())
+  {
+    SCOPED_TRACE(ext);
+    const std::string fromCells = (dir / ("cells" + ext)).string(), fromFlat = (dir / ("flat" + ext)).string();
+    dciso::WriteMesh(cells, fromCells);
+    dciso::WriteTriangles(points, flat.data(), 8, fromFlat);
+    EXPECT_GT(Bytes(fromFlat).size(), 0u);
+    EXPECT_EQ(Bytes(fromFlat), Bytes(fromCells));
+  }
+  EXPECT_EQ(Geometry(dciso::ReadMesh((dir / "flat.vtp").string()), 1e-9), Geometry(cells, 1e-9));
+  EXPECT_THROW(dciso::WriteTriangles(points, flat.data(), 8, (dir / "flat.xyz").string()), std::runtime_error);
+  EXPECT_FALSE(fs::exists(dir / "flat.xyz"));
 }
 
 TEST(MeshBridge, FailedWritesLeaveNoFile)

@@ -61,6 +61,19 @@ std::shared_ptr<InnerCells> ClassifyInnerCells(const DelaunayTriangulation & del
  * as before). The skeleton needs no other cell. Call it before ComputeCellGeometry, which then computes the geometry of
  * the inner cells only. */
 void KeepOnlyInnerCells(InnerCells & cells);
+
+/** The whole classification of a conforming surface given as flat arrays (`triangles`: three point
+ * ids each; `points`: x, y, z per point id, the triangulation's vertex i being point i), for
+ * itk::InnerDelaunayTetrahedraFilter and for callers that hold no ITK mesh: ClassifyInnerCells,
+ * then the triangulation is let go (freed here if this was its last owner: hand it over with
+ * std::move), then KeepOnlyInnerCells and ComputeCellGeometry. Throws as ClassifyInnerCells. */
+std::shared_ptr<InnerCells> ComputeInnerTetrahedra(std::shared_ptr<const DelaunayTriangulation> delaunay,
+                                                   const std::uint32_t * triangles,
+                                                   std::size_t numberOfTriangles,
+                                                   const double * points);
+
+/** The sum of the inner cells' signed volumes, over `points` (x, y, z per vertex id). */
+double InnerCellsVolume(const InnerCells & inner, const double * points);
 } // namespace dciso
 
 #endif

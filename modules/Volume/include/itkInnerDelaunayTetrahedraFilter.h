@@ -31,7 +31,9 @@ namespace itk
  * count: the inner cells are not defined then, and the filter does not guess.
  *
  * GetInnerCells hands the inner cells on to the skeleton (never triangulate again); the outer
- * ones are counted, never exported (see ClassifyInnerCells).
+ * ones are counted, never exported (see ClassifyInnerCells). The computation is
+ * dciso::ComputeInnerTetrahedra's, on the input's flat arrays, for callers that hold none of ITK's
+ * cells.
  *
  * \ingroup DcisoVolume
  */
@@ -61,9 +63,10 @@ public:
     return m_DelaunayTriangulation;
   }
 
-  /** Drop the reference to the triangulation once the cells are classified (default off): the
-   * triangulation, most of the memory at this stage, is then freed before the tetrahedra are built
-   * if nothing else holds it. A later update needs SetDelaunayTriangulation again. */
+  /** Drop the reference to the triangulation at the update (default off): the triangulation, most
+   * of the memory at this stage, is then freed once the cells are classified (or the
+   * classification failed) if nothing else holds it. A later update needs SetDelaunayTriangulation
+   * again. */
   itkSetMacro(ReleaseDelaunayTriangulation, bool);
   itkGetConstMacro(ReleaseDelaunayTriangulation, bool);
   itkBooleanMacro(ReleaseDelaunayTriangulation);
@@ -96,8 +99,6 @@ private:
   static std::vector<std::uint32_t> SurfaceTriangles(const MeshType * input);
   /** The output mesh: the input's points, and the inner cells as tetrahedra if asked for. */
   void MakeOutput(const MeshType * input);
-  /** The sum of the inner cells' signed volumes, over `points` (x, y, z per vertex id). */
-  static double TotalVolume(const dciso::InnerCells & inner, const double * points);
 
   std::shared_ptr<const dciso::DelaunayTriangulation> m_DelaunayTriangulation;
   bool m_ReleaseDelaunayTriangulation{ false };

@@ -31,32 +31,27 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
   std::shared_ptr<dciso::InnerCells> classified;
   {
     const std::vector<std::uint32_t> triangles = SurfaceTriangles(input);
+    std::vector<double> points;
+    points.reserve(3 * input->GetNumberOfPoints());
+    for (auto it = input->GetPoints()->Begin(); it != input->GetPoints()->End(); ++it)
+    {
+      points.insert(points.end(), { it.Value()[0], it.Value()[1], it.Value()[2] });
+    }
+    std::shared_ptr<const dciso::DelaunayTriangulation> delaunay = m_DelaunayTriangulation;
+    if (m_ReleaseDelaunayTriangulation)
+    {
+      m_DelaunayTriangulation.reset(); // freed once classified, if nothing else holds it
+    }
     try
     {
-      classified = dciso::ClassifyInnerCells(*m_DelaunayTriangulation, triangles.data(), triangles.size() / 3);
+      classified =
+        dciso::ComputeInnerTetrahedra(std::move(delaunay), triangles.data(), triangles.size() / 3, points.data());
     }
     catch (const std::exception & e)
     {
       itkExceptionMacro(<< e.what());
     }
-  }
-  if (m_ReleaseDelaunayTriangulation)
-  {
-    m_DelaunayTriangulation.reset();
-  }
-  dciso::KeepOnlyInnerCells(*classified);
-  {
-    std::vector<double> flat;
-    flat.reserve(3 * input->GetNumberOfPoints());
-    for (auto it = input->GetPoints()->Begin(); it != input->GetPoints()->End(); ++it)
-    {
-      for (unsigned a = 0; a < 3; ++a)
-      {
-        flat.push_back(it.Value()[a]);
-      }
-    }
-    dciso::ComputeCellGeometry(classified->cells, flat.data(), classified->inner.data());
-    m_Volume = TotalVolume(*classified, flat.data());
+    m_Volume = dciso::InnerCellsVolume(*classified, points.data());
   }
   m_InnerCells = classified;
   m_NumberOfInnerTetrahedra = classified->numberOfInnerCells;
@@ -118,34 +113,6 @@ void InnerDelaunayTetrahedraFilter<TMesh>::MakeOutput(const MeshType * input)
     dciso::SetCellBlock(output, cells.GetPointer());
   }
   dciso::MarkOutputBuffered(output);
-}
-
-template<typename TMesh>
-double InnerDelaunayTetrahedraFilter<TMesh>::TotalVolume(const dciso::InnerCells & inner, const double * points)
-{
-  double volume = 0.0;
-  for (std::size_t c = 0; c < inner.cells.NumberOfCells(); ++c)
-  {
-    if (!inner.inner[c])
-    {
-      continue;
-    }
-    const std::uint32_t * v = &inner.cells.vertices[4 * c];
-    const double * p0 = points + 3 * std::size_t(v[0]);
-    double e[3][3];
-    for (int k = 0; k < 3; ++k)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        e[k][a] = points[3 * std::size_t(v[k + 1]) + a] - p0[a];
-      }
-    }
-    const double(&a)[3] = e[0], (&b)[3] = e[1], (&d)[3] = e[2];
-    volume +=
-      (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) + a[2] * (b[0] * d[1] - b[1] * d[0])) /
-      6.0;
-  }
-  return volume;
 }
 
 template<typename TMesh>

@@ -163,4 +163,43 @@ void KeepOnlyInnerCells(InnerCells & r)
   r.inner.assign(kept, 1);
   r.inner.shrink_to_fit();
 }
+
+std::shared_ptr<InnerCells> ComputeInnerTetrahedra(std::shared_ptr<const DelaunayTriangulation> delaunay,
+                                                   const std::uint32_t * triangles,
+                                                   std::size_t numberOfTriangles,
+                                                   const double * points)
+{
+  std::shared_ptr<InnerCells> inner = ClassifyInnerCells(*delaunay, triangles, numberOfTriangles);
+  delaunay.reset(); // most of this stage's memory, if this was the last owner
+  KeepOnlyInnerCells(*inner);
+  ComputeCellGeometry(inner->cells, points, inner->inner.data());
+  return inner;
+}
+
+double InnerCellsVolume(const InnerCells & inner, const double * points)
+{
+  double volume = 0.0;
+  for (std::size_t c = 0; c < inner.cells.NumberOfCells(); ++c)
+  {
+    if (!inner.inner[c])
+    {
+      continue;
+    }
+    const std::uint32_t * v = &inner.cells.vertices[4 * c];
+    const double * p0 = points + 3 * std::size_t(v[0]);
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        e[k][a] = points[3 * std::size_t(v[k + 1]) + a] - p0[a];
+      }
+    }
+    const double(&a)[3] = e[0], (&b)[3] = e[1], (&d)[3] = e[2];
+    volume +=
+      (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) + a[2] * (b[0] * d[1] - b[1] * d[0])) /
+      6.0;
+  }
+  return volume;
+}
 } // namespace dciso
