@@ -21,10 +21,9 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataWriter.h>
 #include <vtkSmartPointer.h>
-#include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -109,6 +108,9 @@ void WriteSkeleton(const VoronoiSkeleton & s, const std::string & path)
   lambda->SetName("lambda");
   angle->SetName("angle");
   const std::vector<char> bounds = s.BoundingEdges();
+  const auto dangling = static_cast<vtkIdType>(std::count(bounds.begin(), bounds.end(), 0));
+  lines->AllocateExact(dangling, 2 * dangling);
+  polys->AllocateExact(static_cast<vtkIdType>(s.NumberOfPolygons()), static_cast<vtkIdType>(s.polygonVertices.size()));
   for (std::size_t e = 0; e < s.NumberOfEdges(); ++e)
   {
     if (!bounds[e])
@@ -132,29 +134,7 @@ void WriteSkeleton(const VoronoiSkeleton & s, const std::string & path)
   poly->SetPolys(polys);
   poly->GetCellData()->AddArray(lambda);
   poly->GetCellData()->AddArray(angle);
-  AtomicOutput output(path);
-  int ok = 0;
-  if (LowerCaseExtension(path) == ".vtk")
-  {
-    auto writer = vtkSmartPointer<vtkPolyDataWriter>::New();
-    writer->SetInputData(poly);
-    writer->SetFileName(output.TemporaryPath().c_str());
-    writer->SetFileTypeToBinary();
-    ok = writer->Write();
-  }
-  else
-  {
-    auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-    writer->SetInputData(poly);
-    writer->SetFileName(output.TemporaryPath().c_str());
-    writer->SetDataModeToAppended();
-    ok = writer->Write();
-  }
-  if (ok != 1)
-  {
-    throw std::runtime_error("cannot write skeleton '" + path + "': VTK could not write the file");
-  }
-  output.Commit();
+  WritePolyData(poly, path);
 }
 
 void WriteThicknessImage(const SurfaceStage & stage, const MedialBallRaster & raster, const std::string & path)

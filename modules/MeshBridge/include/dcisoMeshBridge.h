@@ -54,6 +54,11 @@ void WriteTriangles(const OutputMesh * points,
                     std::size_t numberOfTriangles,
                     const std::string & path);
 
+/** Writes a vtkPolyData (any cells, point and cell data) in the format its extension names, any
+ * of SupportedMeshExtensions but .vtu, atomically and with the XML writers' settings of WriteMesh
+ * (zlib at level 1). Throws as WriteMesh. */
+void WritePolyData(vtkPolyData * poly, const std::string & path);
+
 /** Reads a mesh written by WriteMesh (or any file of those formats). */
 OutputMesh::Pointer ReadMesh(const std::string & path);
 

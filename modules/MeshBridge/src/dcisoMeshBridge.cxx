@@ -365,6 +365,16 @@ void WriteTriangles(const OutputMesh * points,
     path, ext, [&] { return FlatGrid(points, vertices, numberOfTriangles, 3, VTK_TRIANGLE); }, poly);
 }
 
+void WritePolyData(vtkPolyData * poly, const std::string & path)
+{
+  const std::string ext = MeshExtension(path);
+  if (ext == ".vtu")
+  {
+    throw WriteError(path, "a polydata is written as .vtp, .vtk, .obj, .ply, .stl or .off");
+  }
+  WriteAtomically(path, ext, nullptr, [&] { return vtkSmartPointer<vtkPolyData>(poly); });
+}
+
 const std::vector<std::string> & SupportedMeshExtensions()
 {
   static const std::vector<std::string> extensions{ ".vtp", ".vtu", ".vtk", ".obj", ".ply", ".stl", ".off" };

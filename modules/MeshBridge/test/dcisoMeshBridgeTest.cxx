@@ -2,11 +2,18 @@
 
 #include <itkTetrahedronCell.h>
 #include <itkTriangleCell.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataReader.h>
+#include <vtkXMLPolyDataReader.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -177,6 +184,63 @@ TEST(MeshBridge, TrianglesFromFlatIdsWriteTheFileTheirItkCellsWrite)
   EXPECT_EQ(Geometry(dciso::ReadMesh((dir / "flat.vtp").string()), 1e-9), Geometry(cells, 1e-9));
   EXPECT_THROW(dciso::WriteTriangles(points, flat.data(), 8, (dir / "flat.xyz").string()), std::runtime_error);
   EXPECT_FALSE(fs::exists(dir / "flat.xyz"));
+}
+
+TEST(MeshBridge, PolyDataKeepsItsLinesPolygonsAndCellData)
+{
+  // How `dciso skeleton` writes: polygons and dangling edges with a score per cell.
+  const fs::path dir = fs::temp_directory_path() / "dciso-meshbridge-polydata";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  for (const auto & p : { std::array<double, 3>{ 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0.5 }, { 2, 2, 2 } })
+  {
+    points->InsertNextPoint(p.data());
+  }
+  poly->SetPoints(points);
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType line[2]{ 2, 4 };
+  lines->InsertNextCell(2, line);
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType quad[4]{ 0, 1, 2, 3 };
+  polys->InsertNextCell(4, quad);
+  poly->SetLines(lines);
+  poly->SetPolys(polys);
+  auto score = vtkSmartPointer<vtkDoubleArray>::New();
+  score->SetName("lambda");
+  score->InsertNextValue(0.25); // the line (VTK orders cell data as vertices, lines, polygons)
+  score->InsertNextValue(1.5);
+  poly->GetCellData()->AddArray(score);
+  for (const char * ext : { ".vtp", ".vtk" })
+  {
+    const std::string path = (dir / (std::string("k") + ext)).string();
+    dciso::WritePolyData(poly, path);
+    vtkSmartPointer<vtkPolyData> back;
+    if (std::string(ext) == ".vtp")
+    {
+      auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+      reader->SetFileName(path.c_str());
+      reader->Update();
+      back = reader->GetOutput();
+    }
+    else
+    {
+      auto reader = vtkSmartPointer<vtkPolyDataReader>::New();
+      reader->SetFileName(path.c_str());
+      reader->Update();
+      back = reader->GetOutput();
+    }
+    ASSERT_EQ(back->GetNumberOfPoints(), 5) << ext;
+    EXPECT_EQ(back->GetNumberOfLines(), 1) << ext;
+    EXPECT_EQ(back->GetNumberOfPolys(), 1) << ext;
+    vtkDataArray * lambda = back->GetCellData()->GetArray("lambda");
+    ASSERT_NE(lambda, nullptr) << ext;
+    EXPECT_EQ(lambda->GetTuple1(0), 0.25) << ext;
+    EXPECT_EQ(lambda->GetTuple1(1), 1.5) << ext;
+  }
+  EXPECT_THROW(dciso::WritePolyData(poly, (dir / "k.vtu").string()), std::runtime_error);
+  EXPECT_FALSE(fs::exists(dir / "k.vtu"));
 }
 
 TEST(MeshBridge, FailedWritesLeaveNoFile)
