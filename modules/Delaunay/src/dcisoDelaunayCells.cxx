@@ -171,10 +171,7 @@ public:
     std::vector<std::uint8_t> sidesFound(n, 0);
     for (const CellHandle c : m_Triangulation.finite_cell_handles())
     {
-      c->info() = 0;
-    }
-    for (const CellHandle c : m_Triangulation.finite_cell_handles())
-    {
+      c->info() = 0; // this loop changes no other cell's info()
       const std::array<std::uint32_t, 4> v{
         c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()
       };
@@ -203,16 +200,19 @@ public:
    * seed (the cells along the surface) would hold about one handle per surface triangle. */
   void Flood()
   {
-    for (const CellHandle c : m_Triangulation.finite_cell_handles())
+    // The hull facets, from the infinite cells (one per hull facet), rather than from the four
+    // neighbours of every finite cell (a cache miss each, for a few hull cells).
+    std::vector<CellHandle> infinite;
+    m_Triangulation.incident_cells(m_Triangulation.infinite_vertex(), std::back_inserter(infinite));
+    for (const CellHandle outside : infinite)
     {
-      for (int k = 0; k < 4; ++k)
+      const CellHandle c = outside->neighbor(outside->index(m_Triangulation.infinite_vertex()));
+      if (!IsSurfaceFacet(c, c->index(outside)))
       {
-        if (!IsSurfaceFacet(c, k) && m_Triangulation.is_infinite(c->neighbor(k)))
-        {
-          Assign(c, Outer);
-        }
+        Assign(c, Outer);
       }
     }
+    FreeStorage(infinite);
     for (const CellHandle seed : m_Triangulation.finite_cell_handles())
     {
       if (Side(seed) == Unknown || (seed->info() & Spread) != 0)
