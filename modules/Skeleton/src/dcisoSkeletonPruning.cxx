@@ -83,7 +83,7 @@ public:
   /** Runs the collapses; then the alive flags say what is left, for Compact or CompactInPlace. */
   void Collapse(PruningStatistics & statistics)
   {
-    // The first candidates go into one heap build, not one push each.
+    // The first candidates are gathered here, then sorted (see below), not pushed one by one.
     std::vector<Entry> seeds;
     m_Seeds = &seeds;
     for (std::uint32_t f = 0; f < m_S.NumberOfPolygons(); ++f)
@@ -95,11 +95,25 @@ public:
       OfferEdge(e);
     }
     m_Seeds = nullptr;
-    m_Queue = Queue(std::greater<Entry>(), std::move(seeds));
-    while (!m_Queue.empty())
+    // The seeds are sorted once and read in order; what the collapses offer goes into the heap.
+    // Each step takes the smaller of the two fronts: the heap's order over all of them (a
+    // candidate is in one place at a time, so no two entries are equal), without sifting millions
+    // of seeds through a heap, a cache miss per level.
+    std::sort(seeds.begin(), seeds.end());
+    std::size_t nextSeed = 0;
+    while (nextSeed < seeds.size() || !m_Queue.empty())
     {
-      const auto [score, kind, id] = m_Queue.top();
-      m_Queue.pop();
+      Entry entry;
+      if (m_Queue.empty() || (nextSeed < seeds.size() && seeds[nextSeed] < m_Queue.top()))
+      {
+        entry = seeds[nextSeed++];
+      }
+      else
+      {
+        entry = m_Queue.top();
+        m_Queue.pop();
+      }
+      const auto [score, kind, id] = entry;
       if (kind == Kind::Polygon)
       {
         m_PolygonQueued[id] = 0;
@@ -113,6 +127,7 @@ public:
     }
     // The pruned skeleton is built next to the whole one, at the pipeline's peak: only the flags
     // of what is alive are needed for it.
+    FreeStorage(seeds);
     m_Queue = Queue();
     m_EdgePolygons = Incidence();
     m_VertexEdges = Incidence();
@@ -200,6 +215,16 @@ private:
     }
   }
 
+  /** OfferPolygon for an alive polygon known to have a free edge. */
+  void OfferFreePolygon(std::uint32_t f)
+  {
+    if (!m_PolygonQueued[f] && m_PolygonScore[f] < m_Threshold)
+    {
+      m_PolygonQueued[f] = 1;
+      Push(m_PolygonScore[f], Kind::Polygon, f);
+    }
+  }
+
   void OfferEdge(std::uint32_t e)
   {
     if (!m_EdgeQueued[e] && m_EdgeAlive[e] && m_EdgeUses[e] == 0 && m_EdgeScore[e] < m_Threshold && FreeEnd(e) >= 0)
@@ -243,12 +268,23 @@ private:
     for (std::uint64_t k = begin; k < end; ++k)
     {
       const std::uint32_t e = m_S.polygonSides[k];
-      if (m_EdgeAlive[e])
+      if (!m_EdgeAlive[e])
       {
-        // The polygon left on a side that is free now, or the side dangles.
-        m_EdgePolygons.ForEach(e, [&](std::uint32_t g) { OfferPolygon(g); });
-        OfferEdge(e);
+        continue;
       }
+      if (m_EdgeUses[e] == 1)
+      {
+        // The polygon left on this side has a free edge now. Only here can a polygon gain one
+        // (an alive polygon never loses one), so every other polygon with a free edge and a score
+        // under the threshold is queued already: no other polygon needs a look.
+        m_EdgePolygons.ForEach(e,
+                               [&](std::uint32_t g)
+                               {
+                                 if (m_PolygonAlive[g])
+                                   OfferFreePolygon(g);
+                               });
+      }
+      OfferEdge(e); // the side may dangle now
     }
   }
 
@@ -288,6 +324,7 @@ public:
     out.edgeLambda.reserve(edges);
     out.edgeAngle.reserve(edges);
     out.polygonVertices.reserve(corners);
+    out.polygonSides.reserve(corners);
     out.polygonOffsets.reserve(polygons + 1);
     out.polygonGenerators.reserve(polygons);
     out.polygonLambda.reserve(polygons);
@@ -302,10 +339,12 @@ public:
         out.radii.push_back(m_S.radii[v]);
       }
     }
+    std::vector<std::uint32_t> newEdge(m_S.NumberOfEdges(), 0);
     for (std::uint32_t e = 0; e < m_S.NumberOfEdges(); ++e)
     {
       if (m_EdgeAlive[e])
       {
+        newEdge[e] = static_cast<std::uint32_t>(out.edges.size());
         out.edges.push_back({ newId[m_S.edges[e][0]], newId[m_S.edges[e][1]] });
         out.edgeLambda.push_back(m_S.edgeLambda[e]);
         out.edgeAngle.push_back(m_S.edgeAngle[e]);
@@ -318,6 +357,7 @@ public:
         for (std::uint64_t k = m_S.polygonOffsets[f]; k < m_S.polygonOffsets[f + 1]; ++k)
         {
           out.polygonVertices.push_back(newId[m_S.polygonVertices[k]]);
+          out.polygonSides.push_back(newEdge[m_S.polygonSides[k]]);
         }
         out.polygonOffsets.push_back(out.polygonVertices.size());
         out.polygonGenerators.push_back(m_S.polygonGenerators[f]);
@@ -325,7 +365,8 @@ public:
         out.polygonAngle.push_back(m_S.polygonAngle[f]);
       }
     }
-    out.IndexPolygonSides();
+    // The sides are renumbered, not searched again (IndexPolygonSides: a few seconds at 256^3):
+    // the kept edges keep their order, so a side's edge is the same pair of vertices.
     return out;
   }
 
@@ -352,10 +393,12 @@ public:
     Truncate(s.points, 3 * kept);
     Truncate(s.radii, kept);
     kept = 0;
+    std::vector<std::uint32_t> newEdge(s.NumberOfEdges(), 0);
     for (std::uint32_t e = 0; e < m_EdgeAlive.size(); ++e)
     {
       if (m_EdgeAlive[e])
       {
+        newEdge[e] = static_cast<std::uint32_t>(kept);
         s.edges[kept] = { newId[s.edges[e][0]], newId[s.edges[e][1]] };
         s.edgeLambda[kept] = s.edgeLambda[e];
         s.edgeAngle[kept++] = s.edgeAngle[e];
@@ -373,6 +416,7 @@ public:
       {
         for (std::uint64_t k = begin; k < end; ++k)
         {
+          s.polygonSides[corner] = newEdge[s.polygonSides[k]]; // as in Compact
           s.polygonVertices[corner++] = newId[s.polygonVertices[k]];
         }
         s.polygonOffsets[kept + 1] = corner;
@@ -383,12 +427,11 @@ public:
       begin = end;
     }
     Truncate(s.polygonVertices, corner);
+    Truncate(s.polygonSides, corner);
     Truncate(s.polygonOffsets, kept + 1);
     Truncate(s.polygonGenerators, kept);
     Truncate(s.polygonLambda, kept);
     Truncate(s.polygonAngle, kept);
-    s.IndexPolygonSides();
-    s.polygonSides.shrink_to_fit();
   }
 
 private:

@@ -351,6 +351,10 @@ TEST(SkeletonPruning, InTheSkeletonsOwnArraysGivesTheSameSkeletonAsACopy)
       EXPECT_EQ(a.polygonGenerators, b.polygonGenerators);
       EXPECT_EQ(a.polygonLambda, b.polygonLambda);
       EXPECT_EQ(a.polygonAngle, b.polygonAngle);
+      // The sides are renumbered in the compaction, not searched: a fresh index must agree.
+      dciso::VoronoiSkeleton indexed = b;
+      indexed.IndexPolygonSides();
+      EXPECT_EQ(indexed.polygonSides, b.polygonSides);
     }
   }
 }
