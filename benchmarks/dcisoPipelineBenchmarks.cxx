@@ -1,7 +1,9 @@
 // The whole pipeline, each stage timed, against CGAL's build of the triangulation of the same
 // surface vertices in the same run: the conforming surface (which builds and keeps its own
 // triangulation), the inner tetrahedra, the Voronoi skeleton, the local thickness, the pruning
-// (the default, capped by the mean thickness) and the union-of-balls reconstruction.
+// (the default, capped by the mean thickness) and the union-of-balls reconstruction. The stages
+// run as `dciso run` runs them: the tetrahedra as flat cells (no ITK cells), the pruning in the
+// skeleton's own arrays.
 // Rows: Pipeline/<phantom>/n:<size>.
 #include "dcisoBenchmarkSupport.h"
 
@@ -10,6 +12,8 @@
 #include "dcisoVoronoiSkeleton.h"
 #include "itkDelaunayConformingIsoSurfaceFilter.h"
 #include "itkInnerDelaunayTetrahedraFilter.h"
+
+#include <utility>
 
 namespace dciso::bench
 {
@@ -50,17 +54,18 @@ void BM_Pipeline(benchmark::State & state, Phantom phantom)
     auto tetrahedra = itk::InnerDelaunayTetrahedraFilter<SurfaceMesh>::New();
     tetrahedra->SetInput(surface->GetOutput());
     tetrahedra->SetDelaunayTriangulation(surface->GetDelaunayTriangulation());
+    tetrahedra->BuildTetrahedronCellsOff(); // as `dciso run`: the stages after it read the flat cells
     tetrahedra->Update();
     volume = SecondsSince(start);
     start = std::chrono::steady_clock::now();
-    const auto k = BuildVoronoiSkeleton(*tetrahedra->GetInnerCells(), points.data());
+    auto k = BuildVoronoiSkeleton(*tetrahedra->GetInnerCells(), points.data());
     skeleton = SecondsSince(start);
     start = std::chrono::steady_clock::now();
     const auto raster = RasterizeMedialBalls(k, grid, inner);
     const double mean = SummarizeThickness(raster, inner).mean;
     thickness = SecondsSince(start);
     start = std::chrono::steady_clock::now();
-    const auto pruned = PruneSkeleton(k, PruningScore::Lambda, DefaultPruningLambda(1.0, mean));
+    const auto pruned = PruneSkeleton(std::move(k), PruningScore::Lambda, DefaultPruningLambda(1.0, mean)); // in place
     pruning = SecondsSince(start);
     start = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(CompareReconstruction(RasterizeMedialBalls(pruned, grid, inner), inner).both);
