@@ -62,21 +62,23 @@ public:
     {
       throw std::logic_error("the skeleton's polygon sides are not indexed (IndexPolygonSides)");
     }
-    m_PolygonAlive.assign(s.NumberOfPolygons(), 1);
-    m_EdgeAlive.assign(s.NumberOfEdges(), 1);
-    m_VertexAlive.assign(s.NumberOfVertices(), 1);
-    m_PolygonQueued.assign(s.NumberOfPolygons(), 0);
-    m_EdgeQueued.assign(s.NumberOfEdges(), 0);
-    m_EdgeUses.assign(s.NumberOfEdges(), 0);
-    m_VertexDegree.assign(s.NumberOfVertices(), 0);
+    m_Polygon.assign(s.NumberOfPolygons(), Alive);
+    m_Edge.assign(s.NumberOfEdges(), Alive);
+    m_Vertex.assign(s.NumberOfVertices(), Alive);
     for (const std::uint32_t edge : s.polygonSides)
     {
-      ++m_EdgeUses[edge];
+      ++m_Edge[edge]; // its uses, in the low bits
     }
     for (const auto & e : s.edges)
     {
-      ++m_VertexDegree[e[0]];
-      ++m_VertexDegree[e[1]];
+      ++m_Vertex[e[0]]; // its degree
+      ++m_Vertex[e[1]];
+    }
+    const auto fits = [](const std::vector<std::uint32_t> & state)
+    { return std::all_of(state.begin(), state.end(), [](std::uint32_t x) { return (x & Queued) == 0; }); };
+    if (!fits(m_Edge) || !fits(m_Vertex))
+    {
+      throw std::length_error("a skeleton edge or vertex has more incidences than the pruning counts");
     }
   }
 
@@ -116,12 +118,12 @@ public:
       const auto [score, kind, id] = entry;
       if (kind == Kind::Polygon)
       {
-        m_PolygonQueued[id] = 0;
+        m_Polygon[id] &= ~Queued;
         CollapsePolygon(id, statistics);
       }
       else
       {
-        m_EdgeQueued[id] = 0;
+        m_Edge[id] &= ~Queued;
         CollapseEdge(id, statistics);
       }
     }
@@ -131,10 +133,15 @@ public:
     m_Queue = Queue();
     m_EdgePolygons = Incidence();
     m_VertexEdges = Incidence();
-    FreeStorage(m_PolygonQueued);
-    FreeStorage(m_EdgeQueued);
-    FreeStorage(m_EdgeUses);
-    FreeStorage(m_VertexDegree);
+    const auto aliveFlags = [](std::vector<std::uint32_t> & state, std::vector<char> & alive)
+    {
+      alive.resize(state.size());
+      std::transform(state.begin(), state.end(), alive.begin(), [](std::uint32_t x) { return char((x & Alive) != 0); });
+      FreeStorage(state);
+    };
+    aliveFlags(m_Polygon, m_PolygonAlive);
+    aliveFlags(m_Edge, m_EdgeAlive);
+    aliveFlags(m_Vertex, m_VertexAlive);
   }
 
 private:
@@ -171,7 +178,7 @@ private:
   {
     for (std::uint64_t k = m_S.polygonOffsets[f]; k < m_S.polygonOffsets[f + 1]; ++k)
     {
-      if (m_EdgeUses[m_S.polygonSides[k]] == 1)
+      if (Count(m_Edge[m_S.polygonSides[k]]) == 1)
       {
         return m_S.polygonSides[k];
       }
@@ -184,7 +191,7 @@ private:
   {
     for (const std::uint32_t v : m_S.edges[e])
     {
-      if (m_VertexDegree[v] == 1)
+      if (Count(m_Vertex[v]) == 1)
       {
         return v;
       }
@@ -208,9 +215,9 @@ private:
 
   void OfferPolygon(std::uint32_t f)
   {
-    if (!m_PolygonQueued[f] && m_PolygonAlive[f] && m_PolygonScore[f] < m_Threshold && FreeEdge(f) >= 0)
+    if ((m_Polygon[f] & (Alive | Queued)) == Alive && m_PolygonScore[f] < m_Threshold && FreeEdge(f) >= 0)
     {
-      m_PolygonQueued[f] = 1;
+      m_Polygon[f] |= Queued;
       Push(m_PolygonScore[f], Kind::Polygon, f);
     }
   }
@@ -218,29 +225,30 @@ private:
   /** OfferPolygon for an alive polygon known to have a free edge. */
   void OfferFreePolygon(std::uint32_t f)
   {
-    if (!m_PolygonQueued[f] && m_PolygonScore[f] < m_Threshold)
+    if ((m_Polygon[f] & Queued) == 0 && m_PolygonScore[f] < m_Threshold)
     {
-      m_PolygonQueued[f] = 1;
+      m_Polygon[f] |= Queued;
       Push(m_PolygonScore[f], Kind::Polygon, f);
     }
   }
 
   void OfferEdge(std::uint32_t e)
   {
-    if (!m_EdgeQueued[e] && m_EdgeAlive[e] && m_EdgeUses[e] == 0 && m_EdgeScore[e] < m_Threshold && FreeEnd(e) >= 0)
+    // Alive, not queued and no polygon on it, in one read.
+    if (m_Edge[e] == Alive && m_EdgeScore[e] < m_Threshold && FreeEnd(e) >= 0)
     {
-      m_EdgeQueued[e] = 1;
+      m_Edge[e] |= Queued;
       Push(m_EdgeScore[e], Kind::Edge, e);
     }
   }
 
   void RemoveEdge(std::uint32_t e, PruningStatistics & statistics)
   {
-    m_EdgeAlive[e] = 0;
+    m_Edge[e] &= ~Alive;
     ++statistics.removedEdges;
     for (const std::uint32_t v : m_S.edges[e])
     {
-      --m_VertexDegree[v];
+      --m_Vertex[v];
       // An edge at v may now have a free end.
       m_VertexEdges.ForEach(v, [&](std::uint32_t other) { OfferEdge(other); });
     }
@@ -248,7 +256,7 @@ private:
 
   void CollapsePolygon(std::uint32_t f, PruningStatistics & statistics)
   {
-    if (!m_PolygonAlive[f])
+    if ((m_Polygon[f] & Alive) == 0)
     {
       return;
     }
@@ -257,22 +265,22 @@ private:
     {
       return; // it had a free edge when offered; another collapse took it
     }
-    m_PolygonAlive[f] = 0;
+    m_Polygon[f] &= ~Alive;
     ++statistics.removedPolygons;
     const std::uint64_t begin = m_S.polygonOffsets[f], end = m_S.polygonOffsets[f + 1];
     for (std::uint64_t k = begin; k < end; ++k)
     {
-      --m_EdgeUses[m_S.polygonSides[k]];
+      --m_Edge[m_S.polygonSides[k]];
     }
     RemoveEdge(static_cast<std::uint32_t>(free), statistics);
     for (std::uint64_t k = begin; k < end; ++k)
     {
       const std::uint32_t e = m_S.polygonSides[k];
-      if (!m_EdgeAlive[e])
+      if ((m_Edge[e] & Alive) == 0)
       {
         continue;
       }
-      if (m_EdgeUses[e] == 1)
+      if (Count(m_Edge[e]) == 1)
       {
         // The polygon left on this side has a free edge now. Only here can a polygon gain one
         // (an alive polygon never loses one), so every other polygon with a free edge and a score
@@ -280,7 +288,7 @@ private:
         m_EdgePolygons.ForEach(e,
                                [&](std::uint32_t g)
                                {
-                                 if (m_PolygonAlive[g])
+                                 if (m_Polygon[g] & Alive)
                                    OfferFreePolygon(g);
                                });
       }
@@ -290,7 +298,7 @@ private:
 
   void CollapseEdge(std::uint32_t e, PruningStatistics & statistics)
   {
-    if (!m_EdgeAlive[e] || m_EdgeUses[e] != 0)
+    if ((m_Edge[e] & Alive) == 0 || Count(m_Edge[e]) != 0)
     {
       return;
     }
@@ -299,7 +307,7 @@ private:
     {
       return;
     }
-    m_VertexAlive[end] = 0;
+    m_Vertex[end] &= ~Alive;
     ++statistics.removedVertices;
     RemoveEdge(e, statistics);
   }
@@ -449,9 +457,14 @@ private:
   const std::vector<double> & m_EdgeScore;
   Incidence m_EdgePolygons;
   Incidence m_VertexEdges;
+  /** While the collapses run, one word per element (the state a collapse reads, in one cache
+   * line): the Alive and Queued bits, and the count in the bits below (an edge's uses by
+   * polygons, a vertex's degree). Separate arrays of flags and counts took a cache miss each. */
+  static constexpr std::uint32_t Alive = 1u << 31, Queued = 1u << 30;
+  static std::uint32_t Count(std::uint32_t state) { return state & (Queued - 1); }
+  std::vector<std::uint32_t> m_Polygon, m_Edge, m_Vertex;
+  /** Then the flags of what is left, for the compaction. */
   std::vector<char> m_PolygonAlive, m_EdgeAlive, m_VertexAlive;
-  std::vector<char> m_PolygonQueued, m_EdgeQueued;
-  std::vector<std::uint32_t> m_EdgeUses, m_VertexDegree;
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
   Queue m_Queue;
   std::vector<Entry> * m_Seeds{ nullptr };
