@@ -249,8 +249,13 @@ private:
     for (const std::uint32_t v : m_S.edges[e])
     {
       --m_Vertex[v];
-      // An edge at v may now have a free end.
-      m_VertexEdges.ForEach(v, [&](std::uint32_t other) { OfferEdge(other); });
+      if (Count(m_Vertex[v]) == 1)
+      {
+        // The edge left at v has a free end now. Only here can an edge gain one (an alive edge
+        // never loses one), so the other candidates are queued already: no edge at a vertex of
+        // higher degree needs a look (they were most of the pruning's cache misses).
+        m_VertexEdges.ForEach(v, [&](std::uint32_t other) { OfferEdge(other); });
+      }
     }
   }
 
