@@ -13,40 +13,6 @@ namespace dciso
 {
 namespace
 {
-/** Compressed lists: the items of key k are items[offsets[k] .. offsets[k + 1]). */
-struct Incidence
-{
-  std::vector<std::uint64_t> offsets;
-  std::vector<std::uint32_t> items;
-
-  Incidence() = default;
-
-  /** forEachPair(f) calls f(key, item) for every pair, the same way each time: it is called twice
-   * (to count, then to fill), so that no list of the pairs is ever held. */
-  template<typename G>
-  Incidence(std::size_t keys, G && forEachPair)
-    : offsets(keys + 1, 0)
-  {
-    forEachPair([&](std::uint32_t key, std::uint32_t) { ++offsets[key + 1]; });
-    for (std::size_t k = 0; k < keys; ++k)
-    {
-      offsets[k + 1] += offsets[k];
-    }
-    items.resize(offsets[keys]);
-    std::vector<std::uint64_t> next(offsets.begin(), offsets.end() - 1);
-    forEachPair([&](std::uint32_t key, std::uint32_t item) { items[next[key]++] = item; });
-  }
-
-  template<typename F>
-  void ForEach(std::uint32_t key, F && f) const
-  {
-    for (std::uint64_t i = offsets[key]; i < offsets[key + 1]; ++i)
-    {
-      f(items[i]);
-    }
-  }
-};
-
 class Pruning
 {
 public:
@@ -55,27 +21,22 @@ public:
     , m_Threshold(threshold)
     , m_PolygonScore(score == PruningScore::Lambda ? s.polygonLambda : s.polygonAngle)
     , m_EdgeScore(score == PruningScore::Lambda ? s.edgeLambda : s.edgeAngle)
-    , m_EdgePolygons(SidePolygons(s))
-    , m_VertexEdges(EdgeEnds(s))
   {
     if (s.polygonSides.size() != s.polygonVertices.size())
     {
       throw std::logic_error("the skeleton's polygon sides are not indexed (IndexPolygonSides)");
     }
     m_Polygon.assign(s.NumberOfPolygons(), Alive);
-    m_Edge.assign(s.NumberOfEdges(), Alive);
-    m_Vertex.assign(s.NumberOfVertices(), Alive);
-    for (const std::uint32_t edge : s.polygonSides)
+    m_Edge.assign(s.NumberOfEdges(), { Alive, 0 });
+    m_Vertex.assign(s.NumberOfVertices(), { Alive, 0 });
+    s.ForEachPolygonSide([&](std::uint32_t f, std::uint32_t e) { m_Edge[e].Add(f); }); // its uses
+    for (std::uint32_t e = 0; e < s.NumberOfEdges(); ++e)
     {
-      ++m_Edge[edge]; // its uses, in the low bits
+      m_Vertex[s.edges[e][0]].Add(e); // its degree
+      m_Vertex[s.edges[e][1]].Add(e);
     }
-    for (const auto & e : s.edges)
-    {
-      ++m_Vertex[e[0]]; // its degree
-      ++m_Vertex[e[1]];
-    }
-    const auto fits = [](const std::vector<std::uint32_t> & state)
-    { return std::all_of(state.begin(), state.end(), [](std::uint32_t x) { return (x & Queued) == 0; }); };
+    const auto fits = [](const std::vector<Incidences> & state)
+    { return std::all_of(state.begin(), state.end(), [](const Incidences & x) { return (x.state & Queued) == 0; }); };
     if (!fits(m_Edge) || !fits(m_Vertex))
     {
       throw std::length_error("a skeleton edge or vertex has more incidences than the pruning counts");
@@ -123,7 +84,7 @@ public:
       }
       else
       {
-        m_Edge[id] &= ~Queued;
+        m_Edge[id].state &= ~Queued;
         CollapseEdge(id, statistics);
       }
     }
@@ -131,17 +92,16 @@ public:
     // of what is alive are needed for it.
     FreeStorage(seeds);
     m_Queue = Queue();
-    m_EdgePolygons = Incidence();
-    m_VertexEdges = Incidence();
-    const auto aliveFlags = [](std::vector<std::uint32_t> & state, std::vector<char> & alive)
+    const auto aliveFlags = [](auto & state, std::vector<char> & alive, auto && word)
     {
       alive.resize(state.size());
-      std::transform(state.begin(), state.end(), alive.begin(), [](std::uint32_t x) { return char((x & Alive) != 0); });
+      std::transform(
+        state.begin(), state.end(), alive.begin(), [&](const auto & x) { return char((word(x) & Alive) != 0); });
       FreeStorage(state);
     };
-    aliveFlags(m_Polygon, m_PolygonAlive);
-    aliveFlags(m_Edge, m_EdgeAlive);
-    aliveFlags(m_Vertex, m_VertexAlive);
+    aliveFlags(m_Polygon, m_PolygonAlive, [](std::uint32_t x) { return x; });
+    aliveFlags(m_Edge, m_EdgeAlive, [](const Incidences & x) { return x.state; });
+    aliveFlags(m_Vertex, m_VertexAlive, [](const Incidences & x) { return x.state; });
   }
 
 private:
@@ -152,33 +112,12 @@ private:
   };
   using Entry = std::tuple<double, Kind, std::uint32_t>;
 
-  /** The polygons at each edge: (edge, polygon) for each polygon side. */
-  static Incidence SidePolygons(const VoronoiSkeleton & s)
-  {
-    return Incidence(s.NumberOfEdges(),
-                     [&](auto && f) { s.ForEachPolygonSide([&](std::uint32_t p, std::uint32_t e) { f(e, p); }); });
-  }
-
-  /** The edges at each vertex. */
-  static Incidence EdgeEnds(const VoronoiSkeleton & s)
-  {
-    return Incidence(s.NumberOfVertices(),
-                     [&](auto && f)
-                     {
-                       for (std::uint32_t e = 0; e < s.NumberOfEdges(); ++e)
-                       {
-                         f(s.edges[e][0], e);
-                         f(s.edges[e][1], e);
-                       }
-                     });
-  }
-
   /** A side of polygon f that no other polygon bounds, or -1. */
   long long FreeEdge(std::uint32_t f) const
   {
     for (std::uint64_t k = m_S.polygonOffsets[f]; k < m_S.polygonOffsets[f + 1]; ++k)
     {
-      if (Count(m_Edge[m_S.polygonSides[k]]) == 1)
+      if (Count(m_Edge[m_S.polygonSides[k]].state) == 1)
       {
         return m_S.polygonSides[k];
       }
@@ -191,7 +130,7 @@ private:
   {
     for (const std::uint32_t v : m_S.edges[e])
     {
-      if (Count(m_Vertex[v]) == 1)
+      if (Count(m_Vertex[v].state) == 1)
       {
         return v;
       }
@@ -235,26 +174,26 @@ private:
   void OfferEdge(std::uint32_t e)
   {
     // Alive, not queued and no polygon on it, in one read.
-    if (m_Edge[e] == Alive && m_EdgeScore[e] < m_Threshold && FreeEnd(e) >= 0)
+    if (m_Edge[e].state == Alive && m_EdgeScore[e] < m_Threshold && FreeEnd(e) >= 0)
     {
-      m_Edge[e] |= Queued;
+      m_Edge[e].state |= Queued;
       Push(m_EdgeScore[e], Kind::Edge, e);
     }
   }
 
   void RemoveEdge(std::uint32_t e, PruningStatistics & statistics)
   {
-    m_Edge[e] &= ~Alive;
+    m_Edge[e].state &= ~Alive;
     ++statistics.removedEdges;
     for (const std::uint32_t v : m_S.edges[e])
     {
-      --m_Vertex[v];
-      if (Count(m_Vertex[v]) == 1)
+      m_Vertex[v].Remove(e);
+      if (Count(m_Vertex[v].state) == 1)
       {
         // The edge left at v has a free end now. Only here can an edge gain one (an alive edge
         // never loses one), so the other candidates are queued already: no edge at a vertex of
         // higher degree needs a look (they were most of the pruning's cache misses).
-        m_VertexEdges.ForEach(v, [&](std::uint32_t other) { OfferEdge(other); });
+        OfferEdge(m_Vertex[v].others);
       }
     }
   }
@@ -275,27 +214,22 @@ private:
     const std::uint64_t begin = m_S.polygonOffsets[f], end = m_S.polygonOffsets[f + 1];
     for (std::uint64_t k = begin; k < end; ++k)
     {
-      --m_Edge[m_S.polygonSides[k]];
+      m_Edge[m_S.polygonSides[k]].Remove(f);
     }
     RemoveEdge(static_cast<std::uint32_t>(free), statistics);
     for (std::uint64_t k = begin; k < end; ++k)
     {
       const std::uint32_t e = m_S.polygonSides[k];
-      if ((m_Edge[e] & Alive) == 0)
+      if ((m_Edge[e].state & Alive) == 0)
       {
         continue;
       }
-      if (Count(m_Edge[e]) == 1)
+      if (Count(m_Edge[e].state) == 1)
       {
         // The polygon left on this side has a free edge now. Only here can a polygon gain one
         // (an alive polygon never loses one), so every other polygon with a free edge and a score
         // under the threshold is queued already: no other polygon needs a look.
-        m_EdgePolygons.ForEach(e,
-                               [&](std::uint32_t g)
-                               {
-                                 if (m_Polygon[g] & Alive)
-                                   OfferFreePolygon(g);
-                               });
+        OfferFreePolygon(m_Edge[e].others);
       }
       OfferEdge(e); // the side may dangle now
     }
@@ -303,7 +237,7 @@ private:
 
   void CollapseEdge(std::uint32_t e, PruningStatistics & statistics)
   {
-    if ((m_Edge[e] & Alive) == 0 || Count(m_Edge[e]) != 0)
+    if ((m_Edge[e].state & Alive) == 0 || Count(m_Edge[e].state) != 0)
     {
       return;
     }
@@ -312,7 +246,7 @@ private:
     {
       return;
     }
-    m_Vertex[end] &= ~Alive;
+    m_Vertex[end].state &= ~Alive;
     ++statistics.removedVertices;
     RemoveEdge(e, statistics);
   }
@@ -460,14 +394,33 @@ private:
   const double m_Threshold;
   const std::vector<double> & m_PolygonScore;
   const std::vector<double> & m_EdgeScore;
-  Incidence m_EdgePolygons;
-  Incidence m_VertexEdges;
-  /** While the collapses run, one word per element (the state a collapse reads, in one cache
-   * line): the Alive and Queued bits, and the count in the bits below (an edge's uses by
-   * polygons, a vertex's degree). Separate arrays of flags and counts took a cache miss each. */
+  /** While the collapses run, one word per polygon, and per edge and vertex the state a collapse
+   * reads, in one cache line (separate arrays took a cache miss each). The word holds the Alive
+   * and Queued bits, and the count in the bits below: an edge's uses by polygon sides, a
+   * vertex's degree. */
   static constexpr std::uint32_t Alive = 1u << 31, Queued = 1u << 30;
   static std::uint32_t Count(std::uint32_t state) { return state & (Queued - 1); }
-  std::vector<std::uint32_t> m_Polygon, m_Edge, m_Vertex;
+  /** An edge's or a vertex's word, and the exclusive or of the ids of what is alive on it: the
+   * polygons on an edge's sides, once per side, or the edges at a vertex. When the count falls
+   * to one, `others` is the id of the one left, without a list of them all (the lists took a
+   * quarter of the pruning's time to build, and a cache miss each to read). */
+  struct Incidences
+  {
+    std::uint32_t state;
+    std::uint32_t others;
+    void Add(std::uint32_t id)
+    {
+      ++state;
+      others ^= id;
+    }
+    void Remove(std::uint32_t id)
+    {
+      --state;
+      others ^= id;
+    }
+  };
+  std::vector<std::uint32_t> m_Polygon;
+  std::vector<Incidences> m_Edge, m_Vertex;
   /** Then the flags of what is left, for the compaction. */
   std::vector<char> m_PolygonAlive, m_EdgeAlive, m_VertexAlive;
   using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
