@@ -58,15 +58,19 @@ void BM_Pipeline(benchmark::State & state, Phantom phantom)
     tetrahedra->Update();
     volume = SecondsSince(start);
     start = std::chrono::steady_clock::now();
-    auto k = BuildVoronoiSkeleton(*tetrahedra->GetInnerCells(), points.data());
+    // As `dciso run`: the angles are measured once pruned (by lambda), in the skeleton's time.
+    auto k = BuildVoronoiSkeleton(*tetrahedra->GetInnerCells(), points.data(), SkeletonAngles::Deferred);
     skeleton = SecondsSince(start);
     start = std::chrono::steady_clock::now();
     const auto raster = RasterizeMedialBalls(k, grid, inner);
     const double mean = SummarizeThickness(raster, inner).mean;
     thickness = SecondsSince(start);
     start = std::chrono::steady_clock::now();
-    const auto pruned = PruneSkeleton(std::move(k), PruningScore::Lambda, DefaultPruningLambda(1.0, mean)); // in place
+    auto pruned = PruneSkeleton(std::move(k), PruningScore::Lambda, DefaultPruningLambda(1.0, mean)); // in place
     pruning = SecondsSince(start);
+    start = std::chrono::steady_clock::now();
+    MeasureSkeletonAngles(pruned, points.data());
+    skeleton += SecondsSince(start);
     start = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(CompareReconstruction(RasterizeMedialBalls(pruned, grid, inner), inner).both);
     reconstruction = SecondsSince(start);

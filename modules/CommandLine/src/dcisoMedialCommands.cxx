@@ -289,9 +289,11 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
     return r;
   }
   auto start = std::chrono::steady_clock::now();
-  VoronoiSkeleton skeleton = BuildVoronoiSkeleton(*inner, surface.points.data());
+  // The angles are measured once pruned, unless the pruning needs them.
+  const bool byAngle = pruning.enabled && pruning.score == PruningScore::Angle;
+  VoronoiSkeleton skeleton =
+    BuildVoronoiSkeleton(*inner, surface.points.data(), byAngle ? SkeletonAngles::Measured : SkeletonAngles::Deferred);
   inner.reset();
-  FreeStorage(surface.points);
   r.skeletonCounts = SkeletonCounts(skeleton);
   r.unprunedPolygons = skeleton.NumberOfPolygons();
   r.log.Mark("skeleton", start);
@@ -314,6 +316,13 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
                              : std::move(skeleton);
   skeleton = {};
   r.log.Mark("pruning", start);
+  if (!r.pruned.HasAngles())
+  {
+    start = std::chrono::steady_clock::now();
+    MeasureSkeletonAngles(r.pruned, surface.points.data());
+    r.log.Mark("angles", start);
+  }
+  FreeStorage(surface.points);
   if (wanted.thickness)
   {
     // The reconstruction is the pruned skeleton's.

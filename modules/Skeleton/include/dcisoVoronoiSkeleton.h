@@ -32,6 +32,9 @@ struct VoronoiSkeleton
   std::vector<double> radii;
   /** Vertex pairs (smaller id first), sorted and distinct. */
   std::vector<std::array<std::uint32_t, 2>> edges;
+  /** Per edge, its generating triple: the corners p, q, r of its dual facet (surface point ids). */
+  std::vector<std::array<std::uint32_t, 3>> edgeGenerators;
+  /** The scores. The angles stay empty until measured (see SkeletonAngles). */
   std::vector<double> edgeLambda, edgeAngle;
   /** Polygon f has the vertices polygonVertices[polygonOffsets[f] .. polygonOffsets[f + 1]). */
   std::vector<std::uint64_t> polygonOffsets{ 0 };
@@ -66,15 +69,34 @@ struct VoronoiSkeleton
       }
     }
   }
+  /** Are edgeAngle and polygonAngle filled? */
+  bool HasAngles() const { return edgeAngle.size() == NumberOfEdges() && polygonAngle.size() == NumberOfPolygons(); }
   /** For each edge: does it bound a polygon? */
   std::vector<char> BoundingEdges() const;
   /** Edges that bound no polygon. */
   std::size_t NumberOfDanglingEdges() const;
 };
 
+/** When the skeleton's angles are measured. Only a pruning by angle needs them before it runs,
+ * and the lambda pruning of noisy data keeps a few of the elements (on bone at 128^3, 4 % of the
+ * polygons and 16 % of the edges): measured for those alone, their angles cost a small part of
+ * the 22 % of the skeleton's build that they take for all of them (bone 256^3). */
+enum class SkeletonAngles
+{
+  Measured,
+  /** Left empty, for MeasureSkeletonAngles once the skeleton is pruned by lambda. */
+  Deferred
+};
+
 /** The skeleton of the inner cells; `surfacePoints` holds x, y, z per Delaunay vertex (the
  * surface's points, physical). */
-VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * surfacePoints);
+VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner,
+                                     const double * surfacePoints,
+                                     SkeletonAngles angles = SkeletonAngles::Measured);
+
+/** Fills the angles of the edges and polygons from their generators and the same surface points:
+ * the values BuildVoronoiSkeleton gives with SkeletonAngles::Measured. */
+void MeasureSkeletonAngles(VoronoiSkeleton & skeleton, const double * surfacePoints);
 
 /** What a pruning score measures. */
 enum class PruningScore
@@ -117,7 +139,8 @@ struct PruningStatistics
  * polygon bounds) and scores below `threshold`, with that edge; then a dangling edge that has a
  * free end (a vertex no other edge reaches) and scores below `threshold`, with that vertex. Each
  * step is an elementary collapse, so the result keeps the skeleton's homotopy type; thresholding
- * alone would not. Vertices are renumbered. */
+ * alone would not. Vertices are renumbered. By angle it needs the angles measured (else it throws
+ * std::logic_error); by lambda it keeps them if they are. */
 VoronoiSkeleton PruneSkeleton(const VoronoiSkeleton & skeleton,
                               PruningScore score,
                               double threshold,

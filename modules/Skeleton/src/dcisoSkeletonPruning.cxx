@@ -26,6 +26,10 @@ public:
     {
       throw std::logic_error("the skeleton's polygon sides are not indexed (IndexPolygonSides)");
     }
+    if (score == PruningScore::Angle && !s.HasAngles())
+    {
+      throw std::logic_error("the pruning by angle needs the skeleton's angles (MeasureSkeletonAngles)");
+    }
     m_Polygon.assign(s.NumberOfPolygons(), Alive);
     m_Edge.assign(s.NumberOfEdges(), { Alive, 0 });
     m_Vertex.assign(s.NumberOfVertices(), { Alive, 0 });
@@ -267,15 +271,17 @@ public:
     }
     out.points.reserve(3 * vertices);
     out.radii.reserve(vertices);
+    const bool angles = m_S.HasAngles();
     out.edges.reserve(edges);
+    out.edgeGenerators.reserve(edges);
     out.edgeLambda.reserve(edges);
-    out.edgeAngle.reserve(edges);
+    out.edgeAngle.reserve(angles ? edges : 0);
     out.polygonVertices.reserve(corners);
     out.polygonSides.reserve(corners);
     out.polygonOffsets.reserve(polygons + 1);
     out.polygonGenerators.reserve(polygons);
     out.polygonLambda.reserve(polygons);
-    out.polygonAngle.reserve(polygons);
+    out.polygonAngle.reserve(angles ? polygons : 0);
     std::vector<std::uint32_t> newId(m_S.NumberOfVertices(), 0);
     for (std::uint32_t v = 0; v < m_S.NumberOfVertices(); ++v)
     {
@@ -293,8 +299,10 @@ public:
       {
         newEdge[e] = static_cast<std::uint32_t>(out.edges.size());
         out.edges.push_back({ newId[m_S.edges[e][0]], newId[m_S.edges[e][1]] });
+        out.edgeGenerators.push_back(m_S.edgeGenerators[e]);
         out.edgeLambda.push_back(m_S.edgeLambda[e]);
-        out.edgeAngle.push_back(m_S.edgeAngle[e]);
+        if (angles)
+          out.edgeAngle.push_back(m_S.edgeAngle[e]);
       }
     }
     for (std::uint32_t f = 0; f < m_S.NumberOfPolygons(); ++f)
@@ -309,7 +317,8 @@ public:
         out.polygonOffsets.push_back(out.polygonVertices.size());
         out.polygonGenerators.push_back(m_S.polygonGenerators[f]);
         out.polygonLambda.push_back(m_S.polygonLambda[f]);
-        out.polygonAngle.push_back(m_S.polygonAngle[f]);
+        if (angles)
+          out.polygonAngle.push_back(m_S.polygonAngle[f]);
       }
     }
     // The sides are renumbered, not searched again (IndexPolygonSides: a few seconds at 256^3):
@@ -340,6 +349,7 @@ public:
     Truncate(s.points, 3 * kept);
     Truncate(s.radii, kept);
     kept = 0;
+    const bool angles = s.HasAngles();
     std::vector<std::uint32_t> newEdge(s.NumberOfEdges(), 0);
     for (std::uint32_t e = 0; e < m_EdgeAlive.size(); ++e)
     {
@@ -347,13 +357,17 @@ public:
       {
         newEdge[e] = static_cast<std::uint32_t>(kept);
         s.edges[kept] = { newId[s.edges[e][0]], newId[s.edges[e][1]] };
+        s.edgeGenerators[kept] = s.edgeGenerators[e];
         s.edgeLambda[kept] = s.edgeLambda[e];
-        s.edgeAngle[kept++] = s.edgeAngle[e];
+        if (angles)
+          s.edgeAngle[kept] = s.edgeAngle[e];
+        ++kept;
       }
     }
     Truncate(s.edges, kept);
+    Truncate(s.edgeGenerators, kept);
     Truncate(s.edgeLambda, kept);
-    Truncate(s.edgeAngle, kept);
+    Truncate(s.edgeAngle, angles ? kept : 0);
     kept = 0;
     std::uint64_t corner = 0, begin = s.polygonOffsets[0];
     for (std::uint32_t f = 0; f < m_PolygonAlive.size(); ++f)
@@ -369,7 +383,9 @@ public:
         s.polygonOffsets[kept + 1] = corner;
         s.polygonGenerators[kept] = s.polygonGenerators[f];
         s.polygonLambda[kept] = s.polygonLambda[f];
-        s.polygonAngle[kept++] = s.polygonAngle[f];
+        if (angles)
+          s.polygonAngle[kept] = s.polygonAngle[f];
+        ++kept;
       }
       begin = end;
     }
@@ -378,7 +394,7 @@ public:
     Truncate(s.polygonOffsets, kept + 1);
     Truncate(s.polygonGenerators, kept);
     Truncate(s.polygonLambda, kept);
-    Truncate(s.polygonAngle, kept);
+    Truncate(s.polygonAngle, angles ? kept : 0);
   }
 
 private:

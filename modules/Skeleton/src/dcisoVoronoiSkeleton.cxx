@@ -182,7 +182,52 @@ std::size_t VoronoiSkeleton::NumberOfDanglingEdges() const
   return static_cast<std::size_t>(std::count(bounds.begin(), bounds.end(), 0));
 }
 
-VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * surfacePoints)
+namespace
+{
+/** The angle of edge e: the widest that two corners of its dual facet make from one of its ends. */
+double EdgeAngle(const VoronoiSkeleton & s, std::uint32_t e, const double * surfacePoints)
+{
+  const auto & g = s.edgeGenerators[e];
+  const Vector3 p = At(surfacePoints, g[0]), q = At(surfacePoints, g[1]), w = At(surfacePoints, g[2]);
+  WidestAngle angle;
+  for (const std::uint32_t end : s.edges[e])
+  {
+    const Vector3 x = At(s.points.data(), end);
+    angle.Offer(x, p, q);
+    angle.Offer(x, q, w);
+    angle.Offer(x, p, w);
+  }
+  return angle.Degrees();
+}
+
+/** The angle of polygon f: the widest that its generators p and q make from one of its vertices. */
+double PolygonAngle(const VoronoiSkeleton & s, std::uint32_t f, const double * surfacePoints)
+{
+  const Vector3 p = At(surfacePoints, s.polygonGenerators[f][0]), q = At(surfacePoints, s.polygonGenerators[f][1]);
+  WidestAngle angle;
+  for (std::uint64_t k = s.polygonOffsets[f]; k < s.polygonOffsets[f + 1]; ++k)
+  {
+    angle.Offer(At(s.points.data(), s.polygonVertices[k]), p, q);
+  }
+  return angle.Degrees();
+}
+} // namespace
+
+void MeasureSkeletonAngles(VoronoiSkeleton & s, const double * surfacePoints)
+{
+  s.edgeAngle.resize(s.NumberOfEdges());
+  for (std::uint32_t e = 0; e < s.NumberOfEdges(); ++e)
+  {
+    s.edgeAngle[e] = EdgeAngle(s, e, surfacePoints);
+  }
+  s.polygonAngle.resize(s.NumberOfPolygons());
+  for (std::uint32_t f = 0; f < s.NumberOfPolygons(); ++f)
+  {
+    s.polygonAngle[f] = PolygonAngle(s, f, surfacePoints);
+  }
+}
+
+VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * surfacePoints, SkeletonAngles angles)
 {
   const DelaunayCells & cells = inner.cells;
   const std::size_t n = cells.NumberOfCells();
@@ -305,8 +350,8 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
     edgeCount += i == 0 || records[i].pair != records[i - 1].pair ? 1 : 0;
   }
   s.edges.reserve(edgeCount);
+  s.edgeGenerators.reserve(edgeCount);
   s.edgeLambda.reserve(edgeCount);
-  s.edgeAngle.reserve(edgeCount);
   for (std::size_t i = 0; i < records.size(); ++i)
   {
     if (i > 0 && records[i].pair == records[i - 1].pair)
@@ -315,18 +360,9 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
     }
     const auto & r = records[i];
     s.edges.push_back(r.pair);
-    const Vector3 p = At(surfacePoints, r.facet[0]), q = At(surfacePoints, r.facet[1]),
-                  w = At(surfacePoints, r.facet[2]);
-    s.edgeLambda.push_back(SmallestBallDiameter(p, q, w));
-    WidestAngle angle;
-    for (const std::uint32_t end : r.pair)
-    {
-      const Vector3 x = At(s.points.data(), end);
-      angle.Offer(x, p, q);
-      angle.Offer(x, q, w);
-      angle.Offer(x, p, w);
-    }
-    s.edgeAngle.push_back(angle.Degrees());
+    s.edgeGenerators.push_back(r.facet);
+    s.edgeLambda.push_back(SmallestBallDiameter(
+      At(surfacePoints, r.facet[0]), At(surfacePoints, r.facet[1]), At(surfacePoints, r.facet[2])));
   }
   FreeStorage(records);
   // Polygons: dual to the Delaunay edges whose cells are all inner.
@@ -369,21 +405,18 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
           continue; // cospherical cells: the polygon collapsed onto an edge or a vertex
         }
         const std::uint32_t a = std::min(v[i], v[j]), b = std::max(v[i], v[j]);
-        const Vector3 p = At(surfacePoints, a), q = At(surfacePoints, b);
-        WidestAngle angle;
-        for (const std::uint32_t x : polygon)
-        {
-          angle.Offer(At(s.points.data(), x), p, q);
-        }
         s.polygonVertices.insert(s.polygonVertices.end(), polygon.begin(), polygon.end());
         s.polygonOffsets.push_back(s.polygonVertices.size());
         s.polygonGenerators.push_back({ a, b });
-        s.polygonLambda.push_back(Length(Subtract(q, p)));
-        s.polygonAngle.push_back(angle.Degrees());
+        s.polygonLambda.push_back(Length(Subtract(At(surfacePoints, b), At(surfacePoints, a))));
       }
     }
   }
   s.IndexPolygonSides();
+  if (angles == SkeletonAngles::Measured)
+  {
+    MeasureSkeletonAngles(s, surfacePoints);
+  }
   return s;
 }
 } // namespace dciso

@@ -343,6 +343,7 @@ TEST(SkeletonPruning, InTheSkeletonsOwnArraysGivesTheSameSkeletonAsACopy)
       EXPECT_EQ(a.points, b.points);
       EXPECT_EQ(a.radii, b.radii);
       EXPECT_EQ(a.edges, b.edges);
+      EXPECT_EQ(a.edgeGenerators, b.edgeGenerators);
       EXPECT_EQ(a.edgeLambda, b.edgeLambda);
       EXPECT_EQ(a.edgeAngle, b.edgeAngle);
       EXPECT_EQ(a.polygonOffsets, b.polygonOffsets);
@@ -355,6 +356,40 @@ TEST(SkeletonPruning, InTheSkeletonsOwnArraysGivesTheSameSkeletonAsACopy)
       dciso::VoronoiSkeleton indexed = b;
       indexed.IndexPolygonSides();
       EXPECT_EQ(indexed.polygonSides, b.polygonSides);
+    }
+  }
+}
+
+TEST(SkeletonAngles, MeasuredOnceTheLambdaPruningRanAreTheWholeSkeletonsAngles)
+{
+  // `dciso run` measures the angles of what the lambda pruning keeps, from the elements'
+  // generators: they must be the values measured on the whole skeleton, to the last bit, in the
+  // copy and in the in-place pruning.
+  for (const auto & entry : Corpus())
+  {
+    if (entry.name != "bone" && entry.name != "integer ties" && entry.name != "noise")
+      continue;
+    SCOPED_TRACE(entry.name);
+    const Stages s = RunStages(entry, ConnectednessPair::Pair6_18);
+    const double * points = s.surface.arrays.points.data();
+    const auto deferred = dciso::BuildVoronoiSkeleton(*s.inner, points, dciso::SkeletonAngles::Deferred);
+    ASSERT_TRUE(s.skeleton.HasAngles());
+    EXPECT_FALSE(deferred.HasAngles());
+    EXPECT_THROW(dciso::PruneSkeleton(deferred, dciso::PruningScore::Angle, 60.0), std::logic_error);
+    EXPECT_EQ(deferred.edgeGenerators, s.skeleton.edgeGenerators);
+    const auto whole = dciso::PruneSkeleton(s.skeleton, dciso::PruningScore::Lambda, 1.0);
+    auto copied = dciso::PruneSkeleton(deferred, dciso::PruningScore::Lambda, 1.0);
+    auto moved = dciso::PruneSkeleton(dciso::VoronoiSkeleton(deferred), dciso::PruningScore::Lambda, 1.0);
+    ASSERT_GT(whole.NumberOfEdges(), 0u);
+    ASSERT_GT(whole.NumberOfPolygons(), 0u);
+    for (auto * pruned : { &copied, &moved })
+    {
+      EXPECT_FALSE(pruned->HasAngles());
+      dciso::MeasureSkeletonAngles(*pruned, points);
+      EXPECT_EQ(pruned->edges, whole.edges);
+      EXPECT_EQ(pruned->edgeAngle, whole.edgeAngle);
+      EXPECT_EQ(pruned->polygonVertices, whole.polygonVertices);
+      EXPECT_EQ(pruned->polygonAngle, whole.polygonAngle);
     }
   }
 }
