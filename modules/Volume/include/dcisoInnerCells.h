@@ -62,11 +62,15 @@ std::shared_ptr<InnerCells> ClassifyInnerCells(const DelaunayTriangulation & del
  * the inner cells only. */
 void KeepOnlyInnerCells(InnerCells & cells);
 
+/** What follows the classification, once the triangulation is let go: KeepOnlyInnerCells, then
+ * ComputeCellGeometry over `points` (x, y, z per vertex id). */
+void CompleteInnerCells(InnerCells & cells, const double * points);
+
 /** The whole classification of a conforming surface given as flat arrays (`triangles`: three point
  * ids each; `points`: x, y, z per point id, the triangulation's vertex i being point i), for
  * itk::InnerDelaunayTetrahedraFilter and for callers that hold no ITK mesh: ClassifyInnerCells,
  * then the triangulation is let go (freed here if this was its last owner: hand it over with
- * std::move), then KeepOnlyInnerCells and ComputeCellGeometry. Throws as ClassifyInnerCells. */
+ * std::move), then CompleteInnerCells. Throws as ClassifyInnerCells. */
 std::shared_ptr<InnerCells> ComputeInnerTetrahedra(std::shared_ptr<const DelaunayTriangulation> delaunay,
                                                    const std::uint32_t * triangles,
                                                    std::size_t numberOfTriangles,

@@ -28,30 +28,32 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
                          "(GetDelaunayTriangulation), in conforming mode");
   }
   ProgressReporter progress(this, 0, 2);
+  // dciso::ComputeInnerTetrahedra's steps, with the points copied only once the triangulation is
+  // let go: the copy (24 bytes per vertex) then does not add to the stage's peak.
   std::shared_ptr<dciso::InnerCells> classified;
+  std::shared_ptr<const dciso::DelaunayTriangulation> delaunay = m_DelaunayTriangulation;
+  if (m_ReleaseDelaunayTriangulation)
   {
-    const std::vector<std::uint32_t> triangles = SurfaceTriangles(input);
+    m_DelaunayTriangulation.reset(); // freed once classified, if nothing else holds it
+  }
+  std::vector<std::uint32_t> triangles = SurfaceTriangles(input);
+  try
+  {
+    classified = dciso::ClassifyInnerCells(*delaunay, triangles.data(), triangles.size() / 3);
+    dciso::FreeStorage(triangles);
+    delaunay.reset();
     std::vector<double> points;
     points.reserve(3 * input->GetNumberOfPoints());
     for (auto it = input->GetPoints()->Begin(); it != input->GetPoints()->End(); ++it)
     {
       points.insert(points.end(), { it.Value()[0], it.Value()[1], it.Value()[2] });
     }
-    std::shared_ptr<const dciso::DelaunayTriangulation> delaunay = m_DelaunayTriangulation;
-    if (m_ReleaseDelaunayTriangulation)
-    {
-      m_DelaunayTriangulation.reset(); // freed once classified, if nothing else holds it
-    }
-    try
-    {
-      classified =
-        dciso::ComputeInnerTetrahedra(std::move(delaunay), triangles.data(), triangles.size() / 3, points.data());
-    }
-    catch (const std::exception & e)
-    {
-      itkExceptionMacro(<< e.what());
-    }
+    dciso::CompleteInnerCells(*classified, points.data());
     m_Volume = dciso::InnerCellsVolume(*classified, points.data());
+  }
+  catch (const std::exception & e)
+  {
+    itkExceptionMacro(<< e.what());
   }
   m_InnerCells = classified;
   m_NumberOfInnerTetrahedra = classified->numberOfInnerCells;

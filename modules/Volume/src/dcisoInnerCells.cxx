@@ -171,9 +171,14 @@ std::shared_ptr<InnerCells> ComputeInnerTetrahedra(std::shared_ptr<const Delauna
 {
   std::shared_ptr<InnerCells> inner = ClassifyInnerCells(*delaunay, triangles, numberOfTriangles);
   delaunay.reset(); // most of this stage's memory, if this was the last owner
-  KeepOnlyInnerCells(*inner);
-  ComputeCellGeometry(inner->cells, points, inner->inner.data());
+  CompleteInnerCells(*inner, points);
   return inner;
+}
+
+void CompleteInnerCells(InnerCells & cells, const double * points)
+{
+  KeepOnlyInnerCells(cells);
+  ComputeCellGeometry(cells.cells, points, cells.inner.data());
 }
 
 double InnerCellsVolume(const InnerCells & inner, const double * points)
