@@ -53,7 +53,7 @@ include(cmake/DcisoModule.cmake)
 
 # One module per stage; dependencies point one way (see docs/architecture.md).
 foreach(dir modules/Common modules/MeshAnalysis modules/DigitalTopology modules/Delaunay datasets-synthetic modules/ImageIO
-            modules/IsoSurface modules/Volume modules/Skeleton modules/MeshBridge modules/CommandLine)
+            modules/IsoSurface modules/Conformity modules/Volume modules/Skeleton modules/MeshBridge modules/CommandLine)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -7,7 +7,7 @@ add_executable(dciso-benchmarks
   dcisoPipelineBenchmarks.cxx
   dcisoAnisotropicBenchmarks.cxx)
 target_link_libraries(dciso-benchmarks PRIVATE
-  DcisoIsoSurface DcisoDelaunay DcisoVolume DcisoSkeleton DcisoSyntheticDatasets ${ITK_LIBRARIES} ${VTK_LIBRARIES}
+  DcisoConformity DcisoDelaunay DcisoVolume DcisoSkeleton DcisoSyntheticDatasets ${ITK_LIBRARIES} ${VTK_LIBRARIES}
   benchmark::benchmark dciso_warnings)
 vtk_module_autoinit(TARGETS dciso-benchmarks MODULES ${VTK_LIBRARIES})
 find_package(benchmark REQUIRED)

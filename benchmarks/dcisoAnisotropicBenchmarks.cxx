@@ -6,7 +6,7 @@
 // `--size 128,128,160 --spacing 0.5,0.5,0.5`), level 100.
 #include "dcisoBenchmarkSupport.h"
 
-#include "dcisoIsoSurfaceExtractor.h"
+#include "dcisoConformingIsoSurface.h"
 #include "itkImplicitShapeImageSource.h"
 
 #include <algorithm>
@@ -77,7 +77,7 @@ void BM_Anisotropic(benchmark::State & state, ConnectednessPair pair, const Samp
   for (auto _ : state)
   {
     const auto start = StartIterationOnFreshPages(state);
-    mesh = ExtractIsoSurface<float>(image->GetBufferPointer(), { n[0], n[1], n[2] }, p, nullptr, nullptr);
+    mesh = ExtractConformingIsoSurface<float>(image->GetBufferPointer(), { n[0], n[1], n[2] }, p, nullptr, nullptr);
     seconds += SecondsSince(start);
   }
   SetSurfaceCounters(state, image, double(mesh.NumberOfTriangles()), seconds);

@@ -6,7 +6,7 @@
 #include "dcisoBenchmarkSupport.h"
 
 #include "dcisoDelaunayTriangulation.h"
-#include "dcisoIsoSurfaceExtractor.h"
+#include "dcisoConformingIsoSurface.h"
 #include "itkDelaunayConformingIsoSurfaceFilter.h"
 
 #include <itkBinaryMask3DMeshSource.h>
@@ -41,7 +41,7 @@ IsoSurfaceMesh Extract(const ImageType * image, TriangulationMode mode, itk::Mul
   p.level = Level;
   p.pair = ConnectednessPair::Pair6_18;
   p.mode = mode;
-  return ExtractIsoSurface<float>(image->GetBufferPointer(), { n[0], n[1], n[2] }, p, threader, nullptr);
+  return ExtractConformingIsoSurface<float>(image->GetBufferPointer(), { n[0], n[1], n[2] }, p, threader, nullptr);
 }
 
 /** Our construction, hull mode, as arrays (what the algorithm costs). */

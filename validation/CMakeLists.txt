@@ -8,12 +8,12 @@ target_include_directories(DcisoValidationSupport PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_compile_definitions(DcisoValidationSupport
   PRIVATE DCISO_THINNING_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/thin_voxels.py")
 target_link_libraries(DcisoValidationSupport
-  PUBLIC DcisoIsoSurface DcisoDelaunay DcisoVolume DcisoSkeleton DcisoMeshAnalysis DcisoSyntheticDatasets
+  PUBLIC DcisoConformity DcisoDelaunay DcisoVolume DcisoSkeleton DcisoMeshAnalysis DcisoSyntheticDatasets
          ${ITK_LIBRARIES} ${VTK_LIBRARIES}
   PRIVATE dciso_warnings)
 add_executable(dciso-validate-conformity dcisoValidateConformity.cxx)
 target_link_libraries(dciso-validate-conformity PRIVATE
-  DcisoIsoSurface DcisoDelaunay DcisoSyntheticDatasets DcisoMeshAnalysis DcisoValidationSupport dciso_warnings)
+  DcisoConformity DcisoDelaunay DcisoSyntheticDatasets DcisoMeshAnalysis DcisoValidationSupport dciso_warnings)
 vtk_module_autoinit(TARGETS dciso-validate-conformity MODULES ${VTK_LIBRARIES})
 if(DCISO_BUILD_TESTING)
   # A small run keeps it working; docs/conformity.md comes from the full one (see validation/README.md).
@@ -25,7 +25,7 @@ endif()
 # cubes, flying edges, ITK's BinaryMask3DMeshSource): docs/validation/REPORT.md.
 add_executable(dciso-validate-surfaces dcisoValidateSurfaces.cxx)
 target_link_libraries(dciso-validate-surfaces PRIVATE
-  DcisoIsoSurface DcisoDelaunay DcisoDigitalTopology DcisoSyntheticDatasets DcisoMeshAnalysis DcisoValidationSupport
+  DcisoConformity DcisoDelaunay DcisoDigitalTopology DcisoSyntheticDatasets DcisoMeshAnalysis DcisoValidationSupport
   dciso_warnings)
 vtk_module_autoinit(TARGETS dciso-validate-surfaces MODULES ${VTK_LIBRARIES})
 if(DCISO_BUILD_TESTING)
@@ -43,7 +43,7 @@ vtk_module_autoinit(TARGETS dciso-check-written-mesh MODULES ${VTK_LIBRARIES})
 # The skeleton against the analytic medial sheet of an ellipsoid, as the resolution grows.
 add_executable(dciso-validate-skeleton dcisoValidateSkeleton.cxx)
 target_link_libraries(dciso-validate-skeleton PRIVATE
-  DcisoIsoSurface DcisoVolume DcisoSkeleton DcisoDelaunay DcisoSyntheticDatasets DcisoValidationSupport dciso_warnings)
+  DcisoConformity DcisoVolume DcisoSkeleton DcisoDelaunay DcisoSyntheticDatasets DcisoValidationSupport dciso_warnings)
 vtk_module_autoinit(TARGETS dciso-validate-skeleton MODULES ${VTK_LIBRARIES})
 if(DCISO_BUILD_TESTING)
   # The convergence goals at 24, 48 and 96 voxels across (about 5 s); docs/skeleton.md has 192.

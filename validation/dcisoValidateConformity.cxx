@@ -5,7 +5,7 @@
 // conforming surface is not a closed oriented manifold with the hull-mode Euler characteristic,
 // or if one of its triangles is not a facet of an independent triangulation of its points.
 #include "dcisoDelaunayTriangulation.h"
-#include "dcisoIsoSurfaceExtractor.h"
+#include "dcisoConformingIsoSurface.h"
 #include "dcisoSurfaceMeshAnalysis.h"
 #include "dcisoValidationPeers.h"
 #include "itkImplicitShapeImageSource.h"
@@ -152,7 +152,7 @@ int main(int argc, char * argv[])
       const std::vector<std::uint32_t> hullTriangles(hull.triangles.begin(), hull.triangles.end());
       const auto hullConformity = dciso::MeasureDelaunayConformity(scaled, hullTriangles);
       p.mode = dciso::TriangulationMode::Conforming;
-      const auto conforming = dciso::ExtractIsoSurface<float>(
+      const auto conforming = dciso::ExtractConformingIsoSurface<float>(
         phantom.image->GetBufferPointer(), { size[0], size[1], size[2] }, p, nullptr, nullptr);
       const auto hullReport =
         dciso::AnalyzeSurfaceMesh(std::vector<double>(hull.points.begin(), hull.points.end()), hullTriangles);

@@ -13,4 +13,4 @@ include(${ITK_USE_FILE})
 find_package(dciso 0.1 REQUIRED)
 
 add_executable(extract-surface extract_surface.cxx)
-target_link_libraries(extract-surface PRIVATE dciso::IsoSurface dciso::ImageIO dciso::MeshBridge)
+target_link_libraries(extract-surface PRIVATE dciso::Conformity dciso::ImageIO dciso::MeshBridge)

@@ -4,7 +4,7 @@ add_executable(dciso
   src/dcisoMedialCommands.cxx)
 target_include_directories(dciso PRIVATE src)
 target_link_libraries(dciso PRIVATE
-  DcisoImageIO DcisoIsoSurface DcisoDelaunay DcisoVolume DcisoSkeleton DcisoMeshBridge DcisoMeshAnalysis
+  DcisoImageIO DcisoConformity DcisoDelaunay DcisoVolume DcisoSkeleton DcisoMeshBridge DcisoMeshAnalysis
   DcisoDigitalTopology DcisoSyntheticDatasets
   nlohmann_json::nlohmann_json dciso_warnings)
 

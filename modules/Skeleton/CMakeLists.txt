@@ -6,9 +6,9 @@ dciso_add_module(NAME DcisoSkeleton
   DEPENDS DcisoCommon DcisoVolume ${ITK_LIBRARIES})
 if(TARGET DcisoSyntheticDatasets)
   dciso_add_test(NAME DcisoSkeletonTests SOURCES test/dcisoSkeletonTest.cxx
-                 ${PROJECT_SOURCE_DIR}/modules/IsoSurface/test/dcisoIsoSurfaceTestSupport.cxx
-    DEPENDS DcisoSkeleton DcisoVolume DcisoIsoSurface DcisoMeshAnalysis DcisoSyntheticDatasets nlohmann_json::nlohmann_json)
+                 ${PROJECT_SOURCE_DIR}/modules/Conformity/test/dcisoIsoSurfaceTestSupport.cxx
+    DEPENDS DcisoSkeleton DcisoVolume DcisoConformity DcisoMeshAnalysis DcisoSyntheticDatasets nlohmann_json::nlohmann_json)
   if(TARGET DcisoSkeletonTests)
-    target_include_directories(DcisoSkeletonTests PRIVATE ${PROJECT_SOURCE_DIR}/modules/IsoSurface/test)
+    target_include_directories(DcisoSkeletonTests PRIVATE ${PROJECT_SOURCE_DIR}/modules/Conformity/test)
   endif()
 endif()

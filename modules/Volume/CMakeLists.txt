@@ -5,9 +5,9 @@ dciso_add_module(NAME DcisoVolume
   DEPENDS DcisoCommon DcisoDelaunay ${ITK_LIBRARIES})
 if(TARGET DcisoSyntheticDatasets)
   dciso_add_test(NAME DcisoVolumeTests SOURCES test/dcisoVolumeTest.cxx
-    DEPENDS DcisoVolume DcisoIsoSurface DcisoMeshAnalysis DcisoDigitalTopology DcisoSyntheticDatasets CGAL::CGAL)
+    DEPENDS DcisoVolume DcisoConformity DcisoMeshAnalysis DcisoDigitalTopology DcisoSyntheticDatasets CGAL::CGAL)
 endif()
 if(TARGET DcisoVolumeTests)
-  target_sources(DcisoVolumeTests PRIVATE ${PROJECT_SOURCE_DIR}/modules/IsoSurface/test/dcisoIsoSurfaceTestSupport.cxx)
-  target_include_directories(DcisoVolumeTests PRIVATE ${PROJECT_SOURCE_DIR}/modules/IsoSurface/test)
+  target_sources(DcisoVolumeTests PRIVATE ${PROJECT_SOURCE_DIR}/modules/Conformity/test/dcisoIsoSurfaceTestSupport.cxx)
+  target_include_directories(DcisoVolumeTests PRIVATE ${PROJECT_SOURCE_DIR}/modules/Conformity/test)
 endif()

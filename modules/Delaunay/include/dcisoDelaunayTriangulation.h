@@ -1,6 +1,8 @@
 #ifndef dcisoDelaunayTriangulation_h
 #define dcisoDelaunayTriangulation_h
 
+#include "dcisoDelaunayConformity.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -127,18 +129,6 @@ private:
   std::vector<std::array<std::uint32_t, 3>> m_Destroyed;
   /** Edges of the zone's boundary facets, as sorted ids; sorted: each makes a facet with the point. */
   std::vector<std::array<std::uint32_t, 2>> m_BoundaryEdges;
-};
-
-/** How much of a triangle surface lies in the Delaunay triangulation of its vertices. */
-struct DelaunayConformity
-{
-  std::size_t triangles{ 0 };
-  std::size_t facets{ 0 };
-  std::size_t edges{ 0 };
-  std::size_t delaunayEdges{ 0 };
-
-  double FacetShare() const { return triangles ? double(facets) / double(triangles) : 1.0; }
-  double EdgeShare() const { return edges ? double(delaunayEdges) / double(edges) : 1.0; }
 };
 
 /** Share of the triangles (three vertex ids each) that are facets, and of their edges that are

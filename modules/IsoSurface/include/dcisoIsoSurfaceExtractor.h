@@ -2,9 +2,10 @@
 #define dcisoIsoSurfaceExtractor_h
 
 #include "dcisoConnectednessPair.h"
-#include "dcisoDelaunayTriangulation.h"
+#include "dcisoDelaunayConformity.h"
 #include "dcisoIndexToPhysical.h"
 #include "dcisoLargeArrayAllocator.h"
+#include "dcisoSurfaceCubeRecords.h"
 
 #include <array>
 #include <cstddef>
@@ -21,13 +22,17 @@ class ProcessObject;
 
 namespace dciso
 {
+class CubeConfigurationTable;
+class DelaunayTriangulation;
+
 /** How the C-loops are triangulated. */
 enum class TriangulationMode
 {
   /** The paper's rule: each loop on its local C-convex hull, decided by exact orientation tests. */
   Hull,
   /** The same C-loops, each triangulated with facets of the 3D Delaunay triangulation of all
-   * C-vertices where such a triangulation exists (see docs/design-conforming.md). */
+   * C-vertices where such a triangulation exists (see docs/design-conforming.md). The Conformity
+   * module does it: ExtractConformingIsoSurface. */
   Conforming
 };
 
@@ -69,7 +74,7 @@ struct IsoSurfaceMesh
   /** Loops for which no hull triangulation passed (never observed; a fan was used). */
   std::uint64_t triangulationFailures{ 0 };
 
-  // Conforming mode only.
+  // Conforming mode only: filled by the Conformity module (ConformingStep).
   /** The Delaunay triangulation of the output points (vertex i is points[3i..3i+2], the same
    * doubles), for the next stages. */
   std::shared_ptr<DelaunayTriangulation> delaunay;
@@ -101,19 +106,41 @@ struct IsoSurfaceMesh
   std::size_t NumberOfTriangles() const { return triangles.size() / 3; }
 };
 
+/** \brief What the conforming mode does to the extracted surface, as the extractor sees it (the
+ * Conformity module implements it; this module knows no Delaunay triangulation).
+ *
+ * It runs once every slab is written, while the points are still in index coordinates (the
+ * extractor makes them physical afterwards, Steiner points included), with the record of every
+ * surface cube in output order: chunkCubes[k] to chunkCubes[k + 1] are those of chunk k of the
+ * extractor's slabs, which may be worked on in parallel. */
+class ConformingStep
+{
+public:
+  virtual ~ConformingStep() = default;
+  virtual void Run(IsoSurfaceMesh & mesh,
+                   SurfaceCubeRecords & cubes,
+                   const std::vector<std::uint64_t> & chunkCubes,
+                   const CubeConfigurationTable & table,
+                   const IsoSurfaceParameters & parameters,
+                   itk::MultiThreaderBase * threader,
+                   itk::ProcessObject * progress) const = 0;
+};
+
 /** \brief The iso-surface of section 3 over a whole image.
  *
  * `buffer` holds size[0] * size[1] * size[2] voxels, x fastest. Voxels outside the image are
  * outer, so the surface is always closed; a C-vertex between a border voxel and the outside sits
  * half a voxel out. The work runs in slabs of z on `threader` (may be null: one thread); the
  * result is the same for any number of threads. `progress` (may be null) receives ITK progress
- * events. Throws std::invalid_argument on NaN or infinite voxels. */
+ * events. Throws std::invalid_argument on NaN or infinite voxels, and in conforming mode without a
+ * `conforming` step (ExtractConformingIsoSurface passes one). */
 template<typename TPixel>
 IsoSurfaceMesh ExtractIsoSurface(const TPixel * buffer,
                                  const std::array<std::size_t, 3> & size,
                                  const IsoSurfaceParameters & parameters,
                                  itk::MultiThreaderBase * threader,
-                                 itk::ProcessObject * progress);
+                                 itk::ProcessObject * progress,
+                                 const ConformingStep * conforming = nullptr);
 
 } // namespace dciso
 

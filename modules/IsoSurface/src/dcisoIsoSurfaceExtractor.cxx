@@ -1,6 +1,5 @@
 #include "dcisoIsoSurfaceExtractor.h"
 
-#include "dcisoConformingTriangulation.h"
 #include "dcisoCubeConfigurationTable.h"
 #include "dcisoExtractorProgress.h"
 #include "dcisoHullCube.h"
@@ -35,7 +34,10 @@ template<typename TPixel>
 class IsoSurfaceExtractor
 {
 public:
-  IsoSurfaceExtractor(const TPixel * buffer, const std::array<std::size_t, 3> & size, const IsoSurfaceParameters & p)
+  IsoSurfaceExtractor(const TPixel * buffer,
+                      const std::array<std::size_t, 3> & size,
+                      const IsoSurfaceParameters & p,
+                      const ConformingStep * conforming)
     : m_Buffer(buffer)
     , m_NX(static_cast<Index>(size[0]))
     , m_NY(static_cast<Index>(size[1]))
@@ -45,6 +47,7 @@ public:
     , m_Parameters(p)
     , m_Table(CubeConfigurationTable::Get(p.pair))
     , m_Threshold(p.selectLabel ? LabelInPixelType(p.label) : LevelInPixelType(p.level))
+    , m_Conforming(conforming)
   {
   }
 
@@ -166,7 +169,7 @@ public:
       {
         chunkCubes[chunk] = cubeBase[std::min(slabs, chunk * SlabsPerChunk)];
       }
-      Conform(mesh, cubes, chunkCubes, statistics, threader, progress);
+      m_Conforming->Run(mesh, cubes, chunkCubes, m_Table, m_Parameters, threader, progress);
     }
     // The points, index coordinates until now, become physical: the doubles the triangulation holds.
     ToPhysical(mesh.points.data(), mesh.points.data(), mesh.NumberOfPoints(), threader);
@@ -174,8 +177,6 @@ public:
     for (const SlabStatistics & st : statistics)
     {
       mesh.surfaceCubes += st.surfaceCubes;
-      mesh.conformingLoops += st.conformingLoops;
-      mesh.nonConformingLoops += st.nonConformingLoops;
       mesh.loopsOfFourOrMore += st.loopsOfFourOrMore;
       mesh.tubes += st.tubes;
       mesh.tieTriangles += st.tieTriangles;
@@ -231,108 +232,7 @@ private:
   struct SlabStatistics
   {
     std::uint64_t surfaceCubes{ 0 }, loopsOfFourOrMore{ 0 }, tubes{ 0 }, tieTriangles{ 0 }, failures{ 0 };
-    std::uint64_t conformingLoops{ 0 }, nonConformingLoops{ 0 }, facets{ 0 };
   };
-
-  /** The conforming mode: the Delaunay triangulation of every C-vertex, then each recorded cube's
-   * loops re-triangulated with its facets (read-only queries, in parallel). */
-  void Conform(IsoSurfaceMesh & mesh,
-               SurfaceCubeRecords & cubes,
-               const std::vector<std::uint64_t> & chunkCubes,
-               std::vector<SlabStatistics> & statistics,
-               itk::MultiThreaderBase * threader,
-               itk::ProcessObject * progress) const
-  {
-    const auto start = std::chrono::steady_clock::now();
-    const std::size_t n = mesh.NumberOfPoints();
-    // The triangulation is built on the coordinates that will be written (ToPhysical at the end
-    // of Run gives the same doubles).
-    LargeArray<double> physical(3 * n);
-    ToPhysical(mesh.points.data(), physical.data(), n, threader);
-    const unsigned threads = threader ? std::max(1u, unsigned(threader->GetNumberOfWorkUnits())) : 1u;
-    // Every query of the facet programme is a triangle of one grid cube: only the facets that fit
-    // in a cube's physical bounding box are indexed.
-    const auto extent = m_Parameters.geometry.CubeExtent();
-    mesh.delaunay = DelaunayTriangulation::Build(physical.data(), n, true, threads, extent.data());
-    FreeStorage(physical);
-    mesh.triangulationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    ReportProgress(progress, ConformingProgress::TriangulationEnd);
-    const DelaunayTriangulation & delaunay = *mesh.delaunay;
-    const ProgressPhase cubesPhase(ConformingProgress::TriangulationEnd, ConformingProgress::CubesEnd, progress);
-    ForEach(
-      threader,
-      statistics.size(),
-      [&](std::size_t chunk)
-      {
-        SlabStatistics & st = statistics[chunk];
-        for (std::uint64_t k = chunkCubes[chunk]; k < chunkCubes[chunk + 1]; ++k)
-        {
-          SurfaceCubeRecord & job = cubes[k];
-          const CubeConfiguration & conf = m_Table[job.configuration];
-          std::uint32_t * cubeTriangles = m_Triangles + 3 * job.firstTriangle;
-          ConformingCubeOutcome o;
-          if (conf.tube || conf.largestLoop >= 4)
-          {
-            o = RetriangulateCubeOnDelaunay(job.configuration, m_Table, job.ids.data(), delaunay, cubeTriangles);
-            st.conformingLoops += o.conformingLoops;
-            st.nonConformingLoops += o.nonConformingLoops;
-          }
-          // Facets only here (the edge share is the validation suite's business). The facet
-          // programme's triangles are facets; the other loops are asked about.
-          const std::size_t count = conf.numberOfTriangles;
-          std::size_t found = 0;
-          if (o.nonConformingLoops > 0)
-          {
-            found = CountDelaunayFacets(delaunay, cubeTriangles, count, true);
-          }
-          else if (conf.tube)
-          {
-            found = count;
-          }
-          else
-          {
-            for (int l = 0, t = 0; l < conf.numberOfLoops; t += conf.loops[l].size - 2, ++l)
-            {
-              found += conf.loops[l].size > 3 ? conf.loops[l].size - 2
-                                              : CountDelaunayFacets(delaunay, cubeTriangles + 3 * t, 1, true);
-            }
-          }
-          job.allFacets = found == count;
-          st.facets += found;
-        }
-      },
-      cubesPhase.Get());
-    mesh.conformity = {};
-    mesh.conformity.triangles = mesh.NumberOfTriangles();
-    for (const SlabStatistics & st : statistics)
-    {
-      mesh.conformity.facets += st.facets;
-    }
-    if (mesh.conformity.facets != mesh.conformity.triangles)
-    {
-      // Steiner refinement, sequential and in output order: deterministic.
-      const auto refinementStart = std::chrono::steady_clock::now();
-      const SteinerRefinementOutcome refined =
-        RefineWithSteinerPoints(m_Table, cubes, m_Parameters.geometry, *mesh.delaunay, mesh.points, mesh.triangles);
-      mesh.steinerPoints = refined.steinerPoints;
-      mesh.residualNonConformingLoops = refined.residualLoops;
-      mesh.refinementRounds = refined.rounds;
-      mesh.mergedPatches = refined.mergedPatches;
-      mesh.subdividedPatches = refined.subdividedPatches;
-      mesh.cornerRingRepairs = refined.cornerRingRepairs;
-      mesh.edgeSplits = refined.edgeSplits;
-      mesh.mergesWithNewPoints = refined.mergesWithNewPoints;
-      mesh.refinementSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - refinementStart).count();
-      mesh.conformity.triangles = mesh.NumberOfTriangles();
-      mesh.conformity.facets = mesh.NumberOfTriangles() - refined.nonFacetTriangles;
-    }
-    // The surface is final: the stages after it (the inner cells) walk CGAL's cells, never ask
-    // about facets through the index.
-    mesh.delaunay->ReleaseFacetIndex();
-    ReportProgress(progress, ConformingProgress::RefinementEnd);
-    mesh.conformingSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
 
   /** Index coordinates to physical ones with the one IndexToPhysical::Apply, in parallel; `index`
    * and `physical` may be the same array (each point is copied before it is converted). */
@@ -761,6 +661,7 @@ private:
   double * m_Points{ nullptr };
   std::uint32_t * m_Triangles{ nullptr };
   SurfaceCubeRecord * m_Cubes{ nullptr };
+  const ConformingStep * m_Conforming;
   mutable std::mutex m_PoolMutex;
   mutable std::vector<std::unique_ptr<WorkSpace>> m_Pool;
 };
@@ -771,9 +672,14 @@ IsoSurfaceMesh ExtractIsoSurface(const TPixel * buffer,
                                  const std::array<std::size_t, 3> & size,
                                  const IsoSurfaceParameters & parameters,
                                  itk::MultiThreaderBase * threader,
-                                 itk::ProcessObject * progress)
+                                 itk::ProcessObject * progress,
+                                 const ConformingStep * conforming)
 {
-  IsoSurfaceExtractor<TPixel> extractor(buffer, size, parameters);
+  if (parameters.mode == TriangulationMode::Conforming && conforming == nullptr)
+  {
+    throw std::invalid_argument("the conforming mode needs the Conformity module: call ExtractConformingIsoSurface");
+  }
+  IsoSurfaceExtractor<TPixel> extractor(buffer, size, parameters, conforming);
   return extractor.Run(threader, progress);
 }
 
@@ -782,7 +688,8 @@ IsoSurfaceMesh ExtractIsoSurface(const TPixel * buffer,
                                                const std::array<std::size_t, 3> &,                                     \
                                                const IsoSurfaceParameters &,                                           \
                                                itk::MultiThreaderBase *,                                               \
-                                               itk::ProcessObject *);
+                                               itk::ProcessObject *,                                                   \
+                                               const ConformingStep *);
 DCISO_INSTANTIATE_EXTRACTOR(unsigned char)
 DCISO_INSTANTIATE_EXTRACTOR(short)
 DCISO_INSTANTIATE_EXTRACTOR(unsigned short)

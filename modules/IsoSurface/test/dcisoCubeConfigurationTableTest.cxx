@@ -332,3 +332,16 @@ TEST(HullCube, GivesTheTrianglesThatTheExtractorMakesForTheSameCube)
     }
   }
 }
+
+TEST(IsoSurfaceExtractor, RefusesTheConformingModeWithoutTheConformityModulesStep)
+{
+  // This module knows no Delaunay triangulation: a conforming extraction without the step would
+  // return the hull surface under the conforming mode's name.
+  const std::vector<double> values{ 1, -1, -1, -1, -1, -1, -1, -1 };
+  dciso::IsoSurfaceParameters p;
+  p.mode = dciso::TriangulationMode::Conforming;
+  EXPECT_THROW(dciso::ExtractIsoSurface<double>(values.data(), { 2, 2, 2 }, p, nullptr, nullptr),
+               std::invalid_argument);
+  p.mode = dciso::TriangulationMode::Hull;
+  EXPECT_EQ(dciso::ExtractIsoSurface<double>(values.data(), { 2, 2, 2 }, p, nullptr, nullptr).NumberOfTriangles(), 8u);
+}

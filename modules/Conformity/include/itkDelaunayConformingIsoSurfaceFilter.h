@@ -1,7 +1,7 @@
 #ifndef itkDelaunayConformingIsoSurfaceFilter_h
 #define itkDelaunayConformingIsoSurfaceFilter_h
 
-#include "dcisoIsoSurfaceExtractor.h"
+#include "dcisoConformingIsoSurface.h"
 #include "dcisoMeshTypes.h"
 
 #include <itkImageToMeshFilter.h>

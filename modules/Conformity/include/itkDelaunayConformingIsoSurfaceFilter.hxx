@@ -78,7 +78,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
     const auto size = region.GetSize();
     const std::array<std::size_t, 3> dimensions{ size[0], size[1], size[2] };
     this->GetMultiThreader()->SetNumberOfWorkUnits(this->GetNumberOfWorkUnits());
-    surface = dciso::ExtractIsoSurface<InputPixelType>(
+    surface = dciso::ExtractConformingIsoSurface<InputPixelType>(
       input->GetBufferPointer(), dimensions, parameters, this->GetMultiThreader(), this);
   }
   catch (const std::exception & e)

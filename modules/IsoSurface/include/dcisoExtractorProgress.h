@@ -1,7 +1,8 @@
 #ifndef dcisoExtractorProgress_h
 #define dcisoExtractorProgress_h
 
-// Private to the extractor: its parallel loops and the progress of its phases.
+// The extractor's parallel loops and the progress of its phases, shared with the Conformity
+// module's conforming step (which runs inside the extraction).
 #include <itkMultiThreaderBase.h>
 #include <itkProcessObject.h>
 #include <itkProgressTransformer.h>
