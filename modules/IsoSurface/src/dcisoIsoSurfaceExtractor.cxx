@@ -57,15 +57,82 @@ public:
     {
       throw std::invalid_argument("the image is empty");
     }
-    // Slab s holds the cubes between planes p = s - 1 and p + 1, and owns the C-vertices of the
-    // edges that start in plane p. Within a slab, ids go: in-plane edges of p by (y, x, axis),
-    // then z-edges of p by (y, x). So a slab needs the flags of planes p and p + 1 only.
-    const std::size_t slabs = static_cast<std::size_t>(m_NZ + 1);
-    const std::size_t chunks = (slabs + SlabsPerChunk - 1) / SlabsPerChunk;
+    const std::vector<SlabCounts> counts = CountSlabs(threader);
+    const SlabBases bases(counts);
+    const std::uint64_t totalVertices = bases.vertex.back();
+    const std::uint64_t totalTriangles = bases.triangle.back();
+    if (totalVertices >= std::numeric_limits<std::uint32_t>::max())
+    {
+      throw std::length_error("the iso-surface would have more than 4 billion vertices");
+    }
+    CheckAllocationFits(totalVertices * 3 * sizeof(double) + totalTriangles * 3 * sizeof(std::uint32_t),
+                        "the iso-surface mesh");
+
+    IsoSurfaceMesh mesh;
+    mesh.points.resize(totalVertices * 3);
+    mesh.triangles.resize(totalTriangles * 3);
+    m_Points = mesh.points.data();
+    m_Triangles = mesh.triangles.data();
+    // Conforming mode: every surface cube's record, in output order, written in place by its slab.
+    const bool conforming = m_Parameters.mode == TriangulationMode::Conforming;
+    SurfaceCubeRecords cubes;
+    if (conforming)
+    {
+      CheckAllocationFits(bases.cube.back() * sizeof(SurfaceCubeRecord), "the surface cube records");
+      cubes.resize(bases.cube.back());
+    }
+    m_Cubes = cubes.data();
+
+    std::vector<SlabStatistics> statistics(Chunks());
+    {
+      const ProgressPhase surfacePhase(0.0f, conforming ? ConformingProgress::SurfaceEnd : 1.0f, progress);
+      EmitSlabs(counts, bases, statistics, threader, surfacePhase.Get());
+    }
+    if (conforming)
+    {
+      std::vector<std::uint64_t> chunkCubes(Chunks() + 1);
+      for (std::size_t chunk = 0; chunk <= Chunks(); ++chunk)
+      {
+        chunkCubes[chunk] = bases.cube[std::min(Slabs(), chunk * SlabsPerChunk)];
+      }
+      m_Conforming->Run(mesh, cubes, chunkCubes, m_Table, m_Parameters, threader, progress);
+    }
+    // The points, index coordinates until now, become physical: the doubles the triangulation holds.
+    ToPhysical(mesh.points.data(), mesh.points.data(), mesh.NumberOfPoints(), threader);
+    ReportProgress(progress, 1.0f);
+    for (const SlabStatistics & st : statistics)
+    {
+      mesh.surfaceCubes += st.surfaceCubes;
+      mesh.loopsOfFourOrMore += st.loopsOfFourOrMore;
+      mesh.tubes += st.tubes;
+      mesh.tieTriangles += st.tieTriangles;
+      mesh.triangulationFailures += st.failures;
+    }
+    return mesh;
+  }
+
+private:
+  struct SlabStatistics
+  {
+    std::uint64_t surfaceCubes{ 0 }, loopsOfFourOrMore{ 0 }, tubes{ 0 }, tieTriangles{ 0 }, failures{ 0 };
+  };
+
+  /** Slab s holds the cubes between planes p = s - 1 and p + 1, and owns the C-vertices of the
+   * edges that start in plane p. Within a slab, ids go: in-plane edges of p by (y, x, axis), then
+   * z-edges of p by (y, x). So a slab needs the flags of planes p and p + 1 only. */
+  std::size_t Slabs() const { return static_cast<std::size_t>(m_NZ + 1); }
+  /** Slabs go to the threads SlabsPerChunk at a time. */
+  std::size_t Chunks() const { return (Slabs() + SlabsPerChunk - 1) / SlabsPerChunk; }
+
+  /** The first pass: per slab, its vertices, triangles and surface cubes. Throws on non-finite
+   * voxels (counted here, where every voxel is read). */
+  std::vector<SlabCounts> CountSlabs(itk::MultiThreaderBase * threader) const
+  {
+    const std::size_t slabs = Slabs();
     std::vector<SlabCounts> counts(slabs);
-    std::vector<std::uint64_t> nans(chunks, 0);
+    std::vector<std::uint64_t> nans(Chunks(), 0);
     ForEach(threader,
-            chunks,
+            Chunks(),
             [&](std::size_t chunk)
             {
               ForEachSlabOfChunk(chunk,
@@ -92,42 +159,39 @@ public:
               << " non-finite voxels (NaN or infinite); replace them before extracting a surface";
       throw std::invalid_argument(message.str());
     }
-    std::vector<std::uint64_t> vertexBase(slabs + 1, 0), triangleBase(slabs + 1, 0), cubeBase(slabs + 1, 0);
-    for (std::size_t s = 0; s < slabs; ++s)
-    {
-      vertexBase[s + 1] = vertexBase[s] + counts[s].inPlane + counts[s].zEdges;
-      triangleBase[s + 1] = triangleBase[s] + counts[s].triangles;
-      cubeBase[s + 1] = cubeBase[s] + counts[s].cubes;
-    }
-    const std::uint64_t totalVertices = vertexBase.back();
-    const std::uint64_t totalTriangles = triangleBase.back();
-    if (totalVertices >= std::numeric_limits<std::uint32_t>::max())
-    {
-      throw std::length_error("the iso-surface would have more than 4 billion vertices");
-    }
-    CheckAllocationFits(totalVertices * 3 * sizeof(double) + totalTriangles * 3 * sizeof(std::uint32_t),
-                        "the iso-surface mesh");
+    return counts;
+  }
 
-    IsoSurfaceMesh mesh;
-    mesh.points.resize(totalVertices * 3);
-    mesh.triangles.resize(totalTriangles * 3);
-    m_Points = mesh.points.data();
-    m_Triangles = mesh.triangles.data();
-    // Conforming mode: every surface cube's record, in output order, written in place by its slab.
-    SurfaceCubeRecords cubes;
-    if (m_Parameters.mode == TriangulationMode::Conforming)
+  /** Where each slab's vertices, triangles and cube records start in the output (the last entry:
+   * the totals). */
+  struct SlabBases
+  {
+    explicit SlabBases(const std::vector<SlabCounts> & counts)
+      : vertex(counts.size() + 1, 0)
+      , triangle(counts.size() + 1, 0)
+      , cube(counts.size() + 1, 0)
     {
-      CheckAllocationFits(cubeBase.back() * sizeof(SurfaceCubeRecord), "the surface cube records");
-      cubes.resize(cubeBase.back());
+      for (std::size_t s = 0; s < counts.size(); ++s)
+      {
+        vertex[s + 1] = vertex[s] + counts[s].inPlane + counts[s].zEdges;
+        triangle[s + 1] = triangle[s] + counts[s].triangles;
+        cube[s + 1] = cube[s] + counts[s].cubes;
+      }
     }
-    m_Cubes = cubes.data();
+    std::vector<std::uint64_t> vertex, triangle, cube;
+  };
 
-    std::vector<SlabStatistics> statistics(chunks);
-    const bool conforming = m_Parameters.mode == TriangulationMode::Conforming;
-    const ProgressPhase surfacePhase(0.0f, conforming ? ConformingProgress::SurfaceEnd : 1.0f, progress);
+  /** The second pass: each chunk of slabs writes its points, triangles and cube records in place. */
+  void EmitSlabs(const std::vector<SlabCounts> & counts,
+                 const SlabBases & bases,
+                 std::vector<SlabStatistics> & statistics,
+                 itk::MultiThreaderBase * threader,
+                 itk::ProcessObject * progress) const
+  {
+    const std::size_t slabs = Slabs();
     ForEach(
       threader,
-      chunks,
+      Chunks(),
       [&](std::size_t chunk)
       {
         WorkSpaceLease lease(*this);
@@ -144,7 +208,7 @@ public:
             const Index p = static_cast<Index>(s) - 1;
             if (first)
             {
-              FillInPlaneIds(p, a, vertexBase[s], current, true);
+              FillInPlaneIds(p, a, bases.vertex[s], current, true);
               first = false;
             }
             else
@@ -152,40 +216,18 @@ public:
               std::swap(current.ids[0], next.ids[0]);
               std::swap(current.ids[1], next.ids[1]);
             }
-            FillZIds(p, a, b, vertexBase[s] + counts[s].inPlane, current);
+            FillZIds(p, a, b, bases.vertex[s] + counts[s].inPlane, current);
             // Plane p + 1's in-plane ids; its points are written here if its slab s + 1 is in this
             // chunk.
             const bool ownsNext = s + 1 < slabs && (s + 1) / SlabsPerChunk == chunk;
-            FillInPlaneIds(p + 1, b, vertexBase[s + 1], next, ownsNext);
-            EmitSlab(p, a, b, current, next, triangleBase[s], triangleBase[s + 1], cubeBase[s], statistics[chunk]);
+            FillInPlaneIds(p + 1, b, bases.vertex[s + 1], next, ownsNext);
+            EmitSlab(
+              p, a, b, current, next, bases.triangle[s], bases.triangle[s + 1], bases.cube[s], statistics[chunk]);
           });
       },
-      surfacePhase.Get());
-
-    if (m_Parameters.mode == TriangulationMode::Conforming)
-    {
-      std::vector<std::uint64_t> chunkCubes(chunks + 1);
-      for (std::size_t chunk = 0; chunk <= chunks; ++chunk)
-      {
-        chunkCubes[chunk] = cubeBase[std::min(slabs, chunk * SlabsPerChunk)];
-      }
-      m_Conforming->Run(mesh, cubes, chunkCubes, m_Table, m_Parameters, threader, progress);
-    }
-    // The points, index coordinates until now, become physical: the doubles the triangulation holds.
-    ToPhysical(mesh.points.data(), mesh.points.data(), mesh.NumberOfPoints(), threader);
-    ReportProgress(progress, 1.0f);
-    for (const SlabStatistics & st : statistics)
-    {
-      mesh.surfaceCubes += st.surfaceCubes;
-      mesh.loopsOfFourOrMore += st.loopsOfFourOrMore;
-      mesh.tubes += st.tubes;
-      mesh.tieTriangles += st.tieTriangles;
-      mesh.triangulationFailures += st.failures;
-    }
-    return mesh;
+      progress);
   }
 
-private:
   static constexpr std::size_t SlabsPerChunk = 8;
   /** Points converted to physical coordinates per parallel task: large enough that a task costs
    * more than its scheduling. */
@@ -227,11 +269,6 @@ private:
     }
     const IsoSurfaceExtractor & extractor;
     std::unique_ptr<WorkSpace> space;
-  };
-
-  struct SlabStatistics
-  {
-    std::uint64_t surfaceCubes{ 0 }, loopsOfFourOrMore{ 0 }, tubes{ 0 }, tieTriangles{ 0 }, failures{ 0 };
   };
 
   /** Index coordinates to physical ones with the one IndexToPhysical::Apply, in parallel; `index`
