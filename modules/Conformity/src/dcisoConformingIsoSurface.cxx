@@ -12,30 +12,6 @@ namespace dciso
 {
 namespace
 {
-/** Points converted to physical coordinates per parallel task: large enough that a task costs
- * more than its scheduling. */
-constexpr std::size_t PointsPerTask = 1 << 16;
-
-/** Index coordinates to physical ones with the one IndexToPhysical::Apply, in parallel: the
- * doubles the extractor writes at its end. */
-void ToPhysical(const IndexToPhysical & geometry,
-                const double * index,
-                double * physical,
-                std::size_t n,
-                itk::MultiThreaderBase * threader)
-{
-  ForEach(threader,
-          (n + PointsPerTask - 1) / PointsPerTask,
-          [&](std::size_t task)
-          {
-            for (std::size_t v = task * PointsPerTask; v < std::min(n, (task + 1) * PointsPerTask); ++v)
-            {
-              const std::array<double, 3> point{ index[3 * v], index[3 * v + 1], index[3 * v + 2] };
-              geometry.Apply(point.data(), physical + 3 * v);
-            }
-          });
-}
-
 /** The conforming mode: the Delaunay triangulation of every C-vertex, then each recorded cube's
  * loops re-triangulated with its facets (read-only queries, in parallel), then the Steiner
  * refinement if some triangle is still no facet. */

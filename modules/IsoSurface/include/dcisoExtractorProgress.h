@@ -3,10 +3,14 @@
 
 // The extractor's parallel loops and the progress of its phases, shared with the Conformity
 // module's conforming step (which runs inside the extraction).
+#include "dcisoIndexToPhysical.h"
+
 #include <itkMultiThreaderBase.h>
 #include <itkProcessObject.h>
 #include <itkProgressTransformer.h>
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <memory>
 
@@ -30,6 +34,31 @@ void ForEach(itk::MultiThreaderBase * threader, std::size_t n, F && f, itk::Proc
   }
   threader->ParallelizeArray(
     0, n, [&f](itk::SizeValueType i) { f(static_cast<std::size_t>(i)); }, progress);
+}
+
+/** Points converted to physical coordinates per parallel task: large enough that a task costs
+ * more than its scheduling. */
+constexpr std::size_t PointsPerTask = 1 << 16;
+
+/** Index coordinates to physical ones with the one IndexToPhysical::Apply, in parallel; `index`
+ * and `physical` may be the same array (each point is copied before it is converted). The
+ * extractor's output and the conforming step's triangulation get the same doubles from it. */
+inline void ToPhysical(const IndexToPhysical & geometry,
+                       const double * index,
+                       double * physical,
+                       std::size_t n,
+                       itk::MultiThreaderBase * threader)
+{
+  ForEach(threader,
+          (n + PointsPerTask - 1) / PointsPerTask,
+          [&](std::size_t task)
+          {
+            for (std::size_t v = task * PointsPerTask; v < std::min(n, (task + 1) * PointsPerTask); ++v)
+            {
+              const std::array<double, 3> point{ index[3 * v], index[3 * v + 1], index[3 * v + 2] };
+              geometry.Apply(point.data(), physical + 3 * v);
+            }
+          });
 }
 
 /** Where each phase of the conforming mode ends on the progress scale: its share of the whole,

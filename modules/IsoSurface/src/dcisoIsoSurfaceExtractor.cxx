@@ -98,7 +98,7 @@ public:
       m_Conforming->Run(mesh, cubes, chunkCubes, m_Table, m_Parameters, threader, progress);
     }
     // The points, index coordinates until now, become physical: the doubles the triangulation holds.
-    ToPhysical(mesh.points.data(), mesh.points.data(), mesh.NumberOfPoints(), threader);
+    ToPhysical(m_Parameters.geometry, mesh.points.data(), mesh.points.data(), mesh.NumberOfPoints(), threader);
     ReportProgress(progress, 1.0f);
     for (const SlabStatistics & st : statistics)
     {
@@ -229,9 +229,6 @@ private:
   }
 
   static constexpr std::size_t SlabsPerChunk = 8;
-  /** Points converted to physical coordinates per parallel task: large enough that a task costs
-   * more than its scheduling. */
-  static constexpr std::size_t PointsPerTask = 1 << 16;
 
   /** Per-chunk work space, reused across the chunks a run processes (fresh pages cost more than the scan). */
   struct WorkSpace
@@ -270,22 +267,6 @@ private:
     const IsoSurfaceExtractor & extractor;
     std::unique_ptr<WorkSpace> space;
   };
-
-  /** Index coordinates to physical ones with the one IndexToPhysical::Apply, in parallel; `index`
-   * and `physical` may be the same array (each point is copied before it is converted). */
-  void ToPhysical(const double * index, double * physical, std::size_t n, itk::MultiThreaderBase * threader) const
-  {
-    ForEach(threader,
-            (n + PointsPerTask - 1) / PointsPerTask,
-            [&](std::size_t task)
-            {
-              for (std::size_t v = task * PointsPerTask; v < std::min(n, (task + 1) * PointsPerTask); ++v)
-              {
-                const std::array<double, 3> point{ index[3 * v], index[3 * v + 1], index[3 * v + 2] };
-                m_Parameters.geometry.Apply(point.data(), physical + 3 * v);
-              }
-            });
-  }
 
   Index PlaneOffset(Index x, Index y) const { return (x + 1) + m_PX * (y + 1); }
 
