@@ -77,10 +77,11 @@ struct VoronoiSkeleton
   std::size_t NumberOfDanglingEdges() const;
 };
 
-/** When the skeleton's angles are measured. Only a pruning by angle needs them before it runs,
- * and the lambda pruning of noisy data keeps a few of the elements (on bone at 128^3, 4 % of the
- * polygons and 16 % of the edges): measured for those alone, their angles cost a small part of
- * the 22 % of the skeleton's build that they take for all of them (bone 256^3). */
+/** When the skeleton's angles are measured. Only a pruning by angle needs them before it runs.
+ * For all the elements they take about 22 % of the skeleton's build (bone 256^3); measured after
+ * a lambda pruning, for what it keeps, they cost that share of it: little where it keeps few
+ * (bone at 128^3: 4 % of the polygons, 16 % of the edges), as much as before where it keeps most
+ * (the benchmark's bone at 256^3: 79 % of the polygons). */
 enum class SkeletonAngles
 {
   Measured,
