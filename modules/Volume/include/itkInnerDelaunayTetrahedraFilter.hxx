@@ -31,12 +31,13 @@ void InnerDelaunayTetrahedraFilter<TMesh>::GenerateData()
   // dciso::ComputeInnerTetrahedra's steps, with the points copied only once the triangulation is
   // let go: the copy (24 bytes per vertex) then does not add to the stage's peak.
   std::shared_ptr<dciso::InnerCells> classified;
+  // Read first: an input that is not made of triangles leaves the filter its triangulation.
+  std::vector<std::uint32_t> triangles = SurfaceTriangles(input);
   std::shared_ptr<const dciso::DelaunayTriangulation> delaunay = m_DelaunayTriangulation;
   if (m_ReleaseDelaunayTriangulation)
   {
     m_DelaunayTriangulation.reset(); // freed once classified, if nothing else holds it
   }
-  std::vector<std::uint32_t> triangles = SurfaceTriangles(input);
   try
   {
     classified = dciso::ClassifyInnerCells(*delaunay, triangles.data(), triangles.size() / 3);
