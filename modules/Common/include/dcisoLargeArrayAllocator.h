@@ -10,13 +10,15 @@
 namespace dciso
 {
 /** Memory for an array of at least LargeArrayBytes bytes, on 2 MiB boundaries, asked to be backed
- * by transparent huge pages (Linux madvise; elsewhere plain aligned memory). Throws std::bad_alloc.
+ * by transparent huge pages (Linux: mapped from the kernel, with madvise; elsewhere plain aligned
+ * memory). Throws std::bad_alloc.
  *
  * Measured (benchmarks/README.md): the first touch of each 4 KiB page of a fresh array cost more
  * than the pass that fills it on the test machine (a virtual machine, where a page fault is an
  * exit to the host); with huge pages there is one fault per 2 MiB. */
 void * AllocateLargeArray(std::size_t bytes);
-void FreeLargeArray(void * memory) noexcept;
+/** Frees what AllocateLargeArray(bytes) returned, given the same bytes. */
+void FreeLargeArray(void * memory, std::size_t bytes) noexcept;
 constexpr std::size_t LargeArrayBytes = std::size_t(2) << 20;
 
 /** The allocator of the toolkit's large arrays: new elements are left uninitialised (every
@@ -49,7 +51,7 @@ struct LargeArrayAllocator : std::allocator<T>
   {
     if (n * sizeof(T) >= LargeArrayBytes)
     {
-      FreeLargeArray(p);
+      FreeLargeArray(p, n * sizeof(T));
     }
     else
     {

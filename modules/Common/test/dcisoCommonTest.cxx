@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <new>
 #include <numeric>
 #include <stdexcept>
@@ -195,6 +197,38 @@ TEST(LargeArrayAllocator, LargeArraysSitOnHugePageBoundariesAndKeepTheirValues)
   dciso::LargeArrayAllocator<std::uint64_t> allocator;
   EXPECT_THROW(static_cast<void>(allocator.allocate(std::size_t(-1) / 4)), std::bad_array_new_length);
 }
+
+#if defined(__linux__)
+namespace
+{
+/** The resident memory of this process, in bytes (/proc/self/statm). */
+std::size_t ResidentBytes()
+{
+  std::ifstream statm("/proc/self/statm");
+  std::size_t size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+}
+} // namespace
+
+TEST(LargeArrayAllocator, AFreedLargeArrayIsGivenBackToTheSystemAtOnce)
+{
+  // Below malloc's mmap threshold, which grows as mapped blocks are freed (here to 30 MiB), a
+  // 24 MiB block comes from malloc's heap, and a freed one stays resident there. The pipeline's
+  // stages each free their large arrays for the next stage: they must leave the process.
+  constexpr std::size_t MiB = std::size_t(1) << 20;
+  void * raiser = std::malloc(30 * MiB);
+  ASSERT_NE(raiser, nullptr);
+  static_cast<char * volatile>(raiser)[0] = 1;
+  std::free(raiser);
+  const std::size_t before = ResidentBytes();
+  auto values = std::make_unique<dciso::LargeArray<char>>(24 * MiB, 1); // written: resident
+  const std::size_t filled = ResidentBytes();
+  EXPECT_GE(filled, before + 20 * MiB);
+  values.reset();
+  EXPECT_LE(ResidentBytes(), filled - 20 * MiB);
+}
+#endif
 
 TEST(IndexToPhysical, IsOriginPlusDirectionTimesSpacingAndExactForTheIdentity)
 {
