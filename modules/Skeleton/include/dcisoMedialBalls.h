@@ -28,8 +28,8 @@ struct VoxelGrid
  *   from its skeleton)? */
 struct MedialBallRaster
 {
-  std::vector<float> thickness;
-  std::vector<std::uint8_t> covered;
+  LargeArray<float> thickness;
+  LargeArray<std::uint8_t> covered;
   std::size_t ballsUsed{ 0 };
 };
 

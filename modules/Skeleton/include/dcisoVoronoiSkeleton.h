@@ -1,6 +1,8 @@
 #ifndef dcisoVoronoiSkeleton_h
 #define dcisoVoronoiSkeleton_h
 
+#include "dcisoLargeArrayAllocator.h"
+
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -28,22 +30,22 @@ struct InnerCells;
 struct VoronoiSkeleton
 {
   /** x, y, z per vertex, and its ball radius. */
-  std::vector<double> points;
-  std::vector<double> radii;
+  LargeArray<double> points;
+  LargeArray<double> radii;
   /** Vertex pairs (smaller id first), sorted and distinct. */
-  std::vector<std::array<std::uint32_t, 2>> edges;
+  LargeArray<std::array<std::uint32_t, 2>> edges;
   /** Per edge, its generating triple: the corners p, q, r of its dual facet (surface point ids). */
-  std::vector<std::array<std::uint32_t, 3>> edgeGenerators;
+  LargeArray<std::array<std::uint32_t, 3>> edgeGenerators;
   /** The scores. The angles stay empty until measured (see SkeletonAngles). */
-  std::vector<double> edgeLambda, edgeAngle;
+  LargeArray<double> edgeLambda, edgeAngle;
   /** Polygon f has the vertices polygonVertices[polygonOffsets[f] .. polygonOffsets[f + 1]). */
-  std::vector<std::uint64_t> polygonOffsets{ 0 };
-  std::vector<std::uint32_t> polygonVertices;
+  LargeArray<std::uint64_t> polygonOffsets{ 0 };
+  LargeArray<std::uint32_t> polygonVertices;
   /** The edge id of each polygon side, parallel to polygonVertices: side k joins vertex k to the
    * next one around the polygon. Filled by IndexPolygonSides. */
-  std::vector<std::uint32_t> polygonSides;
-  std::vector<std::array<std::uint32_t, 2>> polygonGenerators;
-  std::vector<double> polygonLambda, polygonAngle;
+  LargeArray<std::uint32_t> polygonSides;
+  LargeArray<std::array<std::uint32_t, 2>> polygonGenerators;
+  LargeArray<double> polygonLambda, polygonAngle;
 
   std::size_t NumberOfVertices() const { return radii.size(); }
   std::size_t NumberOfEdges() const { return edges.size(); }

@@ -192,7 +192,7 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
                    [&](std::uint32_t a, std::uint32_t b) { return skeleton.radii[a] > skeleton.radii[b]; });
   // Rows of different slices are disjoint, so units of slices may run at once, each with every
   // ball that reaches it, in the same order.
-  std::vector<std::array<std::uint32_t, 2>> slices(skeleton.NumberOfVertices());
+  LargeArray<std::array<std::uint32_t, 2>> slices(skeleton.NumberOfVertices());
   for (const auto * list : { &large, &small })
   {
     for (const std::uint32_t v : *list)

@@ -39,7 +39,7 @@ public:
       m_Vertex[s.edges[e][0]].Add(e); // its degree
       m_Vertex[s.edges[e][1]].Add(e);
     }
-    const auto fits = [](const std::vector<Incidences> & state)
+    const auto fits = [](const LargeArray<Incidences> & state)
     { return std::all_of(state.begin(), state.end(), [](const Incidences & x) { return (x.state & Queued) == 0; }); };
     if (!fits(m_Edge) || !fits(m_Vertex))
     {
@@ -51,7 +51,7 @@ public:
   void Collapse(PruningStatistics & statistics)
   {
     // The first candidates are gathered here, then sorted (see below), not pushed one by one.
-    std::vector<Entry> seeds;
+    LargeArray<Entry> seeds;
     m_Seeds = &seeds;
     for (std::uint32_t f = 0; f < m_S.NumberOfPolygons(); ++f)
     {
@@ -96,7 +96,7 @@ public:
     // of what is alive are needed for it.
     FreeStorage(seeds);
     m_Queue = Queue();
-    const auto aliveFlags = [](auto & state, std::vector<char> & alive, auto && word)
+    const auto aliveFlags = [](auto & state, LargeArray<char> & alive, auto && word)
     {
       alive.resize(state.size());
       std::transform(
@@ -261,7 +261,7 @@ public:
     VoronoiSkeleton out;
     // Sized once: grown by doubling, the pruned skeleton would take up to twice its size, at the
     // pipeline's peak (the skeleton, its pruning and the pruned one are all held here).
-    const auto alive = [](const std::vector<char> & flags)
+    const auto alive = [](const LargeArray<char> & flags)
     { return std::size_t(std::count(flags.begin(), flags.end(), 1)); };
     const std::size_t vertices = alive(m_VertexAlive), edges = alive(m_EdgeAlive), polygons = alive(m_PolygonAlive);
     std::size_t corners = 0;
@@ -282,7 +282,7 @@ public:
     out.polygonGenerators.reserve(polygons);
     out.polygonLambda.reserve(polygons);
     out.polygonAngle.reserve(angles ? polygons : 0);
-    std::vector<std::uint32_t> newId(m_S.NumberOfVertices(), 0);
+    LargeArray<std::uint32_t> newId(m_S.NumberOfVertices(), 0);
     for (std::uint32_t v = 0; v < m_S.NumberOfVertices(); ++v)
     {
       if (m_VertexAlive[v])
@@ -292,7 +292,7 @@ public:
         out.radii.push_back(m_S.radii[v]);
       }
     }
-    std::vector<std::uint32_t> newEdge(m_S.NumberOfEdges(), 0);
+    LargeArray<std::uint32_t> newEdge(m_S.NumberOfEdges(), 0);
     for (std::uint32_t e = 0; e < m_S.NumberOfEdges(); ++e)
     {
       if (m_EdgeAlive[e])
@@ -335,7 +335,7 @@ public:
     {
       throw std::logic_error("CompactInPlace runs on the pruned skeleton itself");
     }
-    std::vector<std::uint32_t> newId(s.NumberOfVertices(), 0);
+    LargeArray<std::uint32_t> newId(s.NumberOfVertices(), 0);
     std::size_t kept = 0;
     for (std::uint32_t v = 0; v < newId.size(); ++v)
     {
@@ -350,7 +350,7 @@ public:
     Truncate(s.radii, kept);
     kept = 0;
     const bool angles = s.HasAngles();
-    std::vector<std::uint32_t> newEdge(s.NumberOfEdges(), 0);
+    LargeArray<std::uint32_t> newEdge(s.NumberOfEdges(), 0);
     for (std::uint32_t e = 0; e < m_EdgeAlive.size(); ++e)
     {
       if (m_EdgeAlive[e])
@@ -408,8 +408,8 @@ private:
 
   const VoronoiSkeleton & m_S;
   const double m_Threshold;
-  const std::vector<double> & m_PolygonScore;
-  const std::vector<double> & m_EdgeScore;
+  const LargeArray<double> & m_PolygonScore;
+  const LargeArray<double> & m_EdgeScore;
   /** While the collapses run, one word per polygon, and per edge and vertex the state a collapse
    * reads, in one cache line (separate arrays took a cache miss each). The word holds the Alive
    * and Queued bits, and the count in the bits below: an edge's uses by polygon sides, a
@@ -435,13 +435,13 @@ private:
       others ^= id;
     }
   };
-  std::vector<std::uint32_t> m_Polygon;
-  std::vector<Incidences> m_Edge, m_Vertex;
+  LargeArray<std::uint32_t> m_Polygon;
+  LargeArray<Incidences> m_Edge, m_Vertex;
   /** Then the flags of what is left, for the compaction. */
-  std::vector<char> m_PolygonAlive, m_EdgeAlive, m_VertexAlive;
-  using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+  LargeArray<char> m_PolygonAlive, m_EdgeAlive, m_VertexAlive;
+  using Queue = std::priority_queue<Entry, LargeArray<Entry>, std::greater<Entry>>;
   Queue m_Queue;
-  std::vector<Entry> * m_Seeds{ nullptr };
+  LargeArray<Entry> * m_Seeds{ nullptr };
 };
 } // namespace
 

@@ -1,6 +1,8 @@
 #ifndef dcisoUnpaintedVoxels_h
 #define dcisoUnpaintedVoxels_h
 
+#include "dcisoLargeArrayAllocator.h"
+
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -163,7 +165,7 @@ private:
 
   std::uint32_t m_Width;
   std::size_t m_Height, m_BlocksPerSlice;
-  std::vector<std::uint32_t> m_Next;
+  LargeArray<std::uint32_t> m_Next;
   /** Per row (y + height z) and per block of rows: the first and last x of a painted run (first >
    * last: none). */
   std::vector<Run> m_RowRun, m_BlockRun, m_TileRun;

@@ -86,7 +86,7 @@ bool WalkInnerRing(const InnerCells & inner,
                    std::uint32_t b,
                    std::uint32_t first,
                    std::vector<std::uint32_t> & ring,
-                   std::vector<std::uint8_t> & walked)
+                   LargeArray<std::uint8_t> & walked)
 {
   const auto & v = inner.cells.vertices;
   const auto & n = inner.cells.neighbours;
@@ -134,7 +134,7 @@ void VoronoiSkeleton::IndexPolygonSides()
 {
   // The edges are sorted by their pair: those whose smaller vertex is a are
   // edges[first[a] .. first[a + 1]).
-  std::vector<std::uint64_t> first(NumberOfVertices() + 1, 0);
+  LargeArray<std::uint64_t> first(NumberOfVertices() + 1, 0);
   for (const auto & e : edges)
   {
     ++first[e[0] + 1];
@@ -289,7 +289,7 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
   }
   s.points.reserve(3 * groupCount);
   s.radii.reserve(groupCount);
-  std::vector<std::uint32_t> vertexOf(n, DelaunayCells::Infinite);
+  LargeArray<std::uint32_t> vertexOf(n, DelaunayCells::Infinite);
   for (std::uint32_t c = 0; c < n; ++c)
   {
     if (!inner.inner[c])
@@ -325,7 +325,7 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
       recordCount += isEdge(c, cells.neighbours[4 * c + k]) ? 1 : 0;
     }
   }
-  std::vector<EdgeRecord> records;
+  LargeArray<EdgeRecord> records;
   records.reserve(recordCount);
   for (std::uint32_t c = 0; c < n; ++c)
   {
@@ -367,7 +367,7 @@ VoronoiSkeleton BuildVoronoiSkeleton(const InnerCells & inner, const double * su
   FreeStorage(records);
   // Polygons: dual to the Delaunay edges whose cells are all inner.
   std::vector<std::uint32_t> ring, polygon;
-  std::vector<std::uint8_t> walked(n, 0); // by cell: bit e, its local edge e has been walked
+  LargeArray<std::uint8_t> walked(n, 0); // by cell: bit e, its local edge e has been walked
   for (std::uint32_t c = 0; c < n; ++c)
   {
     if (!inner.inner[c])
