@@ -95,6 +95,11 @@ struct DelaunayTriangulation::Impl
     return true;
   }
 };
+
+/** Fills impl's facet index (facetOffsets, facetEntries) with the finite facets that fit in
+ * impl.indexedExtent, under their smallest vertex id, each bucket sorted; on up to `threads` TBB
+ * threads. Marks it valid and no vertex changed. */
+void BuildFacetIndex(DelaunayTriangulation::Impl & impl, std::size_t numberOfPoints, unsigned threads);
 } // namespace dciso
 
 #endif
