@@ -29,11 +29,10 @@ void * AllocateLargeArray(std::size_t bytes)
   const std::size_t rounded = Rounded(bytes);
 #if defined(__linux__)
   // Straight from the kernel, not from malloc's heap: below malloc's mmap threshold (which grows
-  // up to 32 MiB as arrays are freed) an array would come from the heap, and once freed its huge
-  // pages would stay resident there, 2 MiB for each small allocation that touches them later
-  // (measured: 7 % more peak memory on the 256^3 ellipsoid). An unmapped array is given back at
-  // once. One huge page more is mapped, and the part before the first 2 MiB boundary and after
-  // the array is unmapped again.
+  // up to 32 MiB as arrays are freed) an array would come from the heap, and once freed it would
+  // stay resident there (measured: 7 % more peak memory on the 256^3 ellipsoid). An unmapped
+  // array is given back at once. One huge page more is mapped, and the part before the first
+  // 2 MiB boundary and after the array is unmapped again.
   const std::size_t mapped = rounded + LargeArrayBytes;
   void * region = mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (region == MAP_FAILED)

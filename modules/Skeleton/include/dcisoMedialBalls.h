@@ -25,7 +25,8 @@ struct VoxelGrid
  * - thickness: for each inner voxel, the diameter of the largest such ball that holds the voxel's
  *   centre (Hildebrand and Rüegsegger's local thickness), 0 where none does;
  * - covered: is the voxel's centre in the union of the balls (the reconstruction of the object
- *   from its skeleton)? */
+ *   from its skeleton)?
+ * Both are dciso::LargeArray, one element per voxel, x fastest. */
 struct MedialBallRaster
 {
   LargeArray<float> thickness;

@@ -26,7 +26,9 @@ struct InnerCells;
  * - Edges that bound no polygon dangle. Their scores are those of their dual facet pqr: lambda is
  *   the diameter of the smallest ball holding p, q and r, the angle the largest that two of them
  *   make from one of the edge's ends.
- * Its Euler characteristic V - E + F equals the solid's (the surface's divided by 2). */
+ * Its Euler characteristic V - E + F equals the solid's (the surface's divided by 2).
+ * The arrays are dciso::LargeArray (huge pages): like std::vector, except that resize() leaves the
+ * new elements unset. */
 struct VoronoiSkeleton
 {
   /** x, y, z per vertex, and its ball radius. */
