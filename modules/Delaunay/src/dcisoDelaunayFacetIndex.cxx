@@ -19,8 +19,8 @@ namespace
 using CellIterator = CgalDelaunay::Triangulation_data_structure::Cell_iterator;
 using Facet = std::array<std::uint32_t, 3>;
 
-/** Cells per block of the pass over the cells: a unit of work for the threads, and the facets
- * one block finds fit in a buffer reserved once per thread. */
+/** Cells per block of the pass over the cells: a unit of work for the threads (a block reports
+ * about two facets per cell, into a buffer each thread reuses from block to block). */
 constexpr std::size_t CellsPerBlock = std::size_t(1) << 16;
 /** Vertices per part of the sort: a part's offsets stay in the cache while its facets are
  * counted and placed. */

@@ -60,10 +60,9 @@ public:
   {
     // The padding (x = -1, x = nx, rows y = -1 and y = ny) is written once, when the plane is
     // sized, and never changes: only the image voxels are classified each time.
-    const std::size_t cells = static_cast<std::size_t>(m_PX * m_PY);
-    if (plane.flags.size() != cells)
+    if (plane.flags.size() != PlaneCells())
     {
-      plane.flags.assign(cells, 0);
+      plane.flags.assign(PlaneCells(), 0);
       plane.rowState.assign(static_cast<std::size_t>(m_PY), AllOuter);
     }
     if (z < 0 || z >= m_NZ)

@@ -18,12 +18,10 @@
 #include <cstring>
 #include <memory>
 #include <mutex>
-#include <cmath>
 #include <limits>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
-#include <type_traits>
 
 namespace dciso
 {
