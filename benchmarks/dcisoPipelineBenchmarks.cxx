@@ -3,7 +3,7 @@
 // triangulation), the inner tetrahedra, the Voronoi skeleton, the local thickness, the pruning
 // (the default, capped by the mean thickness) and the union-of-balls reconstruction. The stages
 // run as `dciso run` runs them: the tetrahedra as flat cells (no ITK cells), the pruning in the
-// skeleton's own arrays.
+// skeleton's own arrays, the reconstruction from the thickness's raster.
 // Rows: Pipeline/<phantom>/n:<size>.
 #include "dcisoBenchmarkSupport.h"
 
@@ -66,13 +66,14 @@ void BM_Pipeline(benchmark::State & state, Phantom phantom)
     const double mean = SummarizeThickness(raster, inner).mean;
     thickness = SecondsSince(start);
     start = std::chrono::steady_clock::now();
-    auto pruned = PruneSkeleton(std::move(k), PruningScore::Lambda, DefaultPruningLambda(1.0, mean)); // in place
+    std::vector<std::uint8_t> kept;
+    auto pruned = PruneSkeleton(std::move(k), PruningScore::Lambda, DefaultPruningLambda(1.0, mean), nullptr, &kept);
     pruning = SecondsSince(start);
     start = std::chrono::steady_clock::now();
     MeasureSkeletonAngles(pruned, points.data());
     skeleton += SecondsSince(start);
     start = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(CompareReconstruction(RasterizeMedialBalls(pruned, grid, inner), inner).both);
+    benchmark::DoNotOptimize(CompareReconstruction(CoveredByKeptBalls(raster, kept, pruned, grid, inner), inner).both);
     reconstruction = SecondsSince(start);
     polygons = pruned.NumberOfPolygons();
   }

@@ -312,7 +312,10 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
     }
   }
   start = std::chrono::steady_clock::now();
-  r.pruned = pruning.enabled ? PruneSkeleton(std::move(skeleton), pruning.score, pruning.threshold, &r.pruning)
+  // The reconstruction is the pruned skeleton's: painted again only where the whole skeleton's
+  // raster lost its largest ball to the pruning.
+  std::vector<std::uint8_t> kept;
+  r.pruned = pruning.enabled ? PruneSkeleton(std::move(skeleton), pruning.score, pruning.threshold, &r.pruning, &kept)
                              : std::move(skeleton);
   skeleton = {};
   r.log.Mark("pruning", start);
@@ -325,10 +328,13 @@ MedialResults RunMedialStages(SurfaceStage & stage, Pruning & pruning, const Wan
   FreeStorage(surface.points);
   if (wanted.thickness)
   {
-    // The reconstruction is the pruned skeleton's.
     start = std::chrono::steady_clock::now();
-    r.reconstruction =
-      CompareReconstruction(RasterizeMedialBalls(r.pruned, stage.grid, stage.inner, stage.threads), stage.inner);
+    if (!pruning.enabled)
+      kept.assign(r.pruned.NumberOfVertices(), 1);
+    r.reconstruction = CompareReconstruction(
+      CoveredByKeptBalls(r.raster, kept, r.pruned, stage.grid, stage.inner, stage.threads), stage.inner);
+    FreeStorage(r.raster.largestBall); // only the thickness is written
+    FreeStorage(r.raster.covered);
     r.log.Mark("reconstruction", start);
   }
   return r;

@@ -26,11 +26,16 @@ struct VoxelGrid
  *   centre (Hildebrand and Rüegsegger's local thickness), 0 where none does;
  * - covered: is the voxel's centre in the union of the balls (the reconstruction of the object
  *   from its skeleton)?
- * Both are dciso::LargeArray, one element per voxel, x fastest. */
+ * - largestBall: for each covered voxel, inner or not, the skeleton vertex of that largest ball
+ *   (of balls of one diameter, the first to reach it: the largest radius first, then the
+ *   skeleton's order); NoBall where none holds the voxel.
+ * All are dciso::LargeArray, one element per voxel, x fastest. */
 struct MedialBallRaster
 {
+  static constexpr std::uint32_t NoBall = 0xffffffffu;
   LargeArray<float> thickness;
   LargeArray<std::uint8_t> covered;
+  LargeArray<std::uint32_t> largestBall;
   std::size_t ballsUsed{ 0 };
 };
 
@@ -52,6 +57,21 @@ struct ReconstructionAgreement
   }
 };
 ReconstructionAgreement CompareReconstruction(const MedialBallRaster & raster, const std::vector<std::uint8_t> & inner);
+ReconstructionAgreement CompareReconstruction(const LargeArray<std::uint8_t> & covered,
+                                              const std::vector<std::uint8_t> & inner);
+
+/** The union of the balls that a pruning kept, from the raster `whole` of the skeleton it pruned:
+ * `kept` holds PruneSkeleton's flag for each vertex of that skeleton, and `pruned` is its result.
+ * A voxel whose largest ball was kept is covered still; only the others are painted again, with
+ * the kept balls, and everything else counts as painted. The same flags as
+ * RasterizeMedialBalls(pruned, grid, inner).covered, at a fraction of the cost: a smooth object's
+ * balls overlap by most of their volume, so a raster of them all costs far more than its voxels. */
+LargeArray<std::uint8_t> CoveredByKeptBalls(const MedialBallRaster & whole,
+                                            const std::vector<std::uint8_t> & kept,
+                                            const VoronoiSkeleton & pruned,
+                                            const VoxelGrid & grid,
+                                            const std::vector<std::uint8_t> & inner,
+                                            unsigned threads = 1);
 
 /** Mean, standard deviation and a histogram of the thickness of the inner voxels that have one. */
 struct ThicknessStatistics

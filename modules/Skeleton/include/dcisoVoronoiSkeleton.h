@@ -144,18 +144,21 @@ struct PruningStatistics
  * polygon bounds) and scores below `threshold`, with that edge; then a dangling edge that has a
  * free end (a vertex no other edge reaches) and scores below `threshold`, with that vertex. Each
  * step is an elementary collapse, so the result keeps the skeleton's homotopy type; thresholding
- * alone would not. Vertices are renumbered. By angle it needs the angles measured (else it throws
- * std::logic_error); by lambda it keeps them if they are. */
+ * alone would not. Vertices are renumbered, in their order; `keptVertices` (may be null) receives
+ * a flag per vertex of `skeleton`, 1 for those kept. By angle it needs the angles measured (else it
+ * throws std::logic_error); by lambda it keeps them if they are. */
 VoronoiSkeleton PruneSkeleton(const VoronoiSkeleton & skeleton,
                               PruningScore score,
                               double threshold,
-                              PruningStatistics * statistics = nullptr);
+                              PruningStatistics * statistics = nullptr,
+                              std::vector<std::uint8_t> * keptVertices = nullptr);
 /** The same pruning, in the arrays of a skeleton that is not needed afterwards: the same result,
  * without a second skeleton in memory. */
 VoronoiSkeleton PruneSkeleton(VoronoiSkeleton && skeleton,
                               PruningScore score,
                               double threshold,
-                              PruningStatistics * statistics = nullptr);
+                              PruningStatistics * statistics = nullptr,
+                              std::vector<std::uint8_t> * keptVertices = nullptr);
 } // namespace dciso
 
 #endif

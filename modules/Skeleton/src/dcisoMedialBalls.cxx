@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -153,12 +154,8 @@ void ForEachBallRow(const VoronoiSkeleton & skeleton,
  * to share them out (16 units on a 256^3 grid). */
 constexpr std::size_t SlicesPerWorkUnit = 16;
 static_assert(SlicesPerWorkUnit % UnpaintedVoxels::SlicesPerTile == 0, "a tile of slices is painted by one thread");
-} // namespace
 
-MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
-                                      const VoxelGrid & grid,
-                                      const std::vector<std::uint8_t> & inner,
-                                      unsigned threads)
+void CheckGrid(const VoxelGrid & grid, const std::vector<std::uint8_t> & inner)
 {
   if (inner.size() != grid.NumberOfVoxels())
   {
@@ -168,101 +165,53 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
   {
     throw std::length_error("the image rows are too long to rasterise the medial balls");
   }
-  MedialBallRaster raster;
-  raster.thickness.assign(grid.NumberOfVoxels(), 0.0f);
-  raster.covered.assign(grid.NumberOfVoxels(), 0);
-  // The balls whose centre is an inner voxel. The large ones go largest first: the first to reach
-  // a voxel is the largest that holds it, and later ones skip the voxel. The small ones then take
-  // the maximum, in the skeleton's order (neighbours in memory are neighbours in space). Together:
-  // the largest ball of all at every voxel.
-  const double smallestSpacing = *std::min_element(grid.geometry.Spacing().begin(), grid.geometry.Spacing().end());
-  std::vector<std::uint32_t> large, small;
+}
+
+/** The balls whose centre is an inner voxel, in the skeleton's order. */
+std::vector<std::uint32_t> BallsCentredInside(const VoronoiSkeleton & skeleton,
+                                              const VoxelGrid & grid,
+                                              const std::vector<std::uint8_t> & inner)
+{
+  std::vector<std::uint32_t> balls;
   for (std::uint32_t v = 0; v < skeleton.NumberOfVertices(); ++v)
   {
     std::array<std::size_t, 3> home;
     if (NearestVoxel(grid, { skeleton.points[3 * v], skeleton.points[3 * v + 1], skeleton.points[3 * v + 2] }, home) &&
         inner[Offset(grid, home[0], home[1], home[2])])
     {
-      (skeleton.radii[v] >= SkippingBallRadiusInVoxels * smallestSpacing ? large : small).push_back(v);
+      balls.push_back(v);
     }
   }
-  raster.ballsUsed = large.size() + small.size();
-  std::stable_sort(large.begin(),
-                   large.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return skeleton.radii[a] > skeleton.radii[b]; });
-  // Rows of different slices are disjoint, so units of slices may run at once, each with every
-  // ball that reaches it, in the same order.
+  return balls;
+}
+
+/** Per ball of the lists, by vertex, the first and last slice its box reaches. */
+LargeArray<std::array<std::uint32_t, 2>> SlicesOfBalls(const VoronoiSkeleton & skeleton,
+                                                       const VoxelGrid & grid,
+                                                       std::initializer_list<const std::vector<std::uint32_t> *> lists)
+{
   LargeArray<std::array<std::uint32_t, 2>> slices(skeleton.NumberOfVertices());
-  for (const auto * list : { &large, &small })
+  for (const auto * balls : lists)
   {
-    for (const std::uint32_t v : *list)
+    for (const std::uint32_t v : *balls)
     {
       const BallBox box = BoxOfBall(skeleton, grid, v);
       slices[v] = { static_cast<std::uint32_t>(box.low[2]), static_cast<std::uint32_t>(box.high[2]) };
     }
   }
-  std::unique_ptr<UnpaintedVoxels> unpainted;
-  if (!large.empty())
-  {
-    unpainted = std::make_unique<UnpaintedVoxels>(grid.size[0], grid.size[1], grid.size[2]);
-  }
-  // Calls paintRow(y, z, row, x0, x1, diameter) for the rows of each ball of `balls`, in order, in
-  // slices zFirst to zLast, but not for rows that a large ball has painted already.
-  auto forEachRow =
-    [&](const std::vector<std::uint32_t> & balls, std::size_t zFirst, std::size_t zLast, auto && paintRow)
-  {
-    for (const std::uint32_t v : balls)
-    {
-      if (slices[v][1] < zFirst || slices[v][0] > zLast)
-        continue;
-      const float diameter = static_cast<float>(2 * skeleton.radii[v]);
-      ForEachBallRow(skeleton,
-                     grid,
-                     v,
-                     zFirst,
-                     zLast,
-                     unpainted.get(),
-                     [&](std::size_t y, std::size_t z, std::uint32_t x0, std::uint32_t x1)
-                     { paintRow(y, z, Offset(grid, 0, y, z), x0, x1, diameter); });
-    }
-  };
-  auto paintSlices = [&](std::size_t zFirst, std::size_t zLast)
-  {
-    forEachRow(large,
-               zFirst,
-               zLast,
-               [&](std::size_t y, std::size_t z, std::size_t, std::uint32_t x0, std::uint32_t x1, float diameter)
-               {
-                 unpainted->PaintSpan(y,
-                                      z,
-                                      x0,
-                                      x1,
-                                      [&](std::size_t o)
-                                      {
-                                        raster.covered[o] = 1;
-                                        if (inner[o])
-                                          raster.thickness[o] = diameter;
-                                      });
-               });
-    forEachRow(small,
-               zFirst,
-               zLast,
-               [&](std::size_t, std::size_t, std::size_t row, std::uint32_t x0, std::uint32_t x1, float diameter)
-               {
-                 // Rows that a large ball has painted are skipped: it settled them with a larger
-                 // diameter.
-                 for (std::size_t o = row + x0; o <= row + x1; ++o)
-                 {
-                   raster.covered[o] = 1;
-                   if (inner[o])
-                     raster.thickness[o] = std::max(raster.thickness[o], diameter);
-                 }
-               });
-  };
+  return slices;
+}
+
+/** Calls paint(zFirst, zLast) for units of SlicesPerWorkUnit slices that cover the grid, on
+ * `threads` threads. Rows of different slices are disjoint, so units may run at once, each with
+ * every ball that reaches it, in the same order. */
+template<typename F>
+void ForEachSliceUnit(const VoxelGrid & grid, unsigned threads, F && paint)
+{
   if (threads <= 1)
   {
-    paintSlices(0, grid.size[2] - 1);
-    return raster;
+    paint(std::size_t(0), grid.size[2] - 1);
+    return;
   }
   std::atomic<std::size_t> nextUnit{ 0 };
   const std::size_t units = (grid.size[2] + SlicesPerWorkUnit - 1) / SlicesPerWorkUnit;
@@ -274,7 +223,7 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
       {
         for (std::size_t u = nextUnit++; u < units; u = nextUnit++)
         {
-          paintSlices(u * SlicesPerWorkUnit, std::min(grid.size[2], (u + 1) * SlicesPerWorkUnit) - 1);
+          paint(u * SlicesPerWorkUnit, std::min(grid.size[2], (u + 1) * SlicesPerWorkUnit) - 1);
         }
       });
   }
@@ -282,19 +231,198 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
   {
     w.join();
   }
+}
+
+/** Calls paintRow(v, y, z, row, x0, x1) for the rows of each ball v of `balls`, in order, in slices
+ * zFirst to zLast, but not for rows that `unpainted` (may be null) knows painted already. */
+template<typename F>
+void ForEachRowOfBalls(const VoronoiSkeleton & skeleton,
+                       const VoxelGrid & grid,
+                       const std::vector<std::uint32_t> & balls,
+                       const LargeArray<std::array<std::uint32_t, 2>> & slices,
+                       const UnpaintedVoxels * unpainted,
+                       std::size_t zFirst,
+                       std::size_t zLast,
+                       F && paintRow)
+{
+  for (const std::uint32_t v : balls)
+  {
+    if (slices[v][1] < zFirst || slices[v][0] > zLast)
+      continue;
+    ForEachBallRow(skeleton,
+                   grid,
+                   v,
+                   zFirst,
+                   zLast,
+                   unpainted,
+                   [&](std::size_t y, std::size_t z, std::uint32_t x0, std::uint32_t x1)
+                   { paintRow(v, y, z, Offset(grid, 0, y, z), x0, x1); });
+  }
+}
+} // namespace
+
+MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
+                                      const VoxelGrid & grid,
+                                      const std::vector<std::uint8_t> & inner,
+                                      unsigned threads)
+{
+  CheckGrid(grid, inner);
+  MedialBallRaster raster;
+  auto & largest = raster.largestBall;
+  auto & thickness = raster.thickness;
+  largest.assign(grid.NumberOfVoxels(), MedialBallRaster::NoBall);
+  thickness.assign(grid.NumberOfVoxels(), 0.0f);
+  // The large balls go largest first: the first to reach a voxel is the largest that holds it, and
+  // later ones skip the voxel. The small ones then take the maximum, in the skeleton's order
+  // (neighbours in memory are neighbours in space). Together: the largest ball of all at every
+  // voxel. The diameter is kept at every voxel a ball holds, for the maximum, until the end.
+  const double smallestSpacing = *std::min_element(grid.geometry.Spacing().begin(), grid.geometry.Spacing().end());
+  std::vector<std::uint32_t> large, small;
+  for (const std::uint32_t v : BallsCentredInside(skeleton, grid, inner))
+  {
+    (skeleton.radii[v] >= SkippingBallRadiusInVoxels * smallestSpacing ? large : small).push_back(v);
+  }
+  raster.ballsUsed = large.size() + small.size();
+  std::stable_sort(large.begin(),
+                   large.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return skeleton.radii[a] > skeleton.radii[b]; });
+  const auto slices = SlicesOfBalls(skeleton, grid, { &large, &small });
+  auto diameter = [&](std::uint32_t v) { return static_cast<float>(2 * skeleton.radii[v]); };
+  std::unique_ptr<UnpaintedVoxels> unpainted;
+  if (!large.empty())
+  {
+    unpainted = std::make_unique<UnpaintedVoxels>(grid.size[0], grid.size[1], grid.size[2]);
+  }
+  ForEachSliceUnit(
+    grid,
+    threads,
+    [&](std::size_t zFirst, std::size_t zLast)
+    {
+      ForEachRowOfBalls(
+        skeleton,
+        grid,
+        large,
+        slices,
+        unpainted.get(),
+        zFirst,
+        zLast,
+        [&](std::uint32_t v, std::size_t y, std::size_t z, std::size_t, std::uint32_t x0, std::uint32_t x1)
+        {
+          unpainted->PaintSpan(y,
+                               z,
+                               x0,
+                               x1,
+                               [&](std::size_t o)
+                               {
+                                 largest[o] = v;
+                                 thickness[o] = diameter(v);
+                               });
+        });
+      // Rows that a large ball has painted are skipped: it settled them with a larger diameter.
+      ForEachRowOfBalls(
+        skeleton,
+        grid,
+        small,
+        slices,
+        unpainted.get(),
+        zFirst,
+        zLast,
+        [&](std::uint32_t v, std::size_t, std::size_t, std::size_t row, std::uint32_t x0, std::uint32_t x1)
+        {
+          const float d = diameter(v);
+          for (std::size_t o = row + x0; o <= row + x1; ++o)
+          {
+            if (d > thickness[o])
+            {
+              thickness[o] = d;
+              largest[o] = v;
+            }
+          }
+        });
+    });
+  unpainted.reset();
+  raster.covered.resize(grid.NumberOfVoxels());
+  for (std::size_t o = 0; o < inner.size(); ++o)
+  {
+    raster.covered[o] = largest[o] != MedialBallRaster::NoBall;
+    thickness[o] = inner[o] ? thickness[o] : 0.0f;
+  }
   return raster;
 }
 
-ReconstructionAgreement CompareReconstruction(const MedialBallRaster & raster, const std::vector<std::uint8_t> & inner)
+LargeArray<std::uint8_t> CoveredByKeptBalls(const MedialBallRaster & whole,
+                                            const std::vector<std::uint8_t> & kept,
+                                            const VoronoiSkeleton & pruned,
+                                            const VoxelGrid & grid,
+                                            const std::vector<std::uint8_t> & inner,
+                                            unsigned threads)
+{
+  CheckGrid(grid, inner);
+  if (whole.covered.size() != grid.NumberOfVoxels() || whole.largestBall.size() != grid.NumberOfVoxels())
+  {
+    throw std::invalid_argument("the raster does not match the voxel grid");
+  }
+  if (std::size_t(std::count(kept.begin(), kept.end(), 1)) != pruned.NumberOfVertices())
+  {
+    throw std::invalid_argument("the kept flags do not match the pruned skeleton");
+  }
+  // A voxel keeps its cover if its largest ball stayed; the others are to look at again.
+  LargeArray<std::uint8_t> covered(grid.NumberOfVoxels());
+  std::vector<std::uint8_t> lost(grid.NumberOfVoxels());
+  std::size_t lostVoxels = 0;
+  for (std::size_t o = 0; o < covered.size(); ++o)
+  {
+    const std::uint32_t v = whole.largestBall[o];
+    if (v != MedialBallRaster::NoBall && v >= kept.size())
+    {
+      throw std::invalid_argument("the kept flags do not match the raster's skeleton");
+    }
+    lost[o] = whole.covered[o] && !kept[v];
+    covered[o] = whole.covered[o] && !lost[o];
+    lostVoxels += lost[o];
+  }
+  if (lostVoxels == 0)
+  {
+    return covered;
+  }
+  UnpaintedVoxels unpainted(grid.size[0], grid.size[1], grid.size[2], lost, true);
+  FreeStorage(lost);
+  const auto balls = BallsCentredInside(pruned, grid, inner);
+  const auto slices = SlicesOfBalls(pruned, grid, { &balls });
+  ForEachSliceUnit(grid,
+                   threads,
+                   [&](std::size_t zFirst, std::size_t zLast)
+                   {
+                     ForEachRowOfBalls(
+                       pruned,
+                       grid,
+                       balls,
+                       slices,
+                       &unpainted,
+                       zFirst,
+                       zLast,
+                       [&](std::uint32_t, std::size_t y, std::size_t z, std::size_t, std::uint32_t x0, std::uint32_t x1)
+                       { unpainted.PaintSpan(y, z, x0, x1, [&](std::size_t o) { covered[o] = 1; }); });
+                   });
+  return covered;
+}
+
+ReconstructionAgreement CompareReconstruction(const LargeArray<std::uint8_t> & covered,
+                                              const std::vector<std::uint8_t> & inner)
 {
   ReconstructionAgreement a;
   for (std::size_t i = 0; i < inner.size(); ++i)
   {
     a.objectVoxels += inner[i] != 0;
-    a.coveredVoxels += raster.covered[i] != 0;
-    a.both += inner[i] && raster.covered[i];
+    a.coveredVoxels += covered[i] != 0;
+    a.both += inner[i] && covered[i];
   }
   return a;
+}
+
+ReconstructionAgreement CompareReconstruction(const MedialBallRaster & raster, const std::vector<std::uint8_t> & inner)
+{
+  return CompareReconstruction(raster.covered, inner);
 }
 
 ThicknessStatistics SummarizeThickness(const MedialBallRaster & raster,

@@ -256,6 +256,12 @@ private:
   }
 
 public:
+  /** One flag per vertex of the skeleton: 1 if the pruning kept it. */
+  std::vector<std::uint8_t> KeptVertices() const
+  {
+    return std::vector<std::uint8_t>(m_VertexAlive.begin(), m_VertexAlive.end());
+  }
+
   VoronoiSkeleton Compact() const
   {
     VoronoiSkeleton out;
@@ -454,23 +460,29 @@ double DefaultPruningLambda(double voxelSize, double meanThickness)
 VoronoiSkeleton PruneSkeleton(const VoronoiSkeleton & skeleton,
                               PruningScore score,
                               double threshold,
-                              PruningStatistics * statistics)
+                              PruningStatistics * statistics,
+                              std::vector<std::uint8_t> * keptVertices)
 {
   PruningStatistics local;
   Pruning pruning(skeleton, score, threshold);
   pruning.Collapse(statistics ? *statistics : local);
+  if (keptVertices)
+    *keptVertices = pruning.KeptVertices();
   return pruning.Compact();
 }
 
 VoronoiSkeleton PruneSkeleton(VoronoiSkeleton && skeleton,
                               PruningScore score,
                               double threshold,
-                              PruningStatistics * statistics)
+                              PruningStatistics * statistics,
+                              std::vector<std::uint8_t> * keptVertices)
 {
   PruningStatistics local;
   {
     Pruning pruning(skeleton, score, threshold);
     pruning.Collapse(statistics ? *statistics : local);
+    if (keptVertices)
+      *keptVertices = pruning.KeptVertices();
     pruning.CompactInPlace(skeleton);
   }
   return std::move(skeleton);

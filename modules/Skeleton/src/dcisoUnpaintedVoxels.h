@@ -57,6 +57,28 @@ public:
     }
   }
 
+  /** Only the voxels o whose flag (flags[o] != 0) equals `tracked` are to paint: the others count
+   * as painted from the start. */
+  UnpaintedVoxels(std::size_t width,
+                  std::size_t height,
+                  std::size_t depth,
+                  const std::vector<std::uint8_t> & flags,
+                  bool tracked)
+    : UnpaintedVoxels(width, height, depth)
+  {
+    for (std::size_t r = 0; r < height * depth; ++r)
+    {
+      InitializeRow(r, flags.data() + r * width, tracked);
+    }
+    for (std::size_t z = 0; z < depth; ++z)
+    {
+      for (std::size_t y = 0; y < height; y += RowsPerBlock)
+      {
+        UpdateBlock(y, z);
+      }
+    }
+  }
+
   /** Calls paint(offset) once for each unpainted voxel from x0 to x1 (x0 <= x1) of row y of slice
    * z, and marks them painted. */
   template<typename F>
@@ -144,6 +166,27 @@ private:
                                                                        block + m_BlocksPerSlice * firstSlice,
                                                                        std::min(SlicesPerTile, m_Depth - firstSlice),
                                                                        m_BlocksPerSlice);
+  }
+
+  /** Row r's forest (each voxel not to paint points at the next one to paint) and, as its run, the
+   * longest stretch of voxels not to paint. */
+  void InitializeRow(std::size_t r, const std::uint8_t * flags, bool tracked)
+  {
+    const std::size_t row = r * m_Width;
+    std::uint32_t next = m_Width;
+    Run & run = m_RowRun[r];
+    for (std::uint32_t x = m_Width; x-- > 0;)
+    {
+      if ((flags[x] != 0) == tracked)
+      {
+        next = x;
+      }
+      else if (next - x > (run[0] <= run[1] ? run[1] - run[0] + 1 : 0))
+      {
+        run = { x, next - 1 };
+      }
+      m_Next[row + x] = next;
+    }
   }
 
   /** The first unpainted x at or after x in the row (m_Width: none), halving the paths on the way. */

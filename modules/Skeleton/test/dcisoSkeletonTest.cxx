@@ -523,65 +523,100 @@ TEST(PointSetDistance, IsTheDistanceToTheNearestPoint)
   }
 }
 
-// The rasterisation of the medial balls against a direct test of every voxel against every ball,
-// on an anisotropic grid under an oblique direction: random balls of 0.3 to 9 mm (small and large
-// ones, overlapping, some reaching out of the grid), random inner voxels. Thickness is the largest
-// diameter of a ball centred in an inner voxel that holds the voxel's centre; covered, whether one
-// does. Random radii put no voxel centre on a sphere to rounding.
-TEST(MedialBalls, RasterIsTheLargestBallAtEveryVoxel)
+namespace
 {
-  std::mt19937 random(11);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+// Random balls of 0.3 to 9 mm (small and large ones, overlapping, some reaching out of the grid)
+// on random inner voxels of an anisotropic grid under an oblique direction. Random radii put no
+// voxel centre on a sphere to rounding, and make no two balls equal.
+struct RandomBalls
+{
   dciso::VoxelGrid grid;
-  grid.size = { 141, 23, 17 }; // rows of three 64-bit words
-  const double c = std::cos(0.4), s = std::sin(0.4);
-  grid.geometry =
-    dciso::IndexToPhysical({ -12.5, 40.25, 3.0 }, { 0.7, 1.0, 1.6 }, { { { c, -s, 0 }, { s, c, 0 }, { 0, 0, 1 } } });
-  std::vector<std::uint8_t> inner(grid.NumberOfVoxels());
-  for (auto & v : inner)
-    v = unit(random) < 0.7 ? 1 : 0;
+  std::vector<std::uint8_t> inner;
   dciso::VoronoiSkeleton balls;
-  for (int b = 0; b < 1500; ++b)
+
+  RandomBalls()
   {
-    const auto p = grid.geometry.Apply({ unit(random) * 140, unit(random) * 22, unit(random) * 16 });
-    for (const double x : p)
-      balls.points.push_back(x);
-    balls.radii.push_back(b % 3 == 0 ? 3 + 6 * unit(random) : 0.3 + 2.5 * unit(random));
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    grid.size = { 141, 23, 17 }; // rows of three 64-bit words
+    const double c = std::cos(0.4), s = std::sin(0.4);
+    grid.geometry =
+      dciso::IndexToPhysical({ -12.5, 40.25, 3.0 }, { 0.7, 1.0, 1.6 }, { { { c, -s, 0 }, { s, c, 0 }, { 0, 0, 1 } } });
+    inner.resize(grid.NumberOfVoxels());
+    for (auto & v : inner)
+      v = unit(random) < 0.7 ? 1 : 0;
+    for (int b = 0; b < 1500; ++b)
+    {
+      const auto p = grid.geometry.Apply({ unit(random) * 140, unit(random) * 22, unit(random) * 16 });
+      for (const double x : p)
+        balls.points.push_back(x);
+      balls.radii.push_back(b % 3 == 0 ? 3 + 6 * unit(random) : 0.3 + 2.5 * unit(random));
+    }
   }
-  std::vector<float> thickness(grid.NumberOfVoxels(), 0.0f);
-  std::vector<std::uint8_t> covered(grid.NumberOfVoxels(), 0);
-  std::size_t used = 0;
-  for (std::size_t b = 0; b < balls.NumberOfVertices(); ++b)
+
+  /** Is ball b centred in an inner voxel (the balls the raster uses)? */
+  bool CentredInside(const dciso::VoronoiSkeleton & s, std::size_t b) const
   {
-    const std::array<double, 3> centre{ balls.points[3 * b], balls.points[3 * b + 1], balls.points[3 * b + 2] };
-    const auto home = grid.geometry.Inverse(centre);
+    const auto home = grid.geometry.Inverse({ s.points[3 * b], s.points[3 * b + 1], s.points[3 * b + 2] });
     std::array<long, 3> h;
-    bool inside = true;
     for (int a = 0; a < 3; ++a)
     {
       h[a] = std::lround(home[a]);
-      inside = inside && h[a] >= 0 && h[a] < long(grid.size[a]);
+      if (h[a] < 0 || h[a] >= long(grid.size[a]))
+        return false;
     }
-    if (!inside || !inner[h[0] + grid.size[0] * (h[1] + grid.size[1] * h[2])])
-      continue;
-    ++used;
+    return inner[h[0] + grid.size[0] * (h[1] + grid.size[1] * h[2])] != 0;
+  }
+
+  /** Calls f(o) for each voxel o whose centre lies in ball b of s. */
+  template<typename F>
+  void ForEachVoxelIn(const dciso::VoronoiSkeleton & s, std::size_t b, F && f) const
+  {
+    const std::array<double, 3> centre{ s.points[3 * b], s.points[3 * b + 1], s.points[3 * b + 2] };
     for (std::size_t o = 0; o < grid.NumberOfVoxels(); ++o)
     {
       const std::size_t x = o % grid.size[0], y = o / grid.size[0] % grid.size[1], z = o / grid.size[0] / grid.size[1];
       const auto p = grid.geometry.Apply({ double(x), double(y), double(z) });
-      if (std::hypot(p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]) <= balls.radii[b])
-      {
-        covered[o] = 1;
-        if (inner[o])
-          thickness[o] = std::max(thickness[o], static_cast<float>(2 * balls.radii[b]));
-      }
+      if (std::hypot(p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]) <= s.radii[b])
+        f(o);
     }
+  }
+};
+} // namespace
+
+// The rasterisation of the medial balls against a direct test of every voxel against every ball.
+// Thickness is the largest diameter of a ball centred in an inner voxel that holds the voxel's
+// centre; covered, whether one does; largestBall, which ball that is.
+TEST(MedialBalls, RasterIsTheLargestBallAtEveryVoxel)
+{
+  const RandomBalls r;
+  const auto & grid = r.grid;
+  std::vector<float> thickness(grid.NumberOfVoxels(), 0.0f);
+  std::vector<std::uint8_t> covered(grid.NumberOfVoxels(), 0);
+  std::vector<std::uint32_t> largest(grid.NumberOfVoxels(), dciso::MedialBallRaster::NoBall);
+  std::size_t used = 0;
+  for (std::size_t b = 0; b < r.balls.NumberOfVertices(); ++b)
+  {
+    if (!r.CentredInside(r.balls, b))
+      continue;
+    ++used;
+    r.ForEachVoxelIn(r.balls,
+                     b,
+                     [&](std::size_t o)
+                     {
+                       covered[o] = 1;
+                       if (largest[o] == dciso::MedialBallRaster::NoBall ||
+                           r.balls.radii[b] > r.balls.radii[largest[o]])
+                         largest[o] = std::uint32_t(b);
+                       if (r.inner[o])
+                         thickness[o] = std::max(thickness[o], static_cast<float>(2 * r.balls.radii[b]));
+                     });
   }
   // On one thread, and on three (slabs of 16 slices: two slabs here, split at slice 16).
   std::size_t coveredVoxels = 0;
   for (const unsigned threads : { 1u, 3u })
   {
-    const auto raster = dciso::RasterizeMedialBalls(balls, grid, inner, threads);
+    const auto raster = dciso::RasterizeMedialBalls(r.balls, grid, r.inner, threads);
     EXPECT_EQ(raster.ballsUsed, used);
     coveredVoxels = 0;
     for (std::size_t o = 0; o < grid.NumberOfVoxels(); ++o)
@@ -589,8 +624,90 @@ TEST(MedialBalls, RasterIsTheLargestBallAtEveryVoxel)
       coveredVoxels += covered[o];
       ASSERT_EQ(raster.covered[o], covered[o]) << "voxel " << o << ", " << threads << " threads";
       ASSERT_EQ(raster.thickness[o], thickness[o]) << "voxel " << o << ", " << threads << " threads";
+      ASSERT_EQ(raster.largestBall[o], largest[o]) << "voxel " << o << ", " << threads << " threads";
     }
   }
   EXPECT_GT(coveredVoxels, grid.NumberOfVoxels() / 2);
   EXPECT_LT(coveredVoxels, grid.NumberOfVoxels());
+}
+
+// The reconstruction after a pruning, from the whole skeleton's raster, against a direct test of
+// every voxel against every kept ball. Half the balls are kept, at random: the voxels whose
+// largest ball went are painted again, and some of them are still covered (by a smaller kept
+// ball) while others are not. With the repainting switched off (each voxel whose largest ball
+// went left uncovered), the flags differ.
+TEST(MedialBalls, UnionOfTheKeptBallsIsPaintedAgainWhereTheLargestBallWent)
+{
+  const RandomBalls r;
+  const auto & grid = r.grid;
+  std::mt19937 random(5);
+  std::vector<std::uint8_t> kept(r.balls.NumberOfVertices());
+  dciso::VoronoiSkeleton pruned;
+  for (std::size_t b = 0; b < kept.size(); ++b)
+  {
+    kept[b] = random() % 2;
+    if (kept[b])
+    {
+      pruned.points.insert(pruned.points.end(), r.balls.points.begin() + 3 * b, r.balls.points.begin() + 3 * b + 3);
+      pruned.radii.push_back(r.balls.radii[b]);
+    }
+  }
+  std::vector<std::uint8_t> covered(grid.NumberOfVoxels(), 0);
+  for (std::size_t b = 0; b < pruned.NumberOfVertices(); ++b)
+  {
+    if (r.CentredInside(pruned, b))
+      r.ForEachVoxelIn(pruned, b, [&](std::size_t o) { covered[o] = 1; });
+  }
+  for (const unsigned threads : { 1u, 3u })
+  {
+    const auto whole = dciso::RasterizeMedialBalls(r.balls, grid, r.inner, threads);
+    const auto again = dciso::CoveredByKeptBalls(whole, kept, pruned, grid, r.inner, threads);
+    std::size_t stillCovered = 0, uncovered = 0;
+    for (std::size_t o = 0; o < grid.NumberOfVoxels(); ++o)
+    {
+      ASSERT_EQ(again[o], covered[o]) << "voxel " << o << ", " << threads << " threads";
+      const bool lost = whole.covered[o] && !kept[whole.largestBall[o]];
+      stillCovered += lost && covered[o];
+      uncovered += lost && !covered[o];
+    }
+    EXPECT_GT(stillCovered, 100u);
+    EXPECT_GT(uncovered, 100u);
+  }
+  std::vector<std::uint8_t> wrong(kept.size() + 1, 1);
+  EXPECT_THROW(
+    dciso::CoveredByKeptBalls(dciso::RasterizeMedialBalls(r.balls, grid, r.inner), wrong, pruned, grid, r.inner),
+    std::invalid_argument);
+}
+
+// The same on real skeletons (the corpus: ellipsoids, the torus, bone, noise), pruned by lambda:
+// the reconstruction from the whole skeleton's raster is the raster of the pruned skeleton itself.
+TEST(MedialBalls, UnionOfTheKeptBallsIsThePrunedSkeletonsOwnUnion)
+{
+  std::size_t lostInCorpus = 0;
+  for (const auto & entry : Corpus())
+  {
+    SCOPED_TRACE(entry.name);
+    const Stages s = RunStages(entry, ConnectednessPair::Pair6_18);
+    dciso::VoxelGrid grid;
+    grid.size = dciso::test::SizeOf(entry.image.GetPointer());
+    const auto & spacing = entry.image->GetSpacing();
+    grid.geometry = dciso::IndexToPhysical::FromSpacing({ spacing[0], spacing[1], spacing[2] });
+    const auto inner = dciso::test::InnerFlags(entry.image.GetPointer(), entry.level);
+    std::vector<std::uint8_t> kept;
+    const auto pruned = dciso::PruneSkeleton(s.skeleton, dciso::PruningScore::Lambda, 2.0, nullptr, &kept);
+    ASSERT_EQ(kept.size(), s.skeleton.NumberOfVertices());
+    const auto whole = dciso::RasterizeMedialBalls(s.skeleton, grid, inner);
+    const auto again = dciso::CoveredByKeptBalls(whole, kept, pruned, grid, inner);
+    const auto direct = dciso::RasterizeMedialBalls(pruned, grid, inner);
+    std::size_t lost = 0;
+    for (std::size_t o = 0; o < inner.size(); ++o)
+    {
+      ASSERT_EQ(again[o], direct.covered[o]) << "voxel " << o;
+      lost += whole.covered[o] && !kept[whole.largestBall[o]];
+    }
+    lostInCorpus += lost;
+  }
+  // Measured: bone 583 voxels, noise 581, integer ties 338, the anisotropic ellipsoid 16; none on
+  // the smooth isotropic shapes, where the pruning takes no ball that is the largest anywhere.
+  EXPECT_GT(lostInCorpus, 1000u) << "too few voxels lost their largest ball to try the repainting";
 }
