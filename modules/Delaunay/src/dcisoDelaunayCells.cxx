@@ -137,10 +137,13 @@ bool OnOuterSide(const std::array<std::uint32_t, 4> & cell, int k, const std::ui
 }
 
 /** A cell's info() while ExportInnerCells classifies: bit k says that its facet k is a surface
- * facet, two bits from SideShift its side, and the Spread bit that its side has been passed on to
- * its neighbours. */
+ * facet, two bits from SideShift its side, the Spread bit that its side has been passed on to its
+ * neighbours, and the InfiniteCell bit that it is one of the infinite cells. The flood reads a
+ * neighbour's info() anyway: from that bit it need not load the neighbour's vertices as well (what
+ * CGAL's is_infinite does), a second cache line of a cell that is a cache miss already. */
 constexpr int SideShift = 4;
 constexpr std::uint32_t Spread = 1u << 6;
+constexpr std::uint32_t InfiniteCell = 1u << 7;
 enum : std::uint32_t
 {
   Unknown = 0,
@@ -204,6 +207,10 @@ public:
     // neighbours of every finite cell (a cache miss each, for a few hull cells).
     std::vector<CellHandle> infinite;
     m_Triangulation.incident_cells(m_Triangulation.infinite_vertex(), std::back_inserter(infinite));
+    for (const CellHandle outside : infinite)
+    {
+      outside->info() = InfiniteCell;
+    }
     for (const CellHandle outside : infinite)
     {
       const CellHandle c = outside->neighbor(outside->index(m_Triangulation.infinite_vertex()));
@@ -279,7 +286,7 @@ private:
         continue;
       }
       const CellHandle m = c->neighbor(k);
-      if (m_Triangulation.is_infinite(m))
+      if ((m->info() & InfiniteCell) != 0)
       {
         m_Counts.conflicts += Side(c) == Inner ? 1 : 0;
       }
@@ -322,13 +329,21 @@ DelaunayCells ExportInnerCells(const DelaunayTriangulation & delaunay,
     return cells;
   }
   classification.Count();
-  // The inner cells numbered in CGAL's order, the others Infinite; then exported.
+  // The inner cells numbered in CGAL's order, the others (the infinite ones too) Infinite; then
+  // exported.
   CheckAllocationFits(sides.innerCells * 8 * sizeof(std::uint32_t), "the inner cells of the Delaunay triangulation");
   std::uint32_t id = 0;
   for (const CellHandle c : t.finite_cell_handles())
   {
     c->info() = CellSides::Side(c) == Inner ? id++ : DelaunayCells::Infinite;
   }
+  std::vector<CellHandle> infinite;
+  t.incident_cells(t.infinite_vertex(), std::back_inserter(infinite));
+  for (const CellHandle c : infinite)
+  {
+    c->info() = DelaunayCells::Infinite;
+  }
+  FreeStorage(infinite);
   cells.vertices.resize(4 * std::size_t(id));
   cells.neighbours.resize(4 * std::size_t(id));
   std::size_t i = 0;
@@ -342,7 +357,7 @@ DelaunayCells ExportInnerCells(const DelaunayTriangulation & delaunay,
     {
       const CellHandle m = c->neighbor(k);
       cells.vertices[4 * i + k] = c->vertex(k)->info();
-      cells.neighbours[4 * i + k] = t.is_infinite(m) ? DelaunayCells::Infinite : m->info();
+      cells.neighbours[4 * i + k] = m->info();
     }
     ++i;
   }
