@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <initializer_list>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -26,22 +26,6 @@ constexpr double SkippingBallRadiusInVoxels = 4.0;
 std::size_t Offset(const VoxelGrid & grid, std::size_t x, std::size_t y, std::size_t z)
 {
   return x + grid.size[0] * (y + grid.size[1] * z);
-}
-
-/** The voxel nearest to a physical point, or false outside the image. */
-bool NearestVoxel(const VoxelGrid & grid, const std::array<double, 3> & p, std::array<std::size_t, 3> & voxel)
-{
-  const auto index = grid.geometry.Inverse(p);
-  for (int a = 0; a < 3; ++a)
-  {
-    const double r = std::round(index[a]);
-    if (!(r >= 0 && r < double(grid.size[a])))
-    {
-      return false;
-    }
-    voxel[a] = static_cast<std::size_t>(r);
-  }
-  return true;
 }
 
 /** Ball v in index space: its centre, and the box of voxels its extent reaches. */
@@ -167,39 +151,38 @@ void CheckGrid(const VoxelGrid & grid, const std::vector<std::uint8_t> & inner)
   }
 }
 
-/** The balls whose centre is an inner voxel, in the skeleton's order. */
-std::vector<std::uint32_t> BallsCentredInside(const VoronoiSkeleton & skeleton,
-                                              const VoxelGrid & grid,
-                                              const std::vector<std::uint8_t> & inner)
+/** A ball to paint: its skeleton vertex, and the first and last slice its box reaches. */
+struct BallSlices
 {
-  std::vector<std::uint32_t> balls;
+  std::uint32_t v, zLow, zHigh;
+};
+
+/** The balls whose centre is an inner voxel (the voxel nearest it), in the skeleton's order, if
+ * keep(box) accepts their box. */
+template<typename Keep>
+std::vector<BallSlices> BallsCentredInside(const VoronoiSkeleton & skeleton,
+                                           const VoxelGrid & grid,
+                                           const std::vector<std::uint8_t> & inner,
+                                           Keep && keep)
+{
+  std::vector<BallSlices> balls;
   for (std::uint32_t v = 0; v < skeleton.NumberOfVertices(); ++v)
   {
+    const BallBox box = BoxOfBall(skeleton, grid, v);
     std::array<std::size_t, 3> home;
-    if (NearestVoxel(grid, { skeleton.points[3 * v], skeleton.points[3 * v + 1], skeleton.points[3 * v + 2] }, home) &&
-        inner[Offset(grid, home[0], home[1], home[2])])
+    bool inside = true;
+    for (int a = 0; a < 3; ++a)
     {
-      balls.push_back(v);
+      const double r = std::round(box.c[a]);
+      inside = inside && r >= 0 && r < double(grid.size[a]);
+      home[a] = inside ? static_cast<std::size_t>(r) : 0;
+    }
+    if (inside && inner[Offset(grid, home[0], home[1], home[2])] && keep(box))
+    {
+      balls.push_back({ v, static_cast<std::uint32_t>(box.low[2]), static_cast<std::uint32_t>(box.high[2]) });
     }
   }
   return balls;
-}
-
-/** Per ball of the lists, by vertex, the first and last slice its box reaches. */
-LargeArray<std::array<std::uint32_t, 2>> SlicesOfBalls(const VoronoiSkeleton & skeleton,
-                                                       const VoxelGrid & grid,
-                                                       std::initializer_list<const std::vector<std::uint32_t> *> lists)
-{
-  LargeArray<std::array<std::uint32_t, 2>> slices(skeleton.NumberOfVertices());
-  for (const auto * balls : lists)
-  {
-    for (const std::uint32_t v : *balls)
-    {
-      const BallBox box = BoxOfBall(skeleton, grid, v);
-      slices[v] = { static_cast<std::uint32_t>(box.low[2]), static_cast<std::uint32_t>(box.high[2]) };
-    }
-  }
-  return slices;
 }
 
 /** Calls paint(zFirst, zLast) for units of SlicesPerWorkUnit slices that cover the grid, on
@@ -238,27 +221,69 @@ void ForEachSliceUnit(const VoxelGrid & grid, unsigned threads, F && paint)
 template<typename F>
 void ForEachRowOfBalls(const VoronoiSkeleton & skeleton,
                        const VoxelGrid & grid,
-                       const std::vector<std::uint32_t> & balls,
-                       const LargeArray<std::array<std::uint32_t, 2>> & slices,
+                       const std::vector<BallSlices> & balls,
                        const UnpaintedVoxels * unpainted,
                        std::size_t zFirst,
                        std::size_t zLast,
                        F && paintRow)
 {
-  for (const std::uint32_t v : balls)
+  for (const BallSlices & ball : balls)
   {
-    if (slices[v][1] < zFirst || slices[v][0] > zLast)
+    if (ball.zHigh < zFirst || ball.zLow > zLast)
       continue;
     ForEachBallRow(skeleton,
                    grid,
-                   v,
+                   ball.v,
                    zFirst,
                    zLast,
                    unpainted,
                    [&](std::size_t y, std::size_t z, std::uint32_t x0, std::uint32_t x1)
-                   { paintRow(v, y, z, Offset(grid, 0, y, z), x0, x1); });
+                   { paintRow(ball.v, y, z, Offset(grid, 0, y, z), x0, x1); });
   }
 }
+/** The grid cut in bricks of VoxelsPerBrickSide^3 voxels, to find the balls that reach a voxel of
+ * a sparse set (the voxels whose largest ball a pruning took: 7,050 of 16.8 M on bone 256^3) from
+ * their boxes, without their rows. */
+class LostBricks
+{
+public:
+  /** Small enough that a brick holding one voxel of the set holds few balls that miss it. */
+  static constexpr std::size_t VoxelsPerBrickSide = 8;
+
+  explicit LostBricks(const VoxelGrid & grid)
+    : m_Grid(grid)
+  {
+    for (int a = 0; a < 3; ++a)
+      m_Size[a] = (grid.size[a] + VoxelsPerBrickSide - 1) / VoxelsPerBrickSide;
+  }
+  std::size_t Count() const { return m_Size[0] * m_Size[1] * m_Size[2]; }
+  /** The brick of voxel o. */
+  std::size_t Of(std::size_t o) const
+  {
+    const std::size_t x = o % m_Grid.size[0], y = o / m_Grid.size[0] % m_Grid.size[1];
+    const std::size_t z = o / m_Grid.size[0] / m_Grid.size[1];
+    return Brick(x, y, z);
+  }
+  /** Calls f(brick) for each brick that a ball's box reaches. */
+  template<typename F>
+  void ForEachIn(const BallBox & box, F && f) const
+  {
+    const std::size_t n = VoxelsPerBrickSide;
+    for (std::size_t z = box.low[2] / n; z <= box.high[2] / n; ++z)
+      for (std::size_t y = box.low[1] / n; y <= box.high[1] / n; ++y)
+        for (std::size_t x = box.low[0] / n; x <= box.high[0] / n; ++x)
+          f(x + m_Size[0] * (y + m_Size[1] * z));
+  }
+
+private:
+  std::size_t Brick(std::size_t x, std::size_t y, std::size_t z) const
+  {
+    const std::size_t n = VoxelsPerBrickSide;
+    return x / n + m_Size[0] * (y / n + m_Size[1] * (z / n));
+  }
+  const VoxelGrid & m_Grid;
+  std::array<std::size_t, 3> m_Size{};
+};
 } // namespace
 
 MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
@@ -277,16 +302,17 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
   // (neighbours in memory are neighbours in space). Together: the largest ball of all at every
   // voxel. The diameter is kept at every voxel a ball holds, for the maximum, until the end.
   const double smallestSpacing = *std::min_element(grid.geometry.Spacing().begin(), grid.geometry.Spacing().end());
-  std::vector<std::uint32_t> large, small;
-  for (const std::uint32_t v : BallsCentredInside(skeleton, grid, inner))
-  {
-    (skeleton.radii[v] >= SkippingBallRadiusInVoxels * smallestSpacing ? large : small).push_back(v);
-  }
-  raster.ballsUsed = large.size() + small.size();
+  std::vector<BallSlices> small = BallsCentredInside(skeleton, grid, inner, [](const BallBox &) { return true; });
+  raster.ballsUsed = small.size();
+  const auto isLarge = [&](const BallSlices & b)
+  { return skeleton.radii[b.v] >= SkippingBallRadiusInVoxels * smallestSpacing; };
+  std::vector<BallSlices> large;
+  std::copy_if(small.begin(), small.end(), std::back_inserter(large), isLarge);
+  small.erase(std::remove_if(small.begin(), small.end(), isLarge), small.end());
   std::stable_sort(large.begin(),
                    large.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return skeleton.radii[a] > skeleton.radii[b]; });
-  const auto slices = SlicesOfBalls(skeleton, grid, { &large, &small });
+                   [&](const BallSlices & a, const BallSlices & b)
+                   { return skeleton.radii[a.v] > skeleton.radii[b.v]; });
   auto diameter = [&](std::uint32_t v) { return static_cast<float>(2 * skeleton.radii[v]); };
   std::unique_ptr<UnpaintedVoxels> unpainted;
   if (!large.empty())
@@ -302,7 +328,6 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
         skeleton,
         grid,
         large,
-        slices,
         unpainted.get(),
         zFirst,
         zLast,
@@ -323,7 +348,6 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
         skeleton,
         grid,
         small,
-        slices,
         unpainted.get(),
         zFirst,
         zLast,
@@ -366,9 +390,12 @@ LargeArray<std::uint8_t> CoveredByKeptBalls(const MedialBallRaster & whole,
   {
     throw std::invalid_argument("the kept flags do not match the pruned skeleton");
   }
-  // A voxel keeps its cover if its largest ball stayed; the others are to look at again.
+  // A voxel keeps its cover if its largest ball stayed; the others are to look at again, with the
+  // kept balls whose box reaches a brick that holds one of them.
   LargeArray<std::uint8_t> covered(grid.NumberOfVoxels());
   std::vector<std::uint8_t> lost(grid.NumberOfVoxels());
+  const LostBricks bricks(grid);
+  std::vector<std::uint8_t> lostInBrick(bricks.Count(), 0);
   std::size_t lostVoxels = 0;
   for (std::size_t o = 0; o < covered.size(); ++o)
   {
@@ -379,7 +406,11 @@ LargeArray<std::uint8_t> CoveredByKeptBalls(const MedialBallRaster & whole,
     }
     lost[o] = whole.covered[o] && !kept[v];
     covered[o] = whole.covered[o] && !lost[o];
-    lostVoxels += lost[o];
+    if (lost[o])
+    {
+      ++lostVoxels;
+      lostInBrick[bricks.Of(o)] = 1;
+    }
   }
   if (lostVoxels == 0)
   {
@@ -387,8 +418,16 @@ LargeArray<std::uint8_t> CoveredByKeptBalls(const MedialBallRaster & whole,
   }
   UnpaintedVoxels unpainted(grid.size[0], grid.size[1], grid.size[2], lost, true);
   FreeStorage(lost);
-  const auto balls = BallsCentredInside(pruned, grid, inner);
-  const auto slices = SlicesOfBalls(pruned, grid, { &balls });
+  const auto balls =
+    BallsCentredInside(pruned,
+                       grid,
+                       inner,
+                       [&](const BallBox & box)
+                       {
+                         bool reaches = false;
+                         bricks.ForEachIn(box, [&](std::size_t b) { reaches = reaches || lostInBrick[b]; });
+                         return reaches;
+                       });
   ForEachSliceUnit(grid,
                    threads,
                    [&](std::size_t zFirst, std::size_t zLast)
@@ -397,7 +436,6 @@ LargeArray<std::uint8_t> CoveredByKeptBalls(const MedialBallRaster & whole,
                        pruned,
                        grid,
                        balls,
-                       slices,
                        &unpainted,
                        zFirst,
                        zLast,
