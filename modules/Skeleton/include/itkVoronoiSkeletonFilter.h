@@ -7,7 +7,9 @@
 
 #include <itkMeshToMeshFilter.h>
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace itk
 {
@@ -106,6 +108,10 @@ public:
 
   std::shared_ptr<const dciso::VoronoiSkeleton> GetPrunedSkeleton() const { return m_Pruned; }
   const dciso::PruningStatistics & GetStatistics() const { return m_Statistics; }
+  /** One flag per vertex of the input skeleton, 1 if the pruning kept it: with the input
+   * skeleton's dciso::RasterizeMedialBalls, dciso::CoveredByKeptBalls gives the pruned skeleton's
+   * union of balls without painting it again. */
+  const std::vector<std::uint8_t> & GetKeptVertices() const { return m_KeptVertices; }
   /** The threshold the last update used. */
   itkGetConstMacro(AppliedThreshold, double);
 
@@ -118,6 +124,7 @@ protected:
 private:
   std::shared_ptr<const dciso::VoronoiSkeleton> m_Skeleton;
   std::shared_ptr<const dciso::VoronoiSkeleton> m_Pruned;
+  std::vector<std::uint8_t> m_KeptVertices;
   ScoreType m_Score{ ScoreType::Lambda };
   double m_Threshold{ -1.0 };
   double m_VoxelSize{ 1.0 };

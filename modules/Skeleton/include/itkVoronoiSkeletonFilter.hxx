@@ -122,7 +122,7 @@ void SkeletonPruningFilter<TMesh>::GenerateData()
   m_AppliedThreshold = m_Threshold >= 0 ? m_Threshold : dciso::DefaultPruningLambda(m_VoxelSize, m_MeanThickness);
   m_Statistics = {};
   m_Pruned = std::make_shared<const dciso::VoronoiSkeleton>(
-    dciso::PruneSkeleton(*m_Skeleton, m_Score, m_AppliedThreshold, &m_Statistics));
+    dciso::PruneSkeleton(*m_Skeleton, m_Score, m_AppliedThreshold, &m_Statistics, &m_KeptVertices));
   detail::SkeletonToMesh(*m_Pruned, this->GetOutput());
   progress.CompletedPixel();
 }

@@ -456,6 +456,18 @@ TEST(SkeletonFilters, RunAsAnItkPipelineFromTheSurfaceToThePrunedSkeleton)
   EXPECT_EQ(pruned.EulerCharacteristic(), 0);
   EXPECT_EQ(pruning->GetOutput()->GetNumberOfCells(), pruned.NumberOfPolygons() + pruned.NumberOfDanglingEdges());
   EXPECT_EQ(pruning->GetStatistics().removedPolygons, k.NumberOfPolygons() - pruned.NumberOfPolygons());
+  // The kept flags name the pruned skeleton's vertices, in order.
+  const auto & kept = pruning->GetKeptVertices();
+  ASSERT_EQ(kept.size(), k.NumberOfVertices());
+  for (std::size_t v = 0, i = 0; v < kept.size(); ++v)
+  {
+    if (kept[v])
+    {
+      ASSERT_LT(i, pruned.NumberOfVertices());
+      EXPECT_EQ(pruned.radii[i++], k.radii[v]);
+    }
+  }
+  EXPECT_EQ(std::size_t(std::count(kept.begin(), kept.end(), 1)), pruned.NumberOfVertices());
   pruning->SetScore(dciso::PruningScore::Angle);
   pruning->SetThreshold(45.0);
   pruning->Update();
