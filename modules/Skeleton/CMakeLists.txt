@@ -2,7 +2,8 @@
 # collapses. No CGAL here: the cells come as flat arrays from the Volume module.
 dciso_add_module(NAME DcisoSkeleton
   SOURCES src/dcisoVoronoiSkeleton.cxx src/dcisoSkeletonPruning.cxx src/dcisoSkeletonSampling.cxx
-          src/dcisoMedialBalls.cxx src/dcisoThicknessImage.cxx src/itkVoronoiSkeletonFilter.cxx
+          src/dcisoMedialBalls.cxx src/dcisoKeptBalls.cxx src/dcisoThicknessImage.cxx
+          src/itkVoronoiSkeletonFilter.cxx
   DEPENDS DcisoCommon DcisoVolume ${ITK_LIBRARIES})
 if(TARGET DcisoSyntheticDatasets)
   dciso_add_test(NAME DcisoSkeletonTests SOURCES test/dcisoSkeletonTest.cxx

@@ -1,0 +1,243 @@
+#ifndef dcisoBallRows_h
+#define dcisoBallRows_h
+
+#include "dcisoMedialBalls.h"
+#include "dcisoUnpaintedVoxels.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+/** \file The rows of voxels that the skeleton's balls cover, ball by ball and slice by slice: what
+ * the thickness raster (dcisoMedialBalls.cxx) and the reconstruction after a pruning
+ * (dcisoKeptBalls.cxx) both paint with. */
+namespace dciso::ballrows
+{
+inline std::size_t Offset(const VoxelGrid & grid, std::size_t x, std::size_t y, std::size_t z)
+{
+  return x + grid.size[0] * (y + grid.size[1] * z);
+}
+
+/** Ball v in index space: its centre, and the box of voxels its extent reaches. */
+struct BallBox
+{
+  std::array<double, 3> c;
+  std::array<std::size_t, 3> low, high;
+};
+
+inline BallBox BoxOfBall(const VoronoiSkeleton & skeleton, const VoxelGrid & grid, std::uint32_t v)
+{
+  const auto & spacing = grid.geometry.Spacing();
+  const double r = skeleton.radii[v];
+  BallBox box;
+  // The direction is a rotation: distances in index space times the spacing are physical.
+  box.c = grid.geometry.Inverse({ skeleton.points[3 * v], skeleton.points[3 * v + 1], skeleton.points[3 * v + 2] });
+  for (int a = 0; a < 3; ++a)
+  {
+    const double extent = r / spacing[a];
+    box.low[a] = static_cast<std::size_t>(std::max(0.0, std::ceil(box.c[a] - extent)));
+    box.high[a] =
+      static_cast<std::size_t>(std::max(0.0, std::min(double(grid.size[a] - 1), std::floor(box.c[a] + extent))));
+  }
+  return box;
+}
+
+/** The block of `count` rows or slices, aligned on multiples of count, that holds `first`, cut at
+ * `last`; and the one nearest to the ball's centre coordinate c in it. */
+struct Stretch
+{
+  std::size_t first, last, nearest;
+};
+inline Stretch StretchFrom(std::size_t first, std::size_t last, std::size_t count, double c)
+{
+  Stretch s;
+  s.first = first;
+  s.last = std::min(last, first - first % count + count - 1);
+  s.nearest = static_cast<std::size_t>(std::min(double(s.last), std::max(double(first), std::round(c))));
+  return s;
+}
+
+/** Calls f(y, z, x0, x1) for each row y of voxels, in slices zFirst to zLast, whose centres from x0
+ * to x1 lie in ball v, unless `painted` (may be null) knows them all painted already. It asks per
+ * tile of rows and slices, then per block of rows of a slice, then per row. A tile or a block is
+ * asked with the ball's span in its row nearest the centre, which holds the span of every other
+ * row there (rounding is monotone, so this holds in floating point too). The tests compare squared
+ * half-widths, without the square root. The order of the rows does not matter: one ball paints one
+ * value. */
+template<typename F>
+void ForEachBallRow(const VoronoiSkeleton & skeleton,
+                    const VoxelGrid & grid,
+                    std::uint32_t v,
+                    std::size_t zFirst,
+                    std::size_t zLast,
+                    const UnpaintedVoxels * painted,
+                    F && f)
+{
+  using U = UnpaintedVoxels;
+  const auto & spacing = grid.geometry.Spacing();
+  const double r = skeleton.radii[v], r2 = r * r, xScale = 1 / (spacing[0] * spacing[0]);
+  const BallBox box = BoxOfBall(skeleton, grid, v);
+  const auto & c = box.c;
+  // The squared half-width in x (in voxels after xScale) of the ball's disc in row y of slice z:
+  // negative outside the ball.
+  auto halfSquared = [&](std::size_t y, std::size_t z)
+  {
+    const double dy = (double(y) - c[1]) * spacing[1], dz = (double(z) - c[2]) * spacing[2];
+    return r2 - dz * dz - dy * dy;
+  };
+  auto known = [&](double rest, auto && test) { return rest < 0 || (painted && test(rest * xScale)); };
+  auto paintRows = [&](const Stretch & rows, std::size_t z)
+  {
+    for (std::size_t y = rows.first; y <= rows.last; ++y)
+    {
+      const double rest = halfSquared(y, z);
+      if (known(rest, [&](double h2) { return painted->KnownPainted(y, z, c[0], h2); }))
+        continue;
+      // The row's voxels inside the ball, from the half-width in x.
+      const double half = std::sqrt(rest) / spacing[0];
+      const double x0 = std::max(double(box.low[0]), std::ceil(c[0] - half));
+      const double x1 = std::min(double(box.high[0]), std::floor(c[0] + half));
+      if (x0 <= x1)
+        f(y, z, static_cast<std::uint32_t>(x0), static_cast<std::uint32_t>(x1));
+    }
+  };
+  const std::size_t zEnd = std::min(box.high[2], zLast);
+  for (std::size_t z0 = std::max(box.low[2], zFirst); z0 <= zEnd;)
+  {
+    const Stretch slices = StretchFrom(z0, zEnd, U::SlicesPerTile, c[2]);
+    for (std::size_t y0 = box.low[1]; y0 <= box.high[1];)
+    {
+      const Stretch rows = StretchFrom(y0, box.high[1], U::RowsPerBlock, c[1]);
+      y0 = rows.last + 1;
+      if (known(halfSquared(rows.nearest, slices.nearest),
+                [&](double h2) { return painted->KnownPaintedTile(rows.first, slices.first, c[0], h2); }))
+        continue;
+      for (std::size_t z = slices.first; z <= slices.last; ++z)
+      {
+        if (!known(halfSquared(rows.nearest, z),
+                   [&](double h2) { return painted->KnownPaintedBlock(rows.first, z, c[0], h2); }))
+          paintRows(rows, z);
+      }
+    }
+    z0 = slices.last + 1;
+  }
+}
+
+/** Slices per unit of work when the raster runs on several threads: each unit visits every ball
+ * that reaches it (its box computed again), so the units should be few, but enough for the threads
+ * to share them out (16 units on a 256^3 grid). */
+constexpr std::size_t SlicesPerWorkUnit = 16;
+static_assert(SlicesPerWorkUnit % UnpaintedVoxels::SlicesPerTile == 0, "a tile of slices is painted by one thread");
+
+inline void CheckGrid(const VoxelGrid & grid, const std::vector<std::uint8_t> & inner)
+{
+  if (inner.size() != grid.NumberOfVoxels())
+  {
+    throw std::invalid_argument("the inner flags do not match the voxel grid");
+  }
+  if (grid.size[0] >= std::numeric_limits<std::uint32_t>::max())
+  {
+    throw std::length_error("the image rows are too long to rasterise the medial balls");
+  }
+}
+
+/** A ball to paint: its skeleton vertex, and the first and last slice its box reaches. */
+struct BallSlices
+{
+  std::uint32_t v, zLow, zHigh;
+};
+
+/** The balls whose centre is an inner voxel (the voxel nearest it), in the skeleton's order, if
+ * keep(box) accepts their box. */
+template<typename Keep>
+std::vector<BallSlices> BallsCentredInside(const VoronoiSkeleton & skeleton,
+                                           const VoxelGrid & grid,
+                                           const std::vector<std::uint8_t> & inner,
+                                           Keep && keep)
+{
+  std::vector<BallSlices> balls;
+  for (std::uint32_t v = 0; v < skeleton.NumberOfVertices(); ++v)
+  {
+    const BallBox box = BoxOfBall(skeleton, grid, v);
+    std::array<std::size_t, 3> home;
+    bool inside = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double r = std::round(box.c[a]);
+      inside = inside && r >= 0 && r < double(grid.size[a]);
+      home[a] = inside ? static_cast<std::size_t>(r) : 0;
+    }
+    if (inside && inner[Offset(grid, home[0], home[1], home[2])] && keep(box))
+    {
+      balls.push_back({ v, static_cast<std::uint32_t>(box.low[2]), static_cast<std::uint32_t>(box.high[2]) });
+    }
+  }
+  return balls;
+}
+
+/** Calls paint(zFirst, zLast) for units of SlicesPerWorkUnit slices that cover the grid, on
+ * `threads` threads. Rows of different slices are disjoint, so units may run at once, each with
+ * every ball that reaches it, in the same order. */
+template<typename F>
+void ForEachSliceUnit(const VoxelGrid & grid, unsigned threads, F && paint)
+{
+  if (threads <= 1)
+  {
+    paint(std::size_t(0), grid.size[2] - 1);
+    return;
+  }
+  std::atomic<std::size_t> nextUnit{ 0 };
+  const std::size_t units = (grid.size[2] + SlicesPerWorkUnit - 1) / SlicesPerWorkUnit;
+  std::vector<std::thread> workers;
+  for (unsigned t = 0; t < std::min<std::size_t>(threads, units); ++t)
+  {
+    workers.emplace_back(
+      [&]
+      {
+        for (std::size_t u = nextUnit++; u < units; u = nextUnit++)
+        {
+          paint(u * SlicesPerWorkUnit, std::min(grid.size[2], (u + 1) * SlicesPerWorkUnit) - 1);
+        }
+      });
+  }
+  for (auto & w : workers)
+  {
+    w.join();
+  }
+}
+
+/** Calls paintRow(v, y, z, row, x0, x1) for the rows of each ball v of `balls`, in order, in slices
+ * zFirst to zLast, but not for rows that `unpainted` (may be null) knows painted already. */
+template<typename F>
+void ForEachRowOfBalls(const VoronoiSkeleton & skeleton,
+                       const VoxelGrid & grid,
+                       const std::vector<BallSlices> & balls,
+                       const UnpaintedVoxels * unpainted,
+                       std::size_t zFirst,
+                       std::size_t zLast,
+                       F && paintRow)
+{
+  for (const BallSlices & ball : balls)
+  {
+    if (ball.zHigh < zFirst || ball.zLow > zLast)
+      continue;
+    ForEachBallRow(skeleton,
+                   grid,
+                   ball.v,
+                   zFirst,
+                   zLast,
+                   unpainted,
+                   [&](std::size_t y, std::size_t z, std::uint32_t x0, std::uint32_t x1)
+                   { paintRow(ball.v, y, z, Offset(grid, 0, y, z), x0, x1); });
+  }
+}
+} // namespace dciso::ballrows
+
+#endif
