@@ -80,6 +80,10 @@ LargeArray<std::uint8_t> CoveredByKeptBalls(const MedialBallRaster & whole,
   for (std::size_t o = 0; o < covered.size(); ++o)
   {
     const std::uint32_t v = whole.largestBall[o];
+    if ((whole.covered[o] != 0) != (v != MedialBallRaster::NoBall))
+    {
+      throw std::invalid_argument("the raster's cover and its largest balls disagree");
+    }
     if (v != MedialBallRaster::NoBall && v >= kept.size())
     {
       throw std::invalid_argument("the kept flags do not match the raster's skeleton");

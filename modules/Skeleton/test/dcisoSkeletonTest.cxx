@@ -689,6 +689,9 @@ TEST(MedialBalls, UnionOfTheKeptBallsIsPaintedAgainWhereTheLargestBallWent)
   EXPECT_THROW(
     dciso::CoveredByKeptBalls(dciso::RasterizeMedialBalls(r.balls, grid, r.inner), wrong, pruned, grid, r.inner),
     std::invalid_argument);
+  auto inconsistent = dciso::RasterizeMedialBalls(r.balls, grid, r.inner);
+  inconsistent.largestBall.assign(grid.NumberOfVoxels(), dciso::MedialBallRaster::NoBall);
+  EXPECT_THROW(dciso::CoveredByKeptBalls(inconsistent, kept, pruned, grid, r.inner), std::invalid_argument);
 }
 
 // The same on real skeletons (the corpus: ellipsoids, the torus, bone, noise), pruned by lambda:
