@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <memory>
 
 namespace dciso
@@ -38,13 +37,12 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
   // (neighbours in memory are neighbours in space). Together: the largest ball of all at every
   // voxel. The diameter is kept at every voxel a ball holds, for the maximum, until the end.
   const double smallestSpacing = *std::min_element(grid.geometry.Spacing().begin(), grid.geometry.Spacing().end());
-  std::vector<BallSlices> small = BallsCentredInside(skeleton, grid, inner, [](const BallBox &) { return true; });
-  raster.ballsUsed = small.size();
-  const auto isLarge = [&](const BallSlices & b)
-  { return skeleton.radii[b.v] >= SkippingBallRadiusInVoxels * smallestSpacing; };
-  std::vector<BallSlices> large;
-  std::copy_if(small.begin(), small.end(), std::back_inserter(large), isLarge);
-  small.erase(std::remove_if(small.begin(), small.end(), isLarge), small.end());
+  std::vector<BallSlices> large, small;
+  for (const BallSlices & b : BallsCentredInside(skeleton, grid, inner, [](const BallBox &) { return true; }))
+  {
+    (skeleton.radii[b.v] >= SkippingBallRadiusInVoxels * smallestSpacing ? large : small).push_back(b);
+  }
+  raster.ballsUsed = large.size() + small.size();
   std::stable_sort(large.begin(),
                    large.end(),
                    [&](const BallSlices & a, const BallSlices & b)
@@ -92,7 +90,7 @@ MedialBallRaster RasterizeMedialBalls(const VoronoiSkeleton & skeleton,
           const float d = diameter(v);
           for (std::size_t o = row + x0; o <= row + x1; ++o)
           {
-            if (d > thickness[o])
+            if (d > thickness[o] || largest[o] == MedialBallRaster::NoBall)
             {
               thickness[o] = d;
               largest[o] = v;
