@@ -43,10 +43,10 @@ public:
     , m_NodesLeft(nodeLimit)
     , m_Boundary(m_N * m_N, 0)
     , m_Used(m_N * m_N, 0)
-    , m_Facet(m_N * m_N * m_N, -1)
     , m_TriangleUsed(m_N * m_N * m_N, 0)
     , m_Touched(m_N, 0)
     , m_AroundStart(m_N * m_N, -1)
+    , m_RingStart(m_N * m_N, -1)
     , m_OpenCount(m_N, 0)
   {
     for (const auto & [u, v] : problem.boundary)
@@ -133,14 +133,30 @@ private:
     return (m_Problem.faces[a] & m_Problem.faces[b]) == 0;
   }
 
-  bool IsFacet(int a, int b, int c)
+  /** The vertices w of the problem, in increasing order and ended by -1, that make a Delaunay
+   * facet (a, b, w): where they start in m_Ring, found once per edge. One walk around the edge
+   * answers for every w; a query per w walked around a vertex each time (a noisy anisotropic
+   * bone's surface took 40 s that way, 30 s this way). */
+  std::size_t FacetRing(int a, int b)
   {
-    signed char & cached = m_Facet[TripleIndex(a, b, c)];
-    if (cached < 0)
+    std::int64_t & start = m_RingStart[std::min(a, b) * m_N + std::max(a, b)];
+    if (start < 0)
     {
-      cached = m_Delaunay.IsFacet(m_Problem.vertices[a], m_Problem.vertices[b], m_Problem.vertices[c]) ? 1 : 0;
+      start = static_cast<std::int64_t>(m_Ring.size());
+      m_Delaunay.FacetsOnEdge(m_Problem.vertices[a], m_Problem.vertices[b], m_Thirds);
+      const std::size_t first = m_Ring.size();
+      for (const std::uint32_t id : m_Thirds)
+      {
+        const int w = Local(id);
+        if (w >= 0)
+        {
+          m_Ring.push_back(w);
+        }
+      }
+      std::sort(m_Ring.begin() + std::ptrdiff_t(first), m_Ring.end());
+      m_Ring.push_back(-1);
     }
-    return cached == 1;
+    return static_cast<std::size_t>(start);
   }
 
   int TripleIndex(int a, int b, int c) const
@@ -182,9 +198,10 @@ private:
     if (start < 0)
     {
       start = static_cast<std::int64_t>(m_Around.size());
-      for (int w = 0; w < int(m_N); ++w)
+      for (std::size_t k = FacetRing(a, b); m_Ring[k] >= 0; ++k)
       {
-        if (w != a && w != b && MayEverTraverse(b, w) && MayEverTraverse(w, a) && IsFacet(a, b, w))
+        const int w = m_Ring[k];
+        if (MayEverTraverse(b, w) && MayEverTraverse(w, a))
         {
           m_Around.push_back(w);
         }
@@ -415,13 +432,15 @@ private:
   bool m_Valid{ true };
   std::vector<char> m_Boundary;            // directed, a * n + b
   std::vector<char> m_Used;                // directed half-edges in a triangle
-  std::vector<signed char> m_Facet;        // by sorted triple
   std::vector<char> m_TriangleUsed;        // by sorted triple
   std::vector<char> m_Touched;             // on the boundary or in a triangle
   std::vector<std::int64_t> m_AroundStart; // directed, a * n + b: see FacetsAround, -1 not asked
   std::vector<int> m_Around;
-  std::vector<int> m_Preferred; // sorted triples, sorted
-  int m_Discrepancies{ -1 };    // choices left that leave the preferred order (-1: no limit)
+  std::vector<std::int64_t> m_RingStart; // a * n + b, a < b: see FacetRing, -1 not asked
+  std::vector<int> m_Ring;
+  std::vector<std::uint32_t> m_Thirds; // FacetsOnEdge's answer
+  std::vector<int> m_Preferred;        // sorted triples, sorted
+  int m_Discrepancies{ -1 };           // choices left that leave the preferred order (-1: no limit)
   /** Half-edges that still need a triangle: unused boundary edges, and the twins of interior
    * half-edges used once. */
   std::vector<std::pair<int, int>> m_Open;

@@ -17,6 +17,9 @@ class FacetQuery
 public:
   virtual ~FacetQuery() = default;
   virtual bool IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const = 0;
+  /** The vertices w, finite ones, in no particular order, for which (a, b, w) is a facet: those
+   * IsFacet(a, b, w) says yes to, found in one walk around the edge instead of one per w. */
+  virtual void FacetsOnEdge(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t> & out) const = 0;
 };
 
 class ConflictZone;
@@ -87,6 +90,7 @@ public:
   /** Is (a, b) an edge, (a, b, c) a facet of the triangulation? */
   bool IsEdge(std::uint32_t a, std::uint32_t b) const;
   bool IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const override;
+  void FacetsOnEdge(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t> & out) const override;
   /** The same for a triangle the caller knows fits in `indexedExtent` (three C-vertices of one
    * grid cube): where the index answers, a miss there is a "no" without reading the points
    * (IsFacet looks at them to tell a small non-facet from a large triangle the index leaves out). */
@@ -115,6 +119,7 @@ public:
   bool OnVertex() const { return m_OnVertex; }
   std::uint32_t PointId() const { return m_PointId; }
   bool IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const override;
+  void FacetsOnEdge(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t> & out) const override;
 
 private:
   friend class DelaunayTriangulation;

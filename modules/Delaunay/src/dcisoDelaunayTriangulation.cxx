@@ -211,10 +211,40 @@ int DelaunayTriangulation::Dimension() const
 
 namespace
 {
-/** Does a cell around vertex u also hold v (and w, unless it is null)? CGAL's is_edge and
- * is_facet walk the cells around u by marking them, in the cells themselves: two threads around
- * one vertex clear each other's marks and miss cells (a facet then reads as none). This walk keeps
- * its visited cells in a local list, so that queries may run on several threads. */
+/** A cell around vertex u that also holds v (and w, unless it is null); null if there is none.
+ * CGAL's is_edge and is_facet walk the cells around u by marking them, in the cells themselves:
+ * two threads around one vertex clear each other's marks and miss cells (a facet then reads as
+ * none). This walk keeps its visited cells in a local list, so that queries may run on several
+ * threads.
+ * Needs a 3D triangulation. */
+CgalDelaunay::Cell_handle CellAroundHolding(CgalDelaunay::Vertex_handle u,
+                                            CgalDelaunay::Vertex_handle v,
+                                            CgalDelaunay::Vertex_handle w)
+{
+  // About 27 cells around a vertex: the visited list is searched linearly.
+  std::vector<CgalDelaunay::Cell_handle> cells;
+  cells.reserve(64);
+  cells.push_back(u->cell());
+  for (std::size_t head = 0; head < cells.size(); ++head)
+  {
+    const CgalDelaunay::Cell_handle c = cells[head];
+    if (c->has_vertex(v) && (w == CgalDelaunay::Vertex_handle() || c->has_vertex(w)))
+    {
+      return c;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const CgalDelaunay::Cell_handle next = c->neighbor(i);
+      if (c->vertex(i) != u && std::find(cells.begin(), cells.end(), next) == cells.end())
+      {
+        cells.push_back(next);
+      }
+    }
+  }
+  return CgalDelaunay::Cell_handle();
+}
+
+/** Does a cell around vertex u also hold v (and w, unless it is null)? */
 bool SomeCellAroundHolds(const CgalDelaunay & t,
                          CgalDelaunay::Vertex_handle u,
                          CgalDelaunay::Vertex_handle v,
@@ -231,27 +261,7 @@ bool SomeCellAroundHolds(const CgalDelaunay & t,
     int i, j, k;
     return w == CgalDelaunay::Vertex_handle() ? t.is_edge(u, v, cell, i, j) : t.is_facet(u, v, w, cell, i, j, k);
   }
-  // About 27 cells around a vertex: the visited list is searched linearly.
-  std::vector<CgalDelaunay::Cell_handle> cells;
-  cells.reserve(64);
-  cells.push_back(u->cell());
-  for (std::size_t head = 0; head < cells.size(); ++head)
-  {
-    const CgalDelaunay::Cell_handle c = cells[head];
-    if (c->has_vertex(v) && (w == CgalDelaunay::Vertex_handle() || c->has_vertex(w)))
-    {
-      return true;
-    }
-    for (int i = 0; i < 4; ++i)
-    {
-      const CgalDelaunay::Cell_handle next = c->neighbor(i);
-      if (c->vertex(i) != u && std::find(cells.begin(), cells.end(), next) == cells.end())
-      {
-        cells.push_back(next);
-      }
-    }
-  }
-  return false;
+  return CellAroundHolding(u, v, w) != CgalDelaunay::Cell_handle();
 }
 } // namespace
 
@@ -259,6 +269,49 @@ bool DelaunayTriangulation::IsEdge(std::uint32_t a, std::uint32_t b) const
 {
   return SomeCellAroundHolds(
     m_Impl->triangulation, m_Impl->vertex[a], m_Impl->vertex[b], CgalDelaunay::Vertex_handle());
+}
+
+void DelaunayTriangulation::FacetsOnEdge(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t> & out) const
+{
+  out.clear();
+  const CgalDelaunay & t = m_Impl->triangulation;
+  const CgalDelaunay::Vertex_handle u = m_Impl->vertex[a], v = m_Impl->vertex[b];
+  if (u == v)
+  {
+    return;
+  }
+  if (t.dimension() < 3)
+  {
+    // A flat or degenerate triangulation (a few points only): every vertex asked in turn.
+    for (auto w = t.finite_vertices_begin(); w != t.finite_vertices_end(); ++w)
+    {
+      if (w->info() != a && w->info() != b && SomeCellAroundHolds(t, u, v, w))
+      {
+        out.push_back(w->info());
+      }
+    }
+    return;
+  }
+  const CgalDelaunay::Cell_handle cell = CellAroundHolding(u, v, CgalDelaunay::Vertex_handle());
+  if (cell == CgalDelaunay::Cell_handle())
+  {
+    return;
+  }
+  // The cells around the edge: each holds two facets through it, one per other vertex, and each
+  // such vertex lies in two consecutive cells of the ring.
+  const auto first = t.incident_cells(cell, cell->index(u), cell->index(v));
+  auto c = first;
+  do
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const CgalDelaunay::Vertex_handle x = c->vertex(k);
+      if (x != u && x != v && x != t.infinite_vertex() && std::find(out.begin(), out.end(), x->info()) == out.end())
+      {
+        out.push_back(x->info());
+      }
+    }
+  } while (++c != first);
 }
 
 namespace
@@ -391,6 +444,43 @@ bool ConflictZone::IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) co
                                                      std::array<std::uint32_t, 2>{ ids[0], ids[1] });
   }
   return m_Base.IsFacet(a, b, c) && !std::binary_search(m_Destroyed.begin(), m_Destroyed.end(), ids);
+}
+
+void ConflictZone::FacetsOnEdge(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t> & out) const
+{
+  out.clear();
+  if (a == b)
+  {
+    return;
+  }
+  if (a == m_PointId || b == m_PointId)
+  {
+    // The facets through the point: its edge to the other vertex with each boundary edge there.
+    const std::uint32_t other = a == m_PointId ? b : a;
+    for (const auto & e : m_BoundaryEdges)
+    {
+      if (e[0] == other || e[1] == other)
+      {
+        out.push_back(e[0] == other ? e[1] : e[0]);
+      }
+    }
+    return;
+  }
+  m_Base.FacetsOnEdge(a, b, out);
+  out.erase(std::remove_if(out.begin(),
+                           out.end(),
+                           [&](std::uint32_t w)
+                           {
+                             std::array<std::uint32_t, 3> ids{ a, b, w };
+                             std::sort(ids.begin(), ids.end());
+                             return std::binary_search(m_Destroyed.begin(), m_Destroyed.end(), ids);
+                           }),
+            out.end());
+  if (std::binary_search(
+        m_BoundaryEdges.begin(), m_BoundaryEdges.end(), std::array<std::uint32_t, 2>{ std::min(a, b), std::max(a, b) }))
+  {
+    out.push_back(m_PointId);
+  }
 }
 
 DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,

@@ -325,3 +325,80 @@ TEST(DelaunayTriangulation, ConcurrentFacetQueriesAnswerLikeSequentialOnes)
     EXPECT_EQ(dciso::MeasureDelaunayConformity(*dt, triangles).facets, sequential) << "run " << run;
   }
 }
+
+namespace
+{
+/** FacetsOnEdge(a, b), sorted, against the w that `truth` says make a facet (a, b, w), every w of
+ * 0 .. n-1 asked; the number of edges whose answer was not empty. */
+std::size_t ExpectFacetsOnEdgeLike(const dciso::FacetQuery & query,
+                                   const dciso::DelaunayTriangulation & truth,
+                                   const std::vector<std::array<std::uint32_t, 2>> & edges,
+                                   std::uint32_t n)
+{
+  std::size_t answered = 0;
+  std::vector<std::uint32_t> thirds;
+  for (const auto & [a, b] : edges)
+  {
+    query.FacetsOnEdge(a, b, thirds);
+    std::sort(thirds.begin(), thirds.end());
+    std::vector<std::uint32_t> expected;
+    for (std::uint32_t w = 0; w < n; ++w)
+    {
+      if (w != a && w != b && truth.IsFacet(a, b, w))
+      {
+        expected.push_back(w);
+      }
+    }
+    EXPECT_EQ(thirds, expected) << "edge " << a << " " << b;
+    answered += thirds.empty() ? 0 : 1;
+  }
+  return answered;
+}
+} // namespace
+
+TEST(DelaunayTriangulation, FacetsOnAnEdgeAreTheFacetsThroughIt)
+{
+  // One walk around an edge stands for a facet query per third vertex in the refinement's search:
+  // it must name the same vertices as CGAL's triangulation built afresh, with and without a point
+  // on trial, for edges and non-edges alike.
+  const std::uint32_t n = 200;
+  const std::vector<double> points = RandomPoints(n, 17);
+  const auto dt = dciso::DelaunayTriangulation::Build(points.data(), n, true);
+  std::vector<std::array<std::uint32_t, 2>> pairs;
+  for (std::uint32_t a = 0; a < n; a += 3)
+  {
+    for (const std::uint32_t b : dt->Neighbours(a))
+    {
+      pairs.push_back({ a, b });
+    }
+    pairs.push_back({ a, (a + 101) % n }); // most often no edge
+  }
+  const auto fresh = dciso::DelaunayTriangulation::Build(points.data(), n);
+  EXPECT_GT(ExpectFacetsOnEdgeLike(*dt, *fresh, pairs, n), pairs.size() / 2);
+
+  for (const std::array<double, 3> & p : { std::array<double, 3>{ 0.5, 0.45, 0.55 }, { 1.4, 0.5, 0.5 } })
+  {
+    const dciso::ConflictZone zone = dt->Conflicts(p[0], p[1], p[2]);
+    std::vector<double> more(points);
+    more.insert(more.end(), p.begin(), p.end());
+    const auto after = dciso::DelaunayTriangulation::Build(more.data(), n + 1);
+    std::vector<std::array<std::uint32_t, 2>> withPoint = pairs;
+    for (const std::uint32_t b : after->Neighbours(n))
+    {
+      withPoint.push_back({ n, b });
+      withPoint.push_back({ b, n });
+      for (const std::uint32_t c : after->Neighbours(b))
+      {
+        withPoint.push_back({ b, c }); // edges the point's insertion may have destroyed
+      }
+    }
+    ExpectFacetsOnEdgeLike(zone, *after, withPoint, n + 1);
+  }
+
+  // A flat triangulation (dimension 2): two triangles on the diagonal 0-3, not 1-2 (the circle
+  // through 0, 1, 3 leaves 2 out).
+  const std::vector<double> flat{ 0, 0, 0, 1, 0, 0, 0, 1.1, 0, 1, 1, 0 };
+  const auto square = dciso::DelaunayTriangulation::Build(flat.data(), 4);
+  ASSERT_EQ(square->Dimension(), 2);
+  EXPECT_EQ(ExpectFacetsOnEdgeLike(*square, *square, { { 0, 1 }, { 1, 2 }, { 0, 3 }, { 2, 3 } }, 4), 3u);
+}
