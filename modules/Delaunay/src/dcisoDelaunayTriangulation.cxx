@@ -211,21 +211,76 @@ int DelaunayTriangulation::Dimension() const
 
 namespace
 {
+/** The cells met in a walk around a vertex, in the order met: a list, and an open-addressing set
+ * of their addresses beside it. A linear search of the list was 60 % of the walk on a noisy
+ * anisotropic bone, whose vertices have more cells than the 27 of a typical one. */
+class CellWalk
+{
+public:
+  explicit CellWalk(CgalDelaunay::Cell_handle start)
+    : m_Slots(InitialSlots, nullptr)
+  {
+    Add(start);
+  }
+  std::size_t Size() const { return m_Cells.size(); }
+  CgalDelaunay::Cell_handle operator[](std::size_t i) const { return m_Cells[i]; }
+  /** Appends c unless it is in the list already. */
+  void Add(CgalDelaunay::Cell_handle c)
+  {
+    const void * key = &*c;
+    std::size_t slot = Hash(key);
+    for (; m_Slots[slot] != nullptr; slot = (slot + 1) & (m_Slots.size() - 1))
+    {
+      if (m_Slots[slot] == key)
+      {
+        return;
+      }
+    }
+    m_Slots[slot] = key;
+    m_Cells.push_back(c);
+    if (2 * m_Cells.size() > m_Slots.size())
+    {
+      Grow();
+    }
+  }
+
+private:
+  /** 128 slots: the 27 cells of a typical vertex fill a quarter of them. */
+  static constexpr std::size_t InitialSlots = 128;
+  std::size_t Hash(const void * key) const
+  {
+    // Cells are 100-odd bytes apart: the low bits carry little.
+    const auto bits = reinterpret_cast<std::uintptr_t>(key) >> 4;
+    return (bits * 0x9E3779B97F4A7C15ull >> 20) & (m_Slots.size() - 1);
+  }
+  void Grow()
+  {
+    m_Slots.assign(2 * m_Slots.size(), nullptr);
+    for (const auto & c : m_Cells)
+    {
+      std::size_t slot = Hash(&*c);
+      while (m_Slots[slot] != nullptr)
+      {
+        slot = (slot + 1) & (m_Slots.size() - 1);
+      }
+      m_Slots[slot] = &*c;
+    }
+  }
+  std::vector<CgalDelaunay::Cell_handle> m_Cells;
+  std::vector<const void *> m_Slots;
+};
+
 /** A cell around vertex u that also holds v (and w, unless it is null); null if there is none.
  * CGAL's is_edge and is_facet walk the cells around u by marking them, in the cells themselves:
  * two threads around one vertex clear each other's marks and miss cells (a facet then reads as
- * none). This walk keeps its visited cells in a local list, so that queries may run on several
- * threads.
+ * none). This walk keeps its visited cells to itself, so that queries may run on several threads.
  * Needs a 3D triangulation. */
 CgalDelaunay::Cell_handle CellAroundHolding(CgalDelaunay::Vertex_handle u,
                                             CgalDelaunay::Vertex_handle v,
                                             CgalDelaunay::Vertex_handle w)
 {
-  // About 27 cells around a vertex: the visited list is searched linearly.
-  std::vector<CgalDelaunay::Cell_handle> cells;
-  cells.reserve(64);
-  cells.push_back(u->cell());
-  for (std::size_t head = 0; head < cells.size(); ++head)
+  CellWalk cells(u->cell());
+  for (std::size_t head = 0; head < cells.Size(); ++head)
   {
     const CgalDelaunay::Cell_handle c = cells[head];
     if (c->has_vertex(v) && (w == CgalDelaunay::Vertex_handle() || c->has_vertex(w)))
@@ -234,10 +289,9 @@ CgalDelaunay::Cell_handle CellAroundHolding(CgalDelaunay::Vertex_handle u,
     }
     for (int i = 0; i < 4; ++i)
     {
-      const CgalDelaunay::Cell_handle next = c->neighbor(i);
-      if (c->vertex(i) != u && std::find(cells.begin(), cells.end(), next) == cells.end())
+      if (c->vertex(i) != u)
       {
-        cells.push_back(next);
+        cells.Add(c->neighbor(i));
       }
     }
   }
