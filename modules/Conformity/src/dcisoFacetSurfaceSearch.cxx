@@ -61,6 +61,10 @@ public:
       Open(a, b);
       m_Touched[a] = m_Touched[b] = 1;
     }
+    for (const auto & [u, v] : problem.boundary)
+    {
+      m_OneSidedBoundary += m_Boundary[Local(v) * m_N + Local(u)] ? 0 : 1;
+    }
     for (const auto & t : problem.preferred)
     {
       const int a = Local(t[0]), b = Local(t[1]), c = Local(t[2]);
@@ -363,17 +367,22 @@ private:
    * asked for (the forbidden edges are marked used but are in no triangle). */
   bool Complete() const
   {
+    // With no half-edge open, each boundary edge is in one triangle (both sides of an edge on the
+    // boundary twice, in two) and each other edge in two:
+    // E = B + (3F - B) / 2, and the Euler characteristic needs no walk. It is asked first: on a
+    // noisy anisotropic bone the search closed 5.6 M surfaces, most in several pieces or without
+    // some vertex, and 96.6 % of them had the wrong characteristic.
+    const long faces = long(m_Triangles.size()), boundary = long(m_OneSidedBoundary);
+    if (long(m_N) - (boundary + (3 * faces - boundary) / 2) + faces != m_Problem.eulerCharacteristic)
+    {
+      return false;
+    }
     Pieces pieces(m_N);
-    std::vector<char> edge(m_N * m_N, 0);
-    std::size_t edges = 0;
     for (const auto & t : m_Triangles)
     {
       for (int k = 0; k < 3; ++k)
       {
-        const int a = std::min(t[k], t[(k + 1) % 3]), b = std::max(t[k], t[(k + 1) % 3]);
-        edges += edge[a * m_N + b] ? 0 : 1;
-        edge[a * m_N + b] = 1;
-        pieces.Join(a, b);
+        pieces.Join(t[k], t[(k + 1) % 3]);
       }
     }
     for (int v = 1; v < int(m_N); ++v)
@@ -382,10 +391,6 @@ private:
       {
         return false;
       }
-    }
-    if (long(m_N) - long(edges) + long(m_Triangles.size()) != m_Problem.eulerCharacteristic)
-    {
-      return false;
     }
     for (int v = 0; v < int(m_N); ++v)
     {
@@ -430,6 +435,7 @@ private:
   const std::size_t m_N;
   std::size_t m_NodesLeft;
   bool m_Valid{ true };
+  std::size_t m_OneSidedBoundary{ 0 };     // boundary half-edges whose twin is not on the boundary
   std::vector<char> m_Boundary;            // directed, a * n + b
   std::vector<char> m_Used;                // directed half-edges in a triangle
   std::vector<char> m_TriangleUsed;        // by sorted triple
