@@ -59,7 +59,10 @@ public:
    * Throws std::invalid_argument if the point is already a vertex. Not thread-safe. */
   std::uint32_t Insert(double x, double y, double z, std::uint32_t near = UINT32_MAX);
 
-  /** Removes the vertex inserted last (a rejected Steiner candidate). Not thread-safe. */
+  /** Removes the vertex inserted last (a rejected Steiner candidate). When nothing but insertions
+   * and their removals came since (up to 64 of them), the cells the insertion replaced are put
+   * back, in the time of the vertex's star; otherwise CGAL's removal triangulates its hole again.
+   * Either way the triangulation is the one before the insertion. Not thread-safe. */
   void RemoveLast();
 
   /** Removes vertex `id` (a Steiner point given up); its id stays unused until Renumber. Only the
@@ -87,6 +90,9 @@ public:
   std::size_t NumberOfFiniteCells() const;
   /** 3 once four points are not coplanar; less before. */
   int Dimension() const;
+  /** CGAL's is_valid: the cells' combinatorics, their orientation and the empty spheres. A walk
+   * over all cells, for tests. */
+  bool IsValid() const;
   /** Is (a, b) an edge, (a, b, c) a facet of the triangulation? */
   bool IsEdge(std::uint32_t a, std::uint32_t b) const;
   bool IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const override;

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <iterator>
 #include <cstdint>
+#include <deque>
 #include <vector>
 
 namespace dciso
@@ -33,6 +34,17 @@ using DelaunayCellBase =
 using DelaunayDataStructure =
   CGAL::Triangulation_data_structure_3<DelaunayVertexBase, DelaunayCellBase, CGAL::Parallel_tag>;
 using CgalDelaunay = CGAL::Delaunay_triangulation_3<DelaunayKernel, DelaunayDataStructure>;
+
+/** What an insertion replaced: the cells of its conflict zone, to be put back if the point is
+ * removed again before anything else changes. */
+struct InsertionUndo
+{
+  CgalDelaunay::Vertex_handle vertex;
+  std::vector<std::array<CgalDelaunay::Vertex_handle, 4>> cells;
+  std::vector<std::uint32_t> info;
+  /** Per cell and facet, the cell of the list across it; -1: across the zone's boundary. */
+  std::vector<std::array<int, 4>> across;
+};
 
 struct DelaunayTriangulation::Impl
 {
@@ -69,6 +81,9 @@ struct DelaunayTriangulation::Impl
     const std::size_t n = changed.size();
     return facetIndexValid && a < n && b < n && c < n && !changed[a] && !changed[b] && !changed[c];
   }
+  /** The latest insertions, most recent last: RemoveLast puts their cells back. Any other change
+   * empties it. */
+  std::deque<InsertionUndo> undo;
   /** Only the facets that fit in a box of this size are indexed; IsFacet asks CGAL about others. */
   std::array<double, 3> indexedExtent{ HUGE_VAL, HUGE_VAL, HUGE_VAL };
 

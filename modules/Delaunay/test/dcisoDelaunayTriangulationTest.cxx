@@ -402,3 +402,78 @@ TEST(DelaunayTriangulation, FacetsOnAnEdgeAreTheFacetsThroughIt)
   ASSERT_EQ(square->Dimension(), 2);
   EXPECT_EQ(ExpectFacetsOnEdgeLike(*square, *square, { { 0, 1 }, { 1, 2 }, { 0, 3 }, { 2, 3 } }, 4), 3u);
 }
+
+namespace
+{
+/** The same vertices, the same cells and the same neighbours as a triangulation built afresh. */
+void ExpectSameTriangulation(const dciso::DelaunayTriangulation & dt, const dciso::DelaunayTriangulation & fresh)
+{
+  ASSERT_TRUE(dt.IsValid());
+  ASSERT_EQ(dt.NumberOfVertices(), fresh.NumberOfVertices());
+  EXPECT_EQ(dt.NumberOfFiniteCells(), fresh.NumberOfFiniteCells());
+  for (std::uint32_t v = 0; v < fresh.NumberOfVertices(); ++v)
+  {
+    ASSERT_EQ(dt.Neighbours(v), fresh.Neighbours(v)) << "vertex " << v;
+  }
+}
+} // namespace
+
+TEST(DelaunayTriangulation, TakingBackTheLatestInsertionsGivesTheTriangulationBack)
+{
+  // RemoveLast puts back the cells an insertion replaced. After tries of one and several points
+  // taken back in every order the refinement uses, the triangulation must be the one before, valid
+  // and still fit for insertions; on random points and on a grid, whose points are cospherical by
+  // the dozen (the triangulation is unique there only under CGAL's perturbation).
+  std::vector<double> grid;
+  for (int z = 0; z < 6; ++z)
+    for (int y = 0; y < 6; ++y)
+      for (int x = 0; x < 6; ++x)
+        grid.insert(grid.end(), { double(x), double(y), double(z) });
+  const std::vector<std::array<double, 3>> tries{
+    { 2.5, 2.5, 2.5 }, { 2.5, 2.0, 2.5 }, { 1.0, 1.5, 3.0 }, { 7.0, 2.5, 2.5 }, { 2.5, 2.5, 2.25 }
+  };
+  for (const std::vector<double> & points : { RandomPoints(300, 4242), grid })
+  {
+    const auto n = std::uint32_t(points.size() / 3);
+    const auto dt = dciso::DelaunayTriangulation::Build(points.data(), n, true);
+    const auto fresh = dciso::DelaunayTriangulation::Build(points.data(), n);
+    auto scaled = [&](const std::array<double, 3> & p) {
+      return n == 300 ? std::array<double, 3>{ p[0] / 5, p[1] / 5, p[2] / 5 } : p;
+    };
+    // One point at a time, then all of them and back in reverse, then nested pairs.
+    for (const auto & p : tries)
+    {
+      const auto q = scaled(p);
+      dt->Insert(q[0], q[1], q[2]);
+      dt->RemoveLast();
+    }
+    ExpectSameTriangulation(*dt, *fresh);
+    for (const auto & p : tries)
+    {
+      const auto q = scaled(p);
+      dt->Insert(q[0], q[1], q[2]);
+    }
+    for (std::size_t k = 0; k < tries.size(); ++k)
+    {
+      dt->RemoveLast();
+    }
+    ExpectSameTriangulation(*dt, *fresh);
+    const auto a = scaled(tries[0]), b = scaled(tries[1]), c = scaled(tries[2]);
+    dt->Insert(a[0], a[1], a[2]);
+    dt->Insert(b[0], b[1], b[2]);
+    dt->RemoveLast();
+    dt->Insert(c[0], c[1], c[2]);
+    dt->RemoveLast();
+    // Point a stays: the triangulation with it.
+    std::vector<double> more(points);
+    more.insert(more.end(), a.begin(), a.end());
+    ExpectSameTriangulation(*dt, *dciso::DelaunayTriangulation::Build(more.data(), n + 1));
+    dt->RemoveLast();
+    ExpectSameTriangulation(*dt, *fresh);
+    // An insertion after the undos: the triangulation with that point.
+    dt->Insert(c[0], c[1], c[2]);
+    more.resize(points.size());
+    more.insert(more.end(), c.begin(), c.end());
+    ExpectSameTriangulation(*dt, *dciso::DelaunayTriangulation::Build(more.data(), n + 1));
+  }
+}
