@@ -1,0 +1,244 @@
+#include "dcisoDelaunayTriangulationImpl.h"
+
+#include <algorithm>
+#include <array>
+#include <iterator>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+// The changes to a DelaunayTriangulation after its build: Steiner points inserted and removed,
+// and the ids renumbered.
+namespace dciso
+{
+namespace
+{
+/** Insertions whose cells are kept for RemoveLast: a try inserts a few points (one, a pair, a ring
+ * or a stack of rings) and takes them back in reverse order. On the noisy anisotropic bone under
+ * (26,6), 186,981 removals found their insertion kept, and 20,815 found none: they followed a
+ * removal of another vertex (Remove), after which CGAL's removal takes over. */
+constexpr std::size_t UndoableInsertions = 64;
+
+/** The cells in conflict with p, found as CGAL's insert finds them, and kept in `undo`; then the
+ * point inserted in their hole, as CGAL's insert does. */
+CgalDelaunay::Vertex_handle InsertKeepingTheZone(CgalDelaunay & t,
+                                                 const DelaunayKernel::Point_3 & p,
+                                                 CgalDelaunay::Cell_handle start,
+                                                 InsertionUndo & undo)
+{
+  CgalDelaunay::Locate_type type;
+  int li, lj;
+  const CgalDelaunay::Cell_handle cell = t.locate(p, type, li, lj, start);
+  if (type == CgalDelaunay::VERTEX)
+  {
+    return CgalDelaunay::Vertex_handle();
+  }
+  std::vector<CgalDelaunay::Cell_handle> zone;
+  CgalDelaunay::Facet facet;
+  t.find_conflicts(p, cell, CGAL::Oneset_iterator<CgalDelaunay::Facet>(facet), std::back_inserter(zone));
+  undo.cells.clear();
+  undo.info.clear();
+  undo.across.clear();
+  for (const auto & c : zone)
+  {
+    undo.cells.push_back({ c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3) });
+    undo.info.push_back(c->info());
+    std::array<int, 4> across{ -1, -1, -1, -1 };
+    for (int i = 0; i < 4; ++i)
+    {
+      const auto it = std::find(zone.begin(), zone.end(), c->neighbor(i));
+      across[i] = it == zone.end() ? -1 : int(it - zone.begin());
+    }
+    undo.across.push_back(across);
+  }
+  undo.vertex = t.insert_in_hole(p, zone.begin(), zone.end(), facet.first, facet.second);
+  return undo.vertex;
+}
+
+/** The three vertices of a cell's facet i, as a key: their addresses, sorted. */
+std::array<const void *, 3> FacetKey(CgalDelaunay::Cell_handle c, int i)
+{
+  std::array<const void *, 3> key{ &*c->vertex((i + 1) & 3), &*c->vertex((i + 2) & 3), &*c->vertex((i + 3) & 3) };
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+/** Puts back the cells that the insertion of undo.vertex replaced, if its star is still the one
+ * the insertion made (its link is the zone's boundary); false, with nothing changed, otherwise.
+ * An insertion followed by a removal leaves the triangulation as it was (it is unique under
+ * CGAL's symbolic perturbation); this gets there in the size of the star, where CGAL's removal
+ * triangulates the hole again. */
+bool PutTheZoneBack(CgalDelaunay & t, const InsertionUndo & undo)
+{
+  const CgalDelaunay::Vertex_handle v = undo.vertex;
+  std::vector<CgalDelaunay::Cell_handle> star;
+  t.incident_cells(v, std::back_inserter(star));
+  // The link of v: per facet opposite v, the cell outside and the facet's index there.
+  std::vector<std::pair<std::array<const void *, 3>, std::pair<CgalDelaunay::Cell_handle, int>>> link;
+  for (const auto & s : star)
+  {
+    const int i = s->index(v);
+    const CgalDelaunay::Cell_handle outside = s->neighbor(i);
+    link.push_back({ FacetKey(s, i), { outside, outside->index(s) } });
+  }
+  std::sort(link.begin(), link.end(), [](const auto & a, const auto & b) { return a.first < b.first; });
+  auto outsideOf = [&](const std::array<const void *, 3> & key)
+  {
+    const auto it = std::lower_bound(
+      link.begin(), link.end(), key, [](const auto & entry, const auto & k) { return entry.first < k; });
+    return it != link.end() && it->first == key ? it : link.end();
+  };
+  // Each boundary facet of the zone must be a facet of the link, and there must be as many.
+  std::size_t boundary = 0;
+  for (std::size_t k = 0; k < undo.cells.size(); ++k)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (undo.across[k][i] >= 0)
+      {
+        continue;
+      }
+      ++boundary;
+      const auto & c = undo.cells[k];
+      std::array<const void *, 3> key{ &*c[(i + 1) & 3], &*c[(i + 2) & 3], &*c[(i + 3) & 3] };
+      std::sort(key.begin(), key.end());
+      if (outsideOf(key) == link.end())
+      {
+        return false;
+      }
+    }
+  }
+  if (boundary != link.size())
+  {
+    return false;
+  }
+  auto & tds = t.tds();
+  std::vector<CgalDelaunay::Cell_handle> made;
+  for (std::size_t k = 0; k < undo.cells.size(); ++k)
+  {
+    const auto & c = undo.cells[k];
+    made.push_back(tds.create_cell(c[0], c[1], c[2], c[3]));
+    made.back()->info() = undo.info[k];
+  }
+  for (std::size_t k = 0; k < made.size(); ++k)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (undo.across[k][i] >= 0)
+      {
+        made[k]->set_neighbor(i, made[std::size_t(undo.across[k][i])]);
+        continue;
+      }
+      const auto & [outside, j] = outsideOf(FacetKey(made[k], i))->second;
+      made[k]->set_neighbor(i, outside);
+      outside->set_neighbor(j, made[k]);
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      made[k]->vertex(i)->set_cell(made[k]);
+    }
+  }
+  tds.delete_cells(star.begin(), star.end());
+  tds.delete_vertex(v);
+  return true;
+}
+} // namespace
+
+std::uint32_t DelaunayTriangulation::Insert(double x, double y, double z, std::uint32_t near)
+{
+  Impl & impl = *m_Impl;
+  const std::size_t before = impl.triangulation.number_of_vertices();
+  const auto id = static_cast<std::uint32_t>(impl.vertex.size());
+  const DelaunayKernel::Point_3 p(x, y, z);
+  CgalDelaunay::Vertex_handle v;
+  if (impl.triangulation.dimension() == 3)
+  {
+    if (impl.undo.size() == UndoableInsertions)
+    {
+      impl.undo.pop_front();
+    }
+    impl.undo.emplace_back();
+    v = InsertKeepingTheZone(impl.triangulation, p, impl.StartCell(near), impl.undo.back());
+    if (v == CgalDelaunay::Vertex_handle())
+    {
+      impl.undo.pop_back();
+    }
+  }
+  else
+  {
+    impl.undo.clear();
+    v = impl.triangulation.insert(p, impl.StartCell(near));
+  }
+  if (v == CgalDelaunay::Vertex_handle() || impl.triangulation.number_of_vertices() == before)
+  {
+    throw std::invalid_argument("a Steiner point coincides with a surface vertex");
+  }
+  v->info() = id;
+  impl.vertex.push_back(v);
+  impl.MarkChangedAround(v);
+  return id;
+}
+
+void DelaunayTriangulation::RemoveLast()
+{
+  Impl & impl = *m_Impl;
+  const CgalDelaunay::Vertex_handle v = impl.vertex.back();
+  impl.MarkChangedAround(v);
+  const bool undone =
+    !impl.undo.empty() && impl.undo.back().vertex == v && PutTheZoneBack(impl.triangulation, impl.undo.back());
+  if (!impl.undo.empty() && impl.undo.back().vertex == v)
+  {
+    impl.undo.pop_back();
+  }
+  if (!undone)
+  {
+    impl.undo.clear();
+    impl.triangulation.remove(v);
+  }
+  impl.vertex.pop_back();
+}
+
+void DelaunayTriangulation::Remove(std::uint32_t id)
+{
+  Impl & impl = *m_Impl;
+  if (id >= impl.vertex.size() || impl.vertex[id] == CgalDelaunay::Vertex_handle())
+  {
+    throw std::invalid_argument("no such vertex in the Delaunay triangulation");
+  }
+  impl.undo.clear();
+  impl.MarkChangedAround(impl.vertex[id]);
+  impl.triangulation.remove(impl.vertex[id]);
+  impl.vertex[id] = CgalDelaunay::Vertex_handle();
+}
+
+void DelaunayTriangulation::Renumber(const std::vector<std::uint32_t> & newId)
+{
+  Impl & impl = *m_Impl;
+  // In place: the ids only move down. The vertices that keep theirs are not touched (3 M of them
+  // are scattered in memory).
+  std::size_t present = 0;
+  for (std::size_t old = 0; old < impl.vertex.size(); ++old)
+  {
+    if (impl.vertex[old] == CgalDelaunay::Vertex_handle())
+    {
+      continue;
+    }
+    if (newId[old] != present)
+    {
+      throw std::logic_error("Renumber: the ids of the vertices present must be 0, 1, ... in order");
+    }
+    if (present != old)
+    {
+      impl.vertex[old]->info() = std::uint32_t(present);
+      impl.vertex[present] = impl.vertex[old];
+    }
+    ++present;
+  }
+  impl.vertex.resize(present);
+  // The index holds the ids it was built with: it stays valid if those did not move.
+  for (std::size_t old = 0; old < impl.changed.size() && impl.facetIndexValid; ++old)
+  {
+    impl.facetIndexValid = newId[old] == old;
+  }
+}
+} // namespace dciso
