@@ -19,6 +19,13 @@ namespace
  * removal of another vertex (Remove), after which CGAL's removal takes over. */
 constexpr std::size_t UndoableInsertions = 64;
 
+using CellVertices = std::array<CgalDelaunay::Vertex_handle, 4>;
+
+CellVertices VerticesOf(CgalDelaunay::Cell_handle c)
+{
+  return { c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3) };
+}
+
 /** The cells in conflict with p, found as CGAL's insert finds them, and kept in `undo`; then the
  * point inserted in their hole, as CGAL's insert does. */
 CgalDelaunay::Vertex_handle InsertKeepingTheZone(CgalDelaunay & t,
@@ -41,7 +48,7 @@ CgalDelaunay::Vertex_handle InsertKeepingTheZone(CgalDelaunay & t,
   undo.across.clear();
   for (const auto & c : zone)
   {
-    undo.cells.push_back({ c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3) });
+    undo.cells.push_back(VerticesOf(c));
     undo.info.push_back(c->info());
     std::array<int, 4> across{ -1, -1, -1, -1 };
     for (int i = 0; i < 4; ++i)
@@ -56,11 +63,61 @@ CgalDelaunay::Vertex_handle InsertKeepingTheZone(CgalDelaunay & t,
 }
 
 /** The three vertices of a cell's facet i, as a key: their addresses, sorted. */
-std::array<const void *, 3> FacetKey(CgalDelaunay::Cell_handle c, int i)
+std::array<const void *, 3> FacetKey(const CellVertices & c, int i)
 {
-  std::array<const void *, 3> key{ &*c->vertex((i + 1) & 3), &*c->vertex((i + 2) & 3), &*c->vertex((i + 3) & 3) };
+  std::array<const void *, 3> key{ &*c[(i + 1) & 3], &*c[(i + 2) & 3], &*c[(i + 3) & 3] };
   std::sort(key.begin(), key.end());
   return key;
+}
+
+/** The link of a vertex: per facet of its star opposite it, the cell outside and the facet's index
+ * there, by FacetKey. */
+class Link
+{
+public:
+  Link(const std::vector<CgalDelaunay::Cell_handle> & star, CgalDelaunay::Vertex_handle v)
+  {
+    for (const auto & s : star)
+    {
+      const int i = s->index(v);
+      const CgalDelaunay::Cell_handle outside = s->neighbor(i);
+      m_Facets.push_back({ FacetKey(VerticesOf(s), i), { outside, outside->index(s) } });
+    }
+    std::sort(m_Facets.begin(), m_Facets.end(), [](const auto & a, const auto & b) { return a.first < b.first; });
+  }
+  std::size_t Size() const { return m_Facets.size(); }
+  /** The cell outside the facet with that key, and the facet's index there; a null cell if the link
+   * has no such facet. */
+  std::pair<CgalDelaunay::Cell_handle, int> Outside(const std::array<const void *, 3> & key) const
+  {
+    const auto it = std::lower_bound(
+      m_Facets.begin(), m_Facets.end(), key, [](const auto & entry, const auto & k) { return entry.first < k; });
+    return it != m_Facets.end() && it->first == key ? it->second : std::pair<CgalDelaunay::Cell_handle, int>{};
+  }
+
+private:
+  std::vector<std::pair<std::array<const void *, 3>, std::pair<CgalDelaunay::Cell_handle, int>>> m_Facets;
+};
+
+/** Is each boundary facet of the kept zone a facet of the link, and are there as many? */
+bool ZoneFillsTheLink(const InsertionUndo & undo, const Link & link)
+{
+  std::size_t boundary = 0;
+  for (std::size_t k = 0; k < undo.cells.size(); ++k)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (undo.across[k][i] < 0)
+      {
+        ++boundary;
+        if (link.Outside(FacetKey(undo.cells[k], i)).first == CgalDelaunay::Cell_handle())
+        {
+          return false;
+        }
+      }
+    }
+  }
+  return boundary == link.Size();
 }
 
 /** Puts back the cells that the insertion of undo.vertex replaced, if its star is still the one
@@ -73,42 +130,8 @@ bool PutTheZoneBack(CgalDelaunay & t, const InsertionUndo & undo)
   const CgalDelaunay::Vertex_handle v = undo.vertex;
   std::vector<CgalDelaunay::Cell_handle> star;
   t.incident_cells(v, std::back_inserter(star));
-  // The link of v: per facet opposite v, the cell outside and the facet's index there.
-  std::vector<std::pair<std::array<const void *, 3>, std::pair<CgalDelaunay::Cell_handle, int>>> link;
-  for (const auto & s : star)
-  {
-    const int i = s->index(v);
-    const CgalDelaunay::Cell_handle outside = s->neighbor(i);
-    link.push_back({ FacetKey(s, i), { outside, outside->index(s) } });
-  }
-  std::sort(link.begin(), link.end(), [](const auto & a, const auto & b) { return a.first < b.first; });
-  auto outsideOf = [&](const std::array<const void *, 3> & key)
-  {
-    const auto it = std::lower_bound(
-      link.begin(), link.end(), key, [](const auto & entry, const auto & k) { return entry.first < k; });
-    return it != link.end() && it->first == key ? it : link.end();
-  };
-  // Each boundary facet of the zone must be a facet of the link, and there must be as many.
-  std::size_t boundary = 0;
-  for (std::size_t k = 0; k < undo.cells.size(); ++k)
-  {
-    for (int i = 0; i < 4; ++i)
-    {
-      if (undo.across[k][i] >= 0)
-      {
-        continue;
-      }
-      ++boundary;
-      const auto & c = undo.cells[k];
-      std::array<const void *, 3> key{ &*c[(i + 1) & 3], &*c[(i + 2) & 3], &*c[(i + 3) & 3] };
-      std::sort(key.begin(), key.end());
-      if (outsideOf(key) == link.end())
-      {
-        return false;
-      }
-    }
-  }
-  if (boundary != link.size())
+  const Link link(star, v);
+  if (!ZoneFillsTheLink(undo, link))
   {
     return false;
   }
@@ -129,7 +152,7 @@ bool PutTheZoneBack(CgalDelaunay & t, const InsertionUndo & undo)
         made[k]->set_neighbor(i, made[std::size_t(undo.across[k][i])]);
         continue;
       }
-      const auto & [outside, j] = outsideOf(FacetKey(made[k], i))->second;
+      const auto [outside, j] = link.Outside(FacetKey(undo.cells[k], i));
       made[k]->set_neighbor(i, outside);
       outside->set_neighbor(j, made[k]);
     }
