@@ -150,8 +150,8 @@ bool DelaunayTriangulation::IsValid() const
 namespace
 {
 /** The cells met in a walk around a vertex, in the order met: a list, and an open-addressing set
- * of their addresses beside it. A linear search of the list was 60 % of the walk on a noisy
- * anisotropic bone, whose vertices have more cells than the 27 of a typical one. */
+ * of their addresses beside it. A linear search of the list was 60 % of the walk's time on a noisy
+ * anisotropic bone. */
 class CellWalk
 {
 public:

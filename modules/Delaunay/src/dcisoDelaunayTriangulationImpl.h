@@ -81,8 +81,8 @@ struct DelaunayTriangulation::Impl
     const std::size_t n = changed.size();
     return facetIndexValid && a < n && b < n && c < n && !changed[a] && !changed[b] && !changed[c];
   }
-  /** The latest insertions, most recent last: RemoveLast puts their cells back. Any other change
-   * empties it. */
+  /** The latest insertions, most recent last: RemoveLast puts their cells back. A Remove, or a
+   * RemoveLast that CGAL does, empties it (Renumber changes no cell). */
   std::deque<InsertionUndo> undo;
   /** Only the facets that fit in a box of this size are indexed; IsFacet asks CGAL about others. */
   std::array<double, 3> indexedExtent{ HUGE_VAL, HUGE_VAL, HUGE_VAL };
