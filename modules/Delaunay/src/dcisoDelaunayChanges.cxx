@@ -207,9 +207,9 @@ void DelaunayTriangulation::RemoveLast()
   Impl & impl = *m_Impl;
   const CgalDelaunay::Vertex_handle v = impl.vertex.back();
   impl.MarkChangedAround(v);
-  const bool undone =
-    !impl.undo.empty() && impl.undo.back().vertex == v && PutTheZoneBack(impl.triangulation, impl.undo.back());
-  if (!impl.undo.empty() && impl.undo.back().vertex == v)
+  const bool kept = !impl.undo.empty() && impl.undo.back().vertex == v;
+  const bool undone = kept && PutTheZoneBack(impl.triangulation, impl.undo.back());
+  if (kept)
   {
     impl.undo.pop_back();
   }
