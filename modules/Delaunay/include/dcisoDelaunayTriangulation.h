@@ -117,7 +117,14 @@ private:
 };
 
 /** The facets of a DelaunayTriangulation with one more point, which would get id PointId(): the
- * facets that the point's insertion keeps, and the new ones through it. */
+ * facets that the point's insertion keeps, and the new ones through it.
+ *
+ * It is worked out as it is asked. A question about an edge without the point walks the cells
+ * around that edge and asks each whether the point lies in its circumsphere (CGAL's test of its
+ * conflict zone), so that a try that fails on the edges it starts from never computes the zone; a
+ * question about edges through the point computes the zone once. It answers for the triangulation
+ * as it was when made: no change to that triangulation may come before its last question. Not
+ * thread-safe. */
 class ConflictZone final : public FacetQuery
 {
 public:
@@ -127,19 +134,29 @@ public:
   bool IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const override;
   void FacetsOnEdge(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t> & out) const override;
 
+  struct Located;
+
 private:
   friend class DelaunayTriangulation;
   explicit ConflictZone(const DelaunayTriangulation & base)
     : m_Base(base)
   {
   }
+  /** Fills m_Destroyed and m_BoundaryEdges from CGAL's conflict zone, once. */
+  void FindZone() const;
+  /** Is (a, b) an edge of a boundary facet of the zone (a facet then with the point)? */
+  bool OnZoneBoundary(std::uint32_t a, std::uint32_t b) const;
+
   const DelaunayTriangulation & m_Base;
   std::uint32_t m_PointId{ 0 };
   bool m_OnVertex{ false };
+  /** The point and the cell holding it (CGAL's types, in the .cxx). */
+  std::shared_ptr<const Located> m_Located;
+  mutable bool m_ZoneFound{ false };
   /** Facets between two cells in conflict (destroyed), as sorted ids; sorted. */
-  std::vector<std::array<std::uint32_t, 3>> m_Destroyed;
+  mutable std::vector<std::array<std::uint32_t, 3>> m_Destroyed;
   /** Edges of the zone's boundary facets, as sorted ids; sorted: each makes a facet with the point. */
-  std::vector<std::array<std::uint32_t, 2>> m_BoundaryEdges;
+  mutable std::vector<std::array<std::uint32_t, 2>> m_BoundaryEdges;
 };
 
 /** Share of the triangles (three vertex ids each) that are facets, and of their edges that are

@@ -208,6 +208,8 @@ private:
   std::vector<const void *> m_Slots;
 };
 
+} // namespace
+
 /** A cell around vertex u that also holds v (and w, unless it is null); null if there is none.
  * CGAL's is_edge and is_facet walk the cells around u by marking them, in the cells themselves:
  * two threads around one vertex clear each other's marks and miss cells (a facet then reads as
@@ -236,6 +238,8 @@ CgalDelaunay::Cell_handle CellAroundHolding(CgalDelaunay::Vertex_handle u,
   return CgalDelaunay::Cell_handle();
 }
 
+namespace
+{
 /** Does a cell around vertex u also hold v (and w, unless it is null)? */
 bool SomeCellAroundHolds(const CgalDelaunay & t,
                          CgalDelaunay::Vertex_handle u,
@@ -358,121 +362,6 @@ bool DelaunayTriangulation::IsFacetInIndexedExtent(std::uint32_t a, std::uint32_
 {
   const IndexAnswer answer = AskIndex(*m_Impl, a, b, c);
   return answer == IndexAnswer::Unknown ? CgalIsFacet(*m_Impl, a, b, c) : answer == IndexAnswer::Facet;
-}
-
-ConflictZone DelaunayTriangulation::Conflicts(double x, double y, double z, std::uint32_t near) const
-{
-  const Impl & impl = *m_Impl;
-  const CgalDelaunay & t = impl.triangulation;
-  if (t.dimension() < 3)
-  {
-    throw std::logic_error("Conflicts needs a 3D Delaunay triangulation");
-  }
-  ConflictZone zone(*this);
-  zone.m_PointId = static_cast<std::uint32_t>(impl.vertex.size());
-  const DelaunayKernel::Point_3 p(x, y, z);
-  CgalDelaunay::Locate_type type;
-  int li, lj;
-  const CgalDelaunay::Cell_handle cell = t.locate(p, type, li, lj, impl.StartCell(near));
-  if (type == CgalDelaunay::VERTEX)
-  {
-    zone.m_OnVertex = true;
-    return zone;
-  }
-  std::vector<CgalDelaunay::Facet> boundary, internal;
-  t.find_conflicts(p, cell, std::back_inserter(boundary), CGAL::Emptyset_iterator(), std::back_inserter(internal));
-  // The ids of a facet's finite vertices, sorted; how many there are.
-  const auto infinite = t.infinite_vertex();
-  auto finiteIds = [&](const CgalDelaunay::Facet & f, std::array<std::uint32_t, 3> & out)
-  {
-    int n = 0;
-    for (int k = 0; k < 3; ++k)
-    {
-      const auto v = f.first->vertex((f.second + 1 + k) & 3);
-      if (v != infinite)
-      {
-        out[n++] = v->info();
-      }
-    }
-    std::sort(out.begin(), out.begin() + n);
-    return n;
-  };
-  std::array<std::uint32_t, 3> v;
-  for (const auto & facet : internal)
-  {
-    if (finiteIds(facet, v) == 3)
-    {
-      zone.m_Destroyed.push_back(v);
-    }
-  }
-  // Each edge of a boundary facet makes a facet with the point; a boundary facet with the infinite
-  // vertex still has one finite edge.
-  for (const auto & facet : boundary)
-  {
-    const int n = finiteIds(facet, v);
-    for (int a = 0; a < n; ++a)
-    {
-      for (int b = a + 1; b < n; ++b)
-      {
-        zone.m_BoundaryEdges.push_back({ v[a], v[b] });
-      }
-    }
-  }
-  std::sort(zone.m_Destroyed.begin(), zone.m_Destroyed.end());
-  std::sort(zone.m_BoundaryEdges.begin(), zone.m_BoundaryEdges.end());
-  zone.m_BoundaryEdges.erase(std::unique(zone.m_BoundaryEdges.begin(), zone.m_BoundaryEdges.end()),
-                             zone.m_BoundaryEdges.end());
-  return zone;
-}
-
-bool ConflictZone::IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const
-{
-  std::array<std::uint32_t, 3> ids{ a, b, c };
-  std::sort(ids.begin(), ids.end());
-  if (ids[2] == m_PointId)
-  {
-    return ids[1] != m_PointId && std::binary_search(m_BoundaryEdges.begin(),
-                                                     m_BoundaryEdges.end(),
-                                                     std::array<std::uint32_t, 2>{ ids[0], ids[1] });
-  }
-  return m_Base.IsFacet(a, b, c) && !std::binary_search(m_Destroyed.begin(), m_Destroyed.end(), ids);
-}
-
-void ConflictZone::FacetsOnEdge(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t> & out) const
-{
-  out.clear();
-  if (a == b)
-  {
-    return;
-  }
-  if (a == m_PointId || b == m_PointId)
-  {
-    // The facets through the point: its edge to the other vertex with each boundary edge there.
-    const std::uint32_t other = a == m_PointId ? b : a;
-    for (const auto & e : m_BoundaryEdges)
-    {
-      if (e[0] == other || e[1] == other)
-      {
-        out.push_back(e[0] == other ? e[1] : e[0]);
-      }
-    }
-    return;
-  }
-  m_Base.FacetsOnEdge(a, b, out);
-  out.erase(std::remove_if(out.begin(),
-                           out.end(),
-                           [&](std::uint32_t w)
-                           {
-                             std::array<std::uint32_t, 3> ids{ a, b, w };
-                             std::sort(ids.begin(), ids.end());
-                             return std::binary_search(m_Destroyed.begin(), m_Destroyed.end(), ids);
-                           }),
-            out.end());
-  if (std::binary_search(
-        m_BoundaryEdges.begin(), m_BoundaryEdges.end(), std::array<std::uint32_t, 2>{ std::min(a, b), std::max(a, b) }))
-  {
-    out.push_back(m_PointId);
-  }
 }
 
 DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,

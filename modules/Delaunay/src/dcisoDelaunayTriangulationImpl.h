@@ -115,6 +115,12 @@ struct DelaunayTriangulation::Impl
  * impl.indexedExtent, under their smallest vertex id, each bucket sorted; on up to `threads` TBB
  * threads. Marks it valid and no vertex changed. */
 void BuildFacetIndex(DelaunayTriangulation::Impl & impl, std::size_t numberOfPoints, unsigned threads);
+
+/** A cell around vertex u that also holds v (and w, unless it is null); null if there is none.
+ * Its own walk, safe on several threads at once. Needs a 3D triangulation. */
+CgalDelaunay::Cell_handle CellAroundHolding(CgalDelaunay::Vertex_handle u,
+                                            CgalDelaunay::Vertex_handle v,
+                                            CgalDelaunay::Vertex_handle w);
 } // namespace dciso
 
 #endif
