@@ -308,10 +308,6 @@ private:
     {
       return Complete();
     }
-    if (ClosedAPiece())
-    {
-      return false;
-    }
     // The most constrained open half-edge first. Each depth keeps its lists, so that a node
     // allocates nothing (the merges make up to 200,000 nodes).
     const std::size_t depth = m_Triangles.size();
@@ -365,33 +361,6 @@ private:
       m_Discrepancies += (k > 0 && m_Discrepancies >= 0) ? 1 : 0;
     }
     return false;
-  }
-
-  /** Did the last triangle close its piece while half-edges elsewhere are open? Such a piece is
-   * final: its vertices are closed, so no triangle reaches it again, and the surface would be in
-   * two pieces at least. Most of a tube's wrong completions are two disks (a noisy anisotropic
-   * bone under (26,6): 5.6 M completions, 96.6 % of them wrong); cut here, the search made 10.8 M
-   * nodes instead of 31.5 M. */
-  bool ClosedAPiece()
-  {
-    if (m_Triangles.empty())
-    {
-      return false;
-    }
-    const auto & last = m_Triangles.back();
-    if (m_OpenCount[last[0]] || m_OpenCount[last[1]] || m_OpenCount[last[2]])
-    {
-      return false;
-    }
-    Pieces pieces(m_N);
-    for (const auto & t : m_Triangles)
-    {
-      pieces.Join(t[0], t[1]);
-      pieces.Join(t[1], t[2]);
-    }
-    const int piece = pieces.Root(last[0]);
-    return std::none_of(
-      m_Open.begin(), m_Open.end(), [&](const std::pair<int, int> & h) { return pieces.Root(h.first) == piece; });
   }
 
   /** Every vertex used, each link one cycle or one path, one piece, and the Euler characteristic

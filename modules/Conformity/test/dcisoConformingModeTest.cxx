@@ -254,11 +254,7 @@ TEST(FacetSurfaceSearch, GivesOnePieceOnly)
   problem.faces.assign(6, 0);
   problem.eulerCharacteristic = 2;
   std::vector<std::array<std::uint32_t, 3>> triangles;
-  std::size_t nodes = 0;
-  EXPECT_FALSE(dciso::FindFacetSurface(problem, *dt, triangles, 2000, &nodes));
-  // It gives up once the first disk closes with the other boundary still open: the root and that
-  // disk, 2 nodes (closing the second disk too would take a third).
-  EXPECT_EQ(nodes, 2u);
+  EXPECT_FALSE(dciso::FindFacetSurface(problem, *dt, triangles));
   // Each boundary alone is the disk of its facet.
   problem.boundary.resize(3);
   problem.vertices.resize(3);
@@ -268,19 +264,16 @@ TEST(FacetSurfaceSearch, GivesOnePieceOnly)
   EXPECT_EQ(triangles.size(), 1u);
 }
 
-/** Noise (what `dciso phantom noise --size X,Y,Z --seed S --spacing A,B,C` writes) in conforming
- * mode: every triangle a Delaunay facet (on an independent triangulation), no loop left, and hull
- * mode's closed oriented manifold and Euler characteristic. */
-Surface ExpectConformingNoise(std::uint64_t seed,
-                              ConnectednessPair pair,
-                              const std::array<unsigned, 3> & size,
-                              const std::array<double, 3> & spacing)
+/** Noise 48^3 (what `dciso phantom noise --size 48,48,48 --seed S` writes) in conforming mode:
+ * every triangle a Delaunay facet (on an independent triangulation), no loop left, and hull mode's
+ * closed oriented manifold and Euler characteristic. */
+Surface ExpectConformingNoise48(std::uint64_t seed, ConnectednessPair pair)
 {
   auto noise = itk::NoiseImageSource<ImageType>::New();
   noise->SetSeed(seed);
   noise->SetMinimum(0);
   noise->SetMaximum(1000);
-  const CorpusEntry entry{ "noise", dciso::RenderPhantom(noise.GetPointer(), size, spacing), 500.0 };
+  const CorpusEntry entry{ "noise", dciso::RenderPhantom(noise.GetPointer(), { 48, 48, 48 }), 500.0 };
   const Surface hull = Extract(entry, pair, TriangulationMode::Hull);
   Surface conforming = Extract(entry, pair, TriangulationMode::Conforming);
   EXPECT_EQ(conforming.filter->GetNumberOfNonConformingLoops(), 0u);
@@ -290,12 +283,6 @@ Surface ExpectConformingNoise(std::uint64_t seed,
   EXPECT_EQ(conforming.report.eulerCharacteristic, hull.report.eulerCharacteristic);
   EXPECT_EQ(conforming.report.numberOfReferencedPoints, conforming.report.numberOfPoints);
   return conforming;
-}
-
-/** Noise 48^3 on 1 mm voxels. */
-Surface ExpectConformingNoise48(std::uint64_t seed, ConnectednessPair pair)
-{
-  return ExpectConformingNoise(seed, pair, { 48, 48, 48 }, { 1, 1, 1 });
 }
 
 TEST(ConformingMode, ConformsNoiseInItsRoundsOfEdgeSplitsAndRepairsWithoutALastResort)
@@ -344,13 +331,10 @@ TEST(ConformingMode, MergesWithNewPointsWhereTheLoopsAroundHaveNoSurfaceOfFacets
 
 TEST(ConformingMode, SubdividesATubeThatNoMergeCanTriangulateWithFacets)
 {
-  // Noise 32^3, seed 4, at 0.7 x 1 x 1.6 mm, (6,26): a loop is left after its merge. Subdividing
-  // its triangles, with the loops the new points break, makes every piece a facet. (With the
-  // subdivision switched off the surface still conforms, the loop taken later by another
-  // strategy: the count is what tells them apart. Noise 48^3 on 1 mm voxels no longer needs a
-  // subdivision under (26,6), seeds 1 to 60, since the search stops at a closed piece and the
-  // merges get further within their budget.)
-  const Surface conforming = ExpectConformingNoise(4, ConnectednessPair::Pair6_26, { 32, 32, 32 }, { 0.7, 1, 1.6 });
+  // Seed 22, (26,6): two thin tubes along a cube diagonal are left after the merges (their patches
+  // outgrow 64 vertices). Subdividing their triangles, with the loops the new points break, makes
+  // every piece a facet.
+  const Surface conforming = ExpectConformingNoise48(22, ConnectednessPair::Pair26_6);
   EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
   EXPECT_GT(conforming.filter->GetNumberOfMergedPatches(), 0u);
 }
