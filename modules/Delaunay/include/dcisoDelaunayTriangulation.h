@@ -142,7 +142,8 @@ private:
     : m_Base(base)
   {
   }
-  /** Fills m_Destroyed and m_BoundaryEdges from CGAL's conflict zone, once. */
+  /** Fills m_BoundaryEdges from CGAL's conflict zone, once. (The facets it destroys are read from
+   * the cells around their edges.) */
   void FindZone() const;
   /** Is (a, b) an edge of a boundary facet of the zone (a facet then with the point)? */
   bool OnZoneBoundary(std::uint32_t a, std::uint32_t b) const;
@@ -153,8 +154,6 @@ private:
   /** The point and the cell holding it (CGAL's types, in the .cxx). */
   std::shared_ptr<const Located> m_Located;
   mutable bool m_ZoneFound{ false };
-  /** Facets between two cells in conflict (destroyed), as sorted ids; sorted. */
-  mutable std::vector<std::array<std::uint32_t, 3>> m_Destroyed;
   /** Edges of the zone's boundary facets, as sorted ids; sorted: each makes a facet with the point. */
   mutable std::vector<std::array<std::uint32_t, 2>> m_BoundaryEdges;
 };

@@ -75,12 +75,8 @@ void ConflictZone::FindZone() const
   }
   m_ZoneFound = true;
   const CgalDelaunay & t = m_Base.Implementation().triangulation;
-  std::vector<CgalDelaunay::Facet> boundary, internal;
-  t.find_conflicts(m_Located->point,
-                   m_Located->cell,
-                   std::back_inserter(boundary),
-                   CGAL::Emptyset_iterator(),
-                   std::back_inserter(internal));
+  std::vector<CgalDelaunay::Facet> boundary;
+  t.find_conflicts(m_Located->point, m_Located->cell, std::back_inserter(boundary), CGAL::Emptyset_iterator());
   // The ids of a facet's finite vertices, sorted; how many there are.
   const auto infinite = t.infinite_vertex();
   auto finiteIds = [&](const CgalDelaunay::Facet & f, std::array<std::uint32_t, 3> & out)
@@ -98,13 +94,6 @@ void ConflictZone::FindZone() const
     return n;
   };
   std::array<std::uint32_t, 3> v;
-  for (const auto & facet : internal)
-  {
-    if (finiteIds(facet, v) == 3)
-    {
-      m_Destroyed.push_back(v);
-    }
-  }
   // Each edge of a boundary facet makes a facet with the point; a boundary facet with the infinite
   // vertex still has one finite edge.
   for (const auto & facet : boundary)
@@ -118,7 +107,6 @@ void ConflictZone::FindZone() const
       }
     }
   }
-  std::sort(m_Destroyed.begin(), m_Destroyed.end());
   std::sort(m_BoundaryEdges.begin(), m_BoundaryEdges.end());
   m_BoundaryEdges.erase(std::unique(m_BoundaryEdges.begin(), m_BoundaryEdges.end()), m_BoundaryEdges.end());
 }
