@@ -395,6 +395,17 @@ public:
                        std::size_t nodeLimit,
                        std::size_t maximumVertices);
 
+  /** Where a subdivision splits an edge. At its midpoint; or, for an edge from a vertex the patch
+   * had before the subdivision to one it added, on Ruppert's concentric shells: at the power of
+   * two (mm) nearest half its length, measured from the old vertex. Points on every edge from one
+   * vertex then sit at the same distances from it, and the splits stop at a shell where the
+   * surface meets that vertex at small angles, instead of running on towards it (docs). */
+  enum class EdgeSplit
+  {
+    Midpoint,
+    ConcentricShells
+  };
+
   /** The last resort after the merge: a conforming Delaunay refinement of the surface itself. The
    * loop's triangles are subdivided (SubdividedPatch), with points on them, until each piece is a
    * facet, the largest piece that is not a facet first (SubdivisionPoint says where). The loop
@@ -402,7 +413,7 @@ public:
    * destroys facets between its Delaunay neighbours only). The surface keeps its shape and its
    * topology by construction. After `maximumPoints` points, or at a point that is a vertex already
    * (the pieces have shrunk to rounding), everything is taken back. */
-  bool Subdivide(std::size_t i, std::size_t maximumPoints);
+  bool Subdivide(std::size_t i, std::size_t maximumPoints, EdgeSplit split);
 
   /** Where a subdivision puts its next point for piece t (index coordinates); `edge` is the edge
    * split (t[edge] to t[edge + 1]), or -1 for a point inside t. The longest edge of t that is not

@@ -32,8 +32,10 @@ struct RefinementLimits
   /** A merge takes neighbouring loops up to this many vertices, with this search budget. */
   static constexpr std::size_t MergeMaximumVertices = 64;
   static constexpr std::size_t MergeNodeLimit = 200000;
-  /** The search budget of a subdivided patch. */
-  static constexpr std::size_t SubdivisionNodeLimit = 20000;
+  /** The Steiner points one subdivision of a patch may add before it is taken back: enough for
+   * every stress seed of docs/conformity.md. The patches that hit it were still shrinking their
+   * pieces (to 1e-4 mm and below); five times as many did not finish one of them. */
+  static constexpr std::size_t SubdivisionPoints = 20000;
   /** Corner rings stop this far from their corner: under half a voxel, so that they stay in the
    * corner's octant of the cube. */
   static constexpr double CornerRingReach = 0.45;

@@ -2,6 +2,9 @@
 #include "dcisoRefinement.h"
 #include "dcisoSubdividedPatch.h"
 
+#include "dcisoVector3.h"
+
+#include <cmath>
 #include <map>
 #include <queue>
 
@@ -12,9 +15,11 @@ namespace dciso
 class Refinement::Subdivision
 {
 public:
-  explicit Subdivision(Refinement & refinement)
+  Subdivision(Refinement & refinement, EdgeSplit split)
     : r(refinement)
     , patch([&](std::uint32_t v) { return r.Physical(v); })
+    , split(split)
+    , firstNew(std::uint32_t(refinement.m_Points.size() / 3))
   {
   }
 
@@ -57,7 +62,11 @@ public:
     const std::size_t k = std::size_t(-queue.top().second);
     const Triangle t = patch[k];
     int edge = -1;
-    const Point at = r.SubdivisionPoint(t, edge);
+    Point at = r.SubdivisionPoint(t, edge);
+    if (edge >= 0 && split == EdgeSplit::ConcentricShells)
+    {
+      at = OnShell(t[edge], t[(edge + 1) % 3], at);
+    }
     std::uint32_t id = 0;
     ok = added.size() < maximumPoints && (edge < 0 || PullAcross(t[edge], t[(edge + 1) % 3]));
     try
@@ -128,6 +137,26 @@ private:
     defect[k] = radius;
   }
 
+  /** The point on edge {u, v} on a concentric shell about the one of them that is old (from
+   * before this subdivision), if the other is new; else `midpoint`. */
+  Point OnShell(std::uint32_t u, std::uint32_t v, const Point & midpoint) const
+  {
+    if ((u < firstNew) == (v < firstNew))
+    {
+      return midpoint;
+    }
+    if (u >= firstNew)
+    {
+      std::swap(u, v);
+    }
+    const Point d = Subtract(r.Physical(v), r.Physical(u));
+    const double length = std::sqrt(Dot(d, d));
+    // 2^k nearest half the length: a fraction of 0.35 to 0.71 of the edge.
+    const double f = std::exp2(std::round(std::log2(0.5 * length))) / length;
+    const Point p = r.Position(u), q = r.Position(v);
+    return { p[0] + f * (q[0] - p[0]), p[1] + f * (q[1] - p[1]), p[2] + f * (q[2] - p[2]) };
+  }
+
   /** Pulls the loop outside the patch with the half-edge b -> a; true if the patch has it now. */
   bool PullAcross(std::uint32_t a, std::uint32_t b)
   {
@@ -179,6 +208,9 @@ private:
 
   Refinement & r;
   SubdividedPatch patch;
+  const EdgeSplit split;
+  /** The first point id this subdivision adds: vertices below it are old. */
+  const std::uint32_t firstNew;
   std::map<std::uint32_t, LoopState> saved;
   /** Per piece: its circumradius if it is not a facet, else -1; and the pieces that are not
    * facets, largest first (lowest index among equals; entries whose piece changed are skipped). */
@@ -194,9 +226,9 @@ private:
  * destroys facets between its Delaunay neighbours only). The surface keeps its shape and its
  * topology by construction. After `maximumPoints` points, or at a point that is a vertex already
  * (the pieces have shrunk to rounding), everything is taken back. */
-bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints)
+bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints, EdgeSplit split)
 {
-  Subdivision subdivision(*this);
+  Subdivision subdivision(*this, split);
   subdivision.Pull(std::uint32_t(i));
   subdivision.CheckChanged();
   bool ok = true;

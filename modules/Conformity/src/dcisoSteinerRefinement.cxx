@@ -44,7 +44,8 @@ public:
 
   /** After the rounds: the loops around the last round's points, checked once more (every other
    * loop's state is known). A loop still not made of facets is triangulated again with its
-   * neighbours (a merge changes no loop outside its patch), else subdivided. */
+   * neighbours (a merge changes no loop outside its patch), else subdivided: with midpoint splits,
+   * then, for the loops that leaves, once more on concentric shells. */
   void MergeAndSubdivide(SteinerRefinementOutcome & outcome)
   {
     MarkAroundInserted();
@@ -59,7 +60,16 @@ public:
       {
         ++outcome.mergedPatches;
       }
-      if (!r.settled[i] && r.Subdivide(i, RefinementLimits::SubdivisionNodeLimit))
+      if (!r.settled[i] && r.Subdivide(i, RefinementLimits::SubdivisionPoints, Refinement::EdgeSplit::Midpoint))
+      {
+        ++outcome.subdividedPatches;
+      }
+    }
+    // A second subdivision, on concentric shells, for what the first left: only surfaces that
+    // would keep a loop otherwise see it.
+    for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
+    {
+      if (!r.settled[i] && r.Subdivide(i, RefinementLimits::SubdivisionPoints, Refinement::EdgeSplit::ConcentricShells))
       {
         ++outcome.subdividedPatches;
       }

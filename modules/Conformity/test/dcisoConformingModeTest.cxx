@@ -264,16 +264,19 @@ TEST(FacetSurfaceSearch, GivesOnePieceOnly)
   EXPECT_EQ(triangles.size(), 1u);
 }
 
-/** Noise 48^3 (what `dciso phantom noise --size 48,48,48 --seed S` writes) in conforming mode:
- * every triangle a Delaunay facet (on an independent triangulation), no loop left, and hull mode's
- * closed oriented manifold and Euler characteristic. */
-Surface ExpectConformingNoise48(std::uint64_t seed, ConnectednessPair pair)
+/** Noise n^3 (what `dciso phantom noise --size n,n,n --seed S --spacing ...` writes) in conforming
+ * mode: every triangle a Delaunay facet (on an independent triangulation), no loop left, and hull
+ * mode's closed oriented manifold and Euler characteristic. */
+Surface ExpectConformingNoise(std::uint64_t seed,
+                              ConnectednessPair pair,
+                              unsigned n = 48,
+                              const std::array<double, 3> & spacing = { 1, 1, 1 })
 {
   auto noise = itk::NoiseImageSource<ImageType>::New();
   noise->SetSeed(seed);
   noise->SetMinimum(0);
   noise->SetMaximum(1000);
-  const CorpusEntry entry{ "noise", dciso::RenderPhantom(noise.GetPointer(), { 48, 48, 48 }), 500.0 };
+  const CorpusEntry entry{ "noise", dciso::RenderPhantom(noise.GetPointer(), { n, n, n }, spacing), 500.0 };
   const Surface hull = Extract(entry, pair, TriangulationMode::Hull);
   Surface conforming = Extract(entry, pair, TriangulationMode::Conforming);
   EXPECT_EQ(conforming.filter->GetNumberOfNonConformingLoops(), 0u);
@@ -292,7 +295,7 @@ TEST(ConformingMode, ConformsNoiseInItsRoundsOfEdgeSplitsAndRepairsWithoutALastR
   // their cubes (the Steiner points beyond the splits); no merge and no subdivision is needed.
   // With the splits switched off, 77 merges and 4 subdivisions take their place; with the repairs
   // switched off, the merges do too.
-  const Surface conforming = ExpectConformingNoise48(1, ConnectednessPair::Pair6_18);
+  const Surface conforming = ExpectConformingNoise(1, ConnectednessPair::Pair6_18);
   const auto & filter = *conforming.filter;
   EXPECT_GT(filter.GetNumberOfEdgeSplits(), 0u);
   EXPECT_GT(filter.GetNumberOfSteinerPoints(), filter.GetNumberOfEdgeSplits());
@@ -305,7 +308,7 @@ TEST(ConformingMode, GrowsAThinTubeFromTheCornerItsCycleHugs)
   // Seed 6, (6,26): a tube whose end cycle has C-vertices 0.008 voxel from its corner. No Steiner
   // point along the diagonal makes a facet with that cycle's edges; the stacks grown about the
   // corner do. (Without them the merge finds another surface: the count is what tells them apart.)
-  EXPECT_GT(ExpectConformingNoise48(6, ConnectednessPair::Pair6_26).filter->GetNumberOfCornerRingRepairs(), 0u);
+  EXPECT_GT(ExpectConformingNoise(6, ConnectednessPair::Pair6_26).filter->GetNumberOfCornerRingRepairs(), 0u);
 }
 
 TEST(ConformingMode, MergesNeighbouringLoopsWhereOneLoopHasNoSurfaceOfFacets)
@@ -316,7 +319,7 @@ TEST(ConformingMode, MergesNeighbouringLoopsWhereOneLoopHasNoSurfaceOfFacets)
                                      { 4, ConnectednessPair::Pair26_6 } })
   {
     SCOPED_TRACE("seed " + std::to_string(seed) + " pair " + dciso::ToString(pair));
-    EXPECT_GT(ExpectConformingNoise48(seed, pair).filter->GetNumberOfMergedPatches(), 0u);
+    EXPECT_GT(ExpectConformingNoise(seed, pair).filter->GetNumberOfMergedPatches(), 0u);
   }
 }
 
@@ -326,7 +329,7 @@ TEST(ConformingMode, MergesWithNewPointsWhereTheLoopsAroundHaveNoSurfaceOfFacets
   // has a surface of facets on its vertices without the tube's 6 Steiner points (the searches are
   // exhaustive there). New points in its cube, with the loops they break in the patch, give one.
   // (Without them the subdivision finds another surface: the count is what tells them apart.)
-  EXPECT_GT(ExpectConformingNoise48(7, ConnectednessPair::Pair6_26).filter->GetNumberOfMergesWithNewPoints(), 0u);
+  EXPECT_GT(ExpectConformingNoise(7, ConnectednessPair::Pair6_26).filter->GetNumberOfMergesWithNewPoints(), 0u);
 }
 
 TEST(ConformingMode, SubdividesATubeThatNoMergeCanTriangulateWithFacets)
@@ -334,7 +337,17 @@ TEST(ConformingMode, SubdividesATubeThatNoMergeCanTriangulateWithFacets)
   // Seed 22, (26,6): two thin tubes along a cube diagonal are left after the merges (their patches
   // outgrow 64 vertices). Subdividing their triangles, with the loops the new points break, makes
   // every piece a facet.
-  const Surface conforming = ExpectConformingNoise48(22, ConnectednessPair::Pair26_6);
+  const Surface conforming = ExpectConformingNoise(22, ConnectednessPair::Pair26_6);
   EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
   EXPECT_GT(conforming.filter->GetNumberOfMergedPatches(), 0u);
+}
+
+TEST(ConformingMode, SubdividesAgainOnConcentricShellsWhereMidpointSplitsRunOutOfPoints)
+{
+  // Noise 32^3, seed 7, at 0.7 x 1 x 1.6 mm, (6,26): the subdivision with midpoint splits spends
+  // its 20,000 points on one patch (its pieces down to about 1e-3 mm, along one line) and leaves
+  // a loop. The second subdivision splits each edge from an old vertex at a power of two from it
+  // (Ruppert's concentric shells), and makes every piece a facet. Without it, this test fails.
+  const Surface conforming = ExpectConformingNoise(7, ConnectednessPair::Pair6_26, 32, { 0.7, 1.0, 1.6 });
+  EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
 }
