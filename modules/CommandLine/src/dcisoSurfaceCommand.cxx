@@ -145,7 +145,8 @@ int RunSurface(const std::vector<std::string> & argv)
     std::cerr << "dciso surface: warning: " << counts.nonConformingLoops
               << " loop(s) kept triangles that are not Delaunay facets ("
               << mesh->GetNumberOfCells() - counts.delaunayFacets << " of " << mesh->GetNumberOfCells()
-              << " triangles); the surface is still a closed manifold\n";
+              << " triangles); the surface is still a closed oriented manifold, but near those loops it may"
+                 " cross itself, and the volume and skeleton stages will refuse it\n";
   }
   auto start = std::chrono::steady_clock::now();
   const auto [points, triangles] = dciso::ToArrays(mesh);
