@@ -395,15 +395,23 @@ public:
                        std::size_t nodeLimit,
                        std::size_t maximumVertices);
 
-  /** Where a subdivision splits an edge. At its midpoint; or, for an edge from a vertex the patch
-   * had before the subdivision to one it added, on Ruppert's concentric shells: at the power of
-   * two (mm) nearest half its length, measured from the old vertex. Points on every edge from one
-   * vertex then sit at the same distances from it, and the splits stop at a shell where the
-   * surface meets that vertex at small angles, instead of running on towards it (docs). */
-  enum class EdgeSplit
+  /** How a subdivision refines. `Midpoints`: every edge split at its midpoint, and the flips that
+   * keep the pieces Delaunay stay inside each triangle the patch was given. The loops that leaves
+   * are subdivided again with `Shells`, then what is still left with `ShellsAndFlatNeighbours`:
+   * - shells: an edge from a vertex the patch had before to a point it added is split on
+   *   Ruppert's concentric shells, at the power of two (mm) nearest half its length, measured
+   *   from the old vertex. The points on every edge from one vertex sit at the same distances
+   *   from it, and where the surface meets that vertex at small angles the splits stop at a shell
+   *   instead of running on towards it;
+   * - flat neighbours: neighbouring triangles of one loop in one plane count as one for the
+   *   flips. Repeated edge splits leave fans of needles (corners of 0.01 degrees) that are one
+   *   flat triangle cut up; the flips can then undo them, with no point of the surface moved.
+   * Each helps surfaces that the other does not (docs/conformity.md). */
+  enum class SubdivisionRule
   {
-    Midpoint,
-    ConcentricShells
+    Midpoints,
+    Shells,
+    ShellsAndFlatNeighbours
   };
 
   /** The last resort after the merge: a conforming Delaunay refinement of the surface itself. The
@@ -413,7 +421,7 @@ public:
    * destroys facets between its Delaunay neighbours only). The surface keeps its shape and its
    * topology by construction. After `maximumPoints` points, or at a point that is a vertex already
    * (the pieces have shrunk to rounding), everything is taken back. */
-  bool Subdivide(std::size_t i, std::size_t maximumPoints, EdgeSplit split);
+  bool Subdivide(std::size_t i, std::size_t maximumPoints, SubdivisionRule rule);
 
   /** Where a subdivision puts its next point for piece t (index coordinates); `edge` is the edge
    * split (t[edge] to t[edge + 1]), or -1 for a point inside t. The longest edge of t that is not

@@ -15,10 +15,10 @@ namespace dciso
 class Refinement::Subdivision
 {
 public:
-  Subdivision(Refinement & refinement, EdgeSplit split)
+  Subdivision(Refinement & refinement, SubdivisionRule rule)
     : r(refinement)
-    , patch([&](std::uint32_t v) { return r.Physical(v); })
-    , split(split)
+    , patch([&](std::uint32_t v) { return r.Physical(v); }, rule == SubdivisionRule::ShellsAndFlatNeighbours)
+    , rule(rule)
     , firstNew(std::uint32_t(refinement.m_Points.size() / 3))
   {
   }
@@ -63,7 +63,7 @@ public:
     const Triangle t = patch[k];
     int edge = -1;
     Point at = r.SubdivisionPoint(t, edge);
-    if (edge >= 0 && split == EdgeSplit::ConcentricShells)
+    if (edge >= 0 && rule != SubdivisionRule::Midpoints)
     {
       at = OnShell(t[edge], t[(edge + 1) % 3], at);
     }
@@ -208,7 +208,7 @@ private:
 
   Refinement & r;
   SubdividedPatch patch;
-  const EdgeSplit split;
+  const SubdivisionRule rule;
   /** The first point id this subdivision adds: vertices below it are old. */
   const std::uint32_t firstNew;
   std::map<std::uint32_t, LoopState> saved;
@@ -226,9 +226,9 @@ private:
  * destroys facets between its Delaunay neighbours only). The surface keeps its shape and its
  * topology by construction. After `maximumPoints` points, or at a point that is a vertex already
  * (the pieces have shrunk to rounding), everything is taken back. */
-bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints, EdgeSplit split)
+bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints, SubdivisionRule rule)
 {
-  Subdivision subdivision(*this, split);
+  Subdivision subdivision(*this, rule);
   subdivision.Pull(std::uint32_t(i));
   subdivision.CheckChanged();
   bool ok = true;

@@ -45,7 +45,7 @@ public:
   /** After the rounds: the loops around the last round's points, checked once more (every other
    * loop's state is known). A loop still not made of facets is triangulated again with its
    * neighbours (a merge changes no loop outside its patch), else subdivided: with midpoint splits,
-   * then, for the loops that leaves, once more on concentric shells. */
+   * then, for the loops that leaves, on concentric shells, then across flat neighbours too. */
   void MergeAndSubdivide(SteinerRefinementOutcome & outcome)
   {
     MarkAroundInserted();
@@ -60,18 +60,22 @@ public:
       {
         ++outcome.mergedPatches;
       }
-      if (!r.settled[i] && r.Subdivide(i, RefinementLimits::SubdivisionPoints, Refinement::EdgeSplit::Midpoint))
+      if (!r.settled[i] && r.Subdivide(i, RefinementLimits::SubdivisionPoints, Refinement::SubdivisionRule::Midpoints))
       {
         ++outcome.subdividedPatches;
       }
     }
-    // A second subdivision, on concentric shells, for what the first left: only surfaces that
-    // would keep a loop otherwise see it.
-    for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
+    // Subdivisions on concentric shells, then across flat neighbours too, for what the first
+    // left: only surfaces that would keep a loop otherwise see them.
+    for (const auto rule :
+         { Refinement::SubdivisionRule::Shells, Refinement::SubdivisionRule::ShellsAndFlatNeighbours })
     {
-      if (!r.settled[i] && r.Subdivide(i, RefinementLimits::SubdivisionPoints, Refinement::EdgeSplit::ConcentricShells))
+      for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
       {
-        ++outcome.subdividedPatches;
+        if (!r.settled[i] && r.Subdivide(i, RefinementLimits::SubdivisionPoints, rule))
+        {
+          ++outcome.subdividedPatches;
+        }
       }
     }
   }

@@ -55,7 +55,47 @@ void SubdividedPatch::Add(const Triangle & t, std::uint32_t owner)
       throw std::invalid_argument("a half-edge is twice in the patch");
     }
   }
-  Append(t, owner, std::uint32_t(m_Triangles.size()));
+  const auto f = std::uint32_t(m_Parent.size());
+  m_Parent.push_back(f);
+  const std::size_t k = Append(t, owner, f);
+  if (!m_JoinFlatNeighbours)
+  {
+    return;
+  }
+  for (int e = 0; e < 3; ++e)
+  {
+    const long n = Find(t[(e + 1) % 3], t[e]);
+    if (n >= 0 && m_Owner[std::size_t(n)] == owner && Coplanar(t, m_Triangles[std::size_t(n)]))
+    {
+      m_Parent[Group(f)] = Group(m_Facet[std::size_t(n)]);
+    }
+  }
+  for (int e = 0; e < 3; ++e)
+  {
+    const Triangle & now = m_Triangles[k];
+    Legalize(now[e], now[(e + 1) % 3], now[(e + 2) % 3]);
+  }
+}
+
+std::uint32_t SubdividedPatch::Group(std::uint32_t f)
+{
+  while (m_Parent[f] != f)
+  {
+    m_Parent[f] = m_Parent[m_Parent[f]];
+    f = m_Parent[f];
+  }
+  return f;
+}
+
+bool SubdividedPatch::Coplanar(const Triangle & a, const Triangle & b) const
+{
+  const Point pa[3] = { m_Position(a[0]), m_Position(a[1]), m_Position(a[2]) };
+  const Point pb[3] = { m_Position(b[0]), m_Position(b[1]), m_Position(b[2]) };
+  const Point na = Cross(Subtract(pa[1], pa[0]), Subtract(pa[2], pa[0]));
+  const Point nb = Cross(Subtract(pb[1], pb[0]), Subtract(pb[2], pb[0]));
+  const Point c = Cross(na, nb);
+  const double scale = std::sqrt(Dot(na, na) * Dot(nb, nb));
+  return scale > 0 && Dot(na, nb) > 0 && std::sqrt(Dot(c, c)) < CoplanarSine * scale;
 }
 
 long SubdividedPatch::Find(std::uint32_t a, std::uint32_t b) const
@@ -146,7 +186,7 @@ void SubdividedPatch::SplitTriangle(std::size_t k, std::uint32_t p)
 void SubdividedPatch::Legalize(std::uint32_t x, std::uint32_t y, std::uint32_t p)
 {
   const long mine = Find(x, y), across = Find(y, x);
-  if (mine < 0 || across < 0 || m_Facet[std::size_t(mine)] != m_Facet[std::size_t(across)])
+  if (mine < 0 || across < 0 || Group(m_Facet[std::size_t(mine)]) != Group(m_Facet[std::size_t(across)]))
   {
     return;
   }

@@ -26,10 +26,19 @@ public:
   using Point = std::array<double, 3>;
   using PositionFunction = std::function<Point(std::uint32_t)>;
 
-  explicit SubdividedPatch(PositionFunction position)
+  /** With `joinFlatNeighbours`, a triangle added beside one of the same owner in the same plane
+   * (their normals within CoplanarSine) counts as one added triangle with it: the flips may then
+   * cross the edge between them, which changes no point of the surface. */
+  explicit SubdividedPatch(PositionFunction position, bool joinFlatNeighbours = false)
     : m_Position(std::move(position))
+    , m_JoinFlatNeighbours(joinFlatNeighbours)
   {
   }
+
+  /** Two triangles are in one plane when the sine between their normals is below this: far above
+   * the rounding of points split in index coordinates and mapped to mm (about 1e-16), far below
+   * any bend of the surface. */
+  static constexpr double CoplanarSine = 1e-9;
 
   /** Adds a triangle of the surface, with the tag of its owner (a loop). Throws
    * std::invalid_argument if one of its half-edges is in the patch already (not a manifold). */
@@ -68,7 +77,14 @@ private:
    * and both lie in one added triangle; then the edges the flip exposes, in turn. */
   void Legalize(std::uint32_t x, std::uint32_t y, std::uint32_t p);
 
+  /** The added triangle that stands for added triangle f's group (union-find). */
+  std::uint32_t Group(std::uint32_t f);
+  /** Are triangles a and b in one plane, facing the same way? */
+  bool Coplanar(const Triangle & a, const Triangle & b) const;
+
   PositionFunction m_Position;
+  bool m_JoinFlatNeighbours{ false };
+  std::vector<std::uint32_t> m_Parent;
   std::vector<Triangle> m_Triangles;
   std::vector<std::uint32_t> m_Owner;
   /** Which added triangle each triangle is a piece of. */

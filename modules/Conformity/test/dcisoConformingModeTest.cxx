@@ -344,10 +344,21 @@ TEST(ConformingMode, SubdividesATubeThatNoMergeCanTriangulateWithFacets)
 
 TEST(ConformingMode, SubdividesAgainOnConcentricShellsWhereMidpointSplitsRunOutOfPoints)
 {
-  // Noise 32^3, seed 7, at 0.7 x 1 x 1.6 mm, (6,26): the subdivision with midpoint splits spends
-  // its 20,000 points on one patch (its pieces down to about 1e-3 mm, along one line) and leaves
-  // a loop. The second subdivision splits each edge from an old vertex at a power of two from it
-  // (Ruppert's concentric shells), and makes every piece a facet. Without it, this test fails.
-  const Surface conforming = ExpectConformingNoise(7, ConnectednessPair::Pair6_26, 32, { 0.7, 1.0, 1.6 });
+  // Noise 40^3, seed 19, at 0.7 x 1 x 1.6 mm, (6,26): the subdivision with midpoint splits runs
+  // out of its 20,000 points on one patch and leaves a loop; so does a subdivision across flat
+  // neighbours with midpoint splits. The one that splits each edge from an old vertex at a power
+  // of two from it (Ruppert's concentric shells) makes every piece a facet. Without the shells,
+  // this test fails.
+  const Surface conforming = ExpectConformingNoise(19, ConnectednessPair::Pair6_26, 40, { 0.7, 1.0, 1.6 });
+  EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
+}
+
+TEST(ConformingMode, SubdividesAgainAcrossFlatNeighboursWhereEdgeSplitsLeftNeedles)
+{
+  // Noise 32^3, seed 16, at 0.7 x 1 x 1.6 mm, (6,26): both subdivisions on the triangles as the
+  // rounds left them (midpoints, then shells) run out of points, and one loop is left. With the
+  // flat neighbours of one loop joined for the flips, the third makes every piece a facet.
+  // Without the joining, this test fails.
+  const Surface conforming = ExpectConformingNoise(16, ConnectednessPair::Pair6_26, 32, { 0.7, 1.0, 1.6 });
   EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
 }

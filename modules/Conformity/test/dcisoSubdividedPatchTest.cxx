@@ -234,3 +234,62 @@ TEST(SubdividedPatch, RefusesAHalfEdgeTwice)
   EXPECT_THROW(s.patch.SplitEdge(a, b, d), std::logic_error); // no triangle across a-b
 }
 } // namespace
+
+TEST(SubdividedPatch, JoinsNeighboursInOnePlaneSoThatItsFlipsUndoAFanOfNeedles)
+{
+  // A fan of needles in the plane z = 0, as repeated edge splits leave one: an apex 10 away from a
+  // chain of 11 points 0.01 apart on a slight arc. With its flat neighbours joined, the patch flips
+  // across the needles' edges until the pieces are the 2D Delaunay triangulation of all 12 points
+  // (its area, boundary and owner unchanged); without, the needles stay, every one.
+  for (const bool join : { false, true })
+  {
+    SCOPED_TRACE(join ? "joined" : "not joined");
+    std::vector<Point> points;
+    SubdividedPatch patch([&](std::uint32_t v) { return points[v]; }, join);
+    for (int i = 0; i <= 10; ++i)
+    {
+      const double x = 0.01 * (i - 5);
+      points.push_back({ x, -(0.0025 - x * x) * 4.0, 0 });
+    }
+    points.push_back({ 0, 10, 0 });
+    for (std::uint32_t i = 0; i < 10; ++i)
+    {
+      patch.Add({ i, i + 1, 11 }, 3);
+    }
+    ASSERT_EQ(patch.Size(), 10u);
+    double area = 0;
+    int needles = 0;
+    for (std::size_t k = 0; k < patch.Size(); ++k)
+    {
+      const Triangle & t = patch[k];
+      EXPECT_EQ(patch.Owner(k), 3u);
+      const Point n = Cross(Subtract(points[t[1]], points[t[0]]), Subtract(points[t[2]], points[t[0]]));
+      EXPECT_GT(n[2], 0); // all still face +z
+      area += 0.5 * n[2];
+      needles += t[0] == 11 || t[1] == 11 || t[2] == 11 ? 1 : 0;
+      double radius = 0;
+      const Point centre = SubdividedPatch::Circumcentre(points[t[0]], points[t[1]], points[t[2]], radius);
+      bool empty = true;
+      for (std::uint32_t v = 0; v < points.size(); ++v)
+      {
+        empty =
+          empty && (v == t[0] || v == t[1] || v == t[2] || Norm(Subtract(points[v], centre)) >= radius * (1 - 1e-9));
+      }
+      EXPECT_EQ(empty, join) << "piece " << k;
+    }
+    // The boundary: the chain and the two long edges.
+    for (std::uint32_t i = 0; i < 10; ++i)
+    {
+      EXPECT_GE(patch.Find(i, i + 1), 0);
+    }
+    EXPECT_GE(patch.Find(10, 11), 0);
+    EXPECT_GE(patch.Find(11, 0), 0);
+    double fan = 0;
+    for (std::uint32_t i = 0; i < 10; ++i)
+    {
+      fan += 0.5 * Cross(Subtract(points[i + 1], points[i]), Subtract(points[11], points[i]))[2];
+    }
+    EXPECT_NEAR(area, fan, 1e-12);
+    EXPECT_EQ(needles, join ? 1 : 10); // joined: one triangle from the apex to the chain's two ends
+  }
+}
