@@ -395,18 +395,12 @@ public:
                        std::size_t nodeLimit,
                        std::size_t maximumVertices);
 
-  /** How a subdivision refines. `Midpoints`: every edge split at its midpoint, and the flips that
-   * keep the pieces Delaunay stay inside each triangle the patch was given. The loops that leaves
-   * are subdivided again with `Shells`, then what is still left with `ShellsAndFlatNeighbours`:
-   * - shells: an edge from a vertex the patch had before to a point it added is split on
-   *   Ruppert's concentric shells, at the power of two (mm) nearest half its length, measured
-   *   from the old vertex. The points on every edge from one vertex sit at the same distances
-   *   from it, and where the surface meets that vertex at small angles the splits stop at a shell
-   *   instead of running on towards it;
-   * - flat neighbours: neighbouring triangles of one loop in one plane count as one for the
-   *   flips. Repeated edge splits leave fans of needles (corners of 0.01 degrees) that are one
-   *   flat triangle cut up; the flips can then undo them, with no point of the surface moved.
-   * Each helps surfaces that the other does not (docs/conformity.md). */
+  /** How a subdivision refines (docs/design-conforming.md, step 7b). `Midpoints`: edges split at
+   * their midpoints, flips only inside each triangle the patch was given. `Shells`: an edge from
+   * a vertex the patch had before to one it added is split at the power of two (mm) nearest half
+   * its length, measured from the old vertex (Ruppert's concentric shells). `ShellsAndFlatNeighbours`:
+   * the same, and neighbouring triangles of one loop in one plane count as one for the flips, which
+   * can then undo the fans of needles that repeated edge splits leave. */
   enum class SubdivisionRule
   {
     Midpoints,
