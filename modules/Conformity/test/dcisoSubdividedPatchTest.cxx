@@ -233,8 +233,6 @@ TEST(SubdividedPatch, RefusesAHalfEdgeTwice)
   EXPECT_THROW(s.patch.Add({ a, b, d }, 0), std::invalid_argument);
   EXPECT_THROW(s.patch.SplitEdge(a, b, d), std::logic_error); // no triangle across a-b
 }
-} // namespace
-
 TEST(SubdividedPatch, JoinsNeighboursInOnePlaneSoThatItsFlipsUndoAFanOfNeedles)
 {
   // A fan of needles in the plane z = 0, as repeated edge splits leave one: an apex 10 away from a
@@ -293,3 +291,4 @@ TEST(SubdividedPatch, JoinsNeighboursInOnePlaneSoThatItsFlipsUndoAFanOfNeedles)
     EXPECT_EQ(needles, join ? 1 : 10); // joined: one triangle from the apex to the chain's two ends
   }
 }
+} // namespace
