@@ -12,6 +12,9 @@
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <vtkCellArray.h>
@@ -127,6 +130,20 @@ struct Measures
   double area{ 0 }, volume{ 0 };
 };
 
+/** 1 if two triangles of the soup cross (CGAL's self-intersection test on the mesh the soup makes),
+ * 0 if none do, -1 if the soup is not a polygon mesh (not oriented, or not a manifold). */
+int SelfIntersecting(const Soup & soup)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  if (!PMP::is_polygon_soup_a_polygon_mesh(soup.polygons))
+  {
+    return -1;
+  }
+  CGAL::Surface_mesh<Point> mesh;
+  PMP::polygon_soup_to_polygon_mesh(soup.points, soup.polygons, mesh);
+  return PMP::does_self_intersect(mesh) ? 1 : 0;
+}
+
 Measures Measure(const Soup & soup)
 {
   Measures m;
@@ -200,7 +217,8 @@ int main(int argc, char * argv[])
     std::cerr << "usage: dciso-check-written-mesh MESH...\n"
                  "Reads each mesh with CGAL's or VTK's reader, triangulates its points with a fresh CGAL\n"
                  "Delaunay_triangulation_3 and prints, one line per file: the triangles, how many are Delaunay\n"
-                 "facets, area, signed volume, Euler characteristic, orientation. Exit 1 if a file cannot be read.\n";
+                 "facets, area, signed volume, Euler characteristic, orientation, and whether two triangles\n"
+                 "cross (1, 0, or -1 when the file is not a polygon mesh). Exit 1 if a file cannot be read.\n";
     return 2;
   }
   int status = 0;
@@ -219,7 +237,7 @@ int main(int argc, char * argv[])
               << m.otherCells << " facets " << m.facets << " facet_share "
               << (m.triangles ? double(m.facets) / double(m.triangles) : 1.0) << " area " << m.area << " volume "
               << m.volume << " euler " << m.euler << " edge_manifold " << (m.edgeManifold ? 1 : 0) << " oriented "
-              << (m.oriented ? 1 : 0) << "\n";
+              << (m.oriented ? 1 : 0) << " self_intersecting " << SelfIntersecting(soup) << "\n";
   }
   return status;
 }

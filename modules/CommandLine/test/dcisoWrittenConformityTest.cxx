@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -39,6 +40,8 @@ Result RunDciso(const std::string & arguments)
 struct Checked
 {
   double triangles{ 0 }, facets{ 0 }, area{ 0 }, volume{ 0 }, euler{ 0 }, oriented{ 0 }, edgeManifold{ 0 };
+  /** 1 if two triangles cross, 0 if none do, -1 if the file is not a polygon mesh. */
+  double selfIntersecting{ -1 };
   std::string pointType;
 };
 
@@ -61,6 +64,7 @@ Checked Check(const std::string & file)
   c.euler = std::stod(fields.at("euler"));
   c.oriented = std::stod(fields.at("oriented"));
   c.edgeManifold = std::stod(fields.at("edge_manifold"));
+  c.selfIntersecting = std::stod(fields.at("self_intersecting"));
   c.pointType = fields.at("point_type");
   return c;
 }
@@ -332,6 +336,8 @@ TEST_P(WrittenConformity, EveryWrittenTriangleIsAFacetOfAFreshTriangulation)
         EXPECT_GT(c.volume, 0) << "the triangles point inward";
         EXPECT_EQ(c.oriented, 1);
         EXPECT_EQ(c.edgeManifold, 1);
+        // Facets of one triangulation never cross: the file is an embedded surface.
+        EXPECT_EQ(c.selfIntersecting, 0);
       }
     }
   }
@@ -354,6 +360,35 @@ INSTANTIATE_TEST_SUITE_P(DirectionsAndInputs,
                          WrittenConformity,
                          ::testing::ValuesIn(AllCases()),
                          [](const auto & info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param); });
+
+TEST(WrittenConformityChecker, SeesTwoTetrahedraThatCrossAndTwoThatDoNot)
+{
+  // The checker's crossing test on two closed tetrahedra, outward, one shifted by `offset` in x.
+  for (const double offset : { 0.5, 3.0 })
+  {
+    SCOPED_TRACE(offset);
+    const std::string file = (Scratch() / ("tetrahedra" + std::to_string(int(offset * 2)) + ".off")).string();
+    std::ofstream off(file);
+    off << "OFF\n8 8 0\n";
+    for (const double x : { 0.0, offset })
+    {
+      off << x << " 0 0\n" << x + 1 << " 0 0\n" << x << " 1 0\n" << x << " 0 1\n";
+    }
+    for (const int base : { 0, 4 })
+    {
+      for (const std::array<int, 3> & t : { std::array<int, 3>{ 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } })
+      {
+        off << "3 " << base + t[0] << " " << base + t[1] << " " << base + t[2] << "\n";
+      }
+    }
+    off.close();
+    const Checked c = Check(file);
+    EXPECT_EQ(c.triangles, 8);
+    EXPECT_EQ(c.oriented, 1);
+    EXPECT_GT(c.volume, 0);
+    EXPECT_EQ(c.selfIntersecting, offset < 1 ? 1 : 0);
+  }
+}
 
 TEST(WrittenConformityOfStl, TheReportMeasuresTheFloatCoordinatesThatStlStores)
 {
