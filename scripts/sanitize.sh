@@ -16,7 +16,7 @@ SANITIZE_DIR="$REPO_ROOT/build-sanitize"
 TESTS=(DcisoCommonTests DcisoDelaunayTests DcisoIsoSurfaceTableTests DcisoSubdividedPatchTests
        DcisoIsoSurfaceFilterTests DcisoConformingModeTests DcisoSyntheticDatasetsTests DcisoImageIOTests
        DcisoMeshBridgeTests DcisoMeshAnalysisTests DcisoDigitalTopologyTests DcisoVolumeTests
-       DcisoSkeletonTests DcisoBadInputTests DcisoCommandLineTests)
+       DcisoSkeletonTests DcisoUnpaintedVoxelsTests DcisoBadInputTests DcisoCommandLineTests)
 FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 
 generator=()

@@ -5,6 +5,11 @@ dciso_add_module(NAME DcisoSkeleton
           src/dcisoMedialBalls.cxx src/dcisoKeptBalls.cxx src/dcisoThicknessImage.cxx
           src/itkVoronoiSkeletonFilter.cxx
   DEPENDS DcisoCommon DcisoVolume ${ITK_LIBRARIES})
+dciso_add_test(NAME DcisoUnpaintedVoxelsTests SOURCES test/dcisoUnpaintedVoxelsTest.cxx DEPENDS DcisoSkeleton)
+if(TARGET DcisoUnpaintedVoxelsTests)
+  # It tests an internal of the balls' rasterisation (src/), not installed.
+  target_include_directories(DcisoUnpaintedVoxelsTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+endif()
 if(TARGET DcisoSyntheticDatasets)
   dciso_add_test(NAME DcisoSkeletonTests SOURCES test/dcisoSkeletonTest.cxx
                  ${PROJECT_SOURCE_DIR}/modules/Conformity/test/dcisoIsoSurfaceTestSupport.cxx

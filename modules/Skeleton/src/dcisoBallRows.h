@@ -49,28 +49,43 @@ inline BallBox BoxOfBall(const VoronoiSkeleton & skeleton, const VoxelGrid & gri
   return box;
 }
 
-/** The block of `count` rows or slices, aligned on multiples of count, that holds `first`, cut at
- * `last`; and the one nearest to the ball's centre coordinate c in it. */
+/** The first and last of the rows (or slices) first to last that lie in the aligned group of
+ * `count` holding `first`; and the one nearest to the ball's centre among them, from the centre
+ * rounded (`rounded`, clamped: the nearest of any range of whole numbers). */
 struct Stretch
 {
   std::size_t first, last, nearest;
 };
-inline Stretch StretchFrom(std::size_t first, std::size_t last, std::size_t count, double c)
+inline Stretch StretchFrom(std::size_t first, std::size_t last, std::size_t count, long rounded)
 {
   Stretch s;
   s.first = first;
   s.last = std::min(last, first - first % count + count - 1);
-  s.nearest = static_cast<std::size_t>(std::min(double(s.last), std::max(double(first), std::round(c))));
+  s.nearest = static_cast<std::size_t>(std::clamp(rounded, long(s.first), long(s.last)));
   return s;
 }
 
+/** A ball's rows in one tile are tested all at once (UnpaintedVoxels::RowsThatMayNeedPainting)
+ * when they are at least this many, else one by one: the test of 64 rows costs about as much as 8
+ * tests of one row (28 ns against 4 ns each, ellipsoid 256^3). */
+constexpr std::size_t ScreenedRowsAtLeast = 16;
+
+/** The squared distances from a ball's centre to the rows (dy2) and slices (dz2) of the tiles its
+ * box reaches, in voxels of x (see UnpaintedVoxels::TileBall). Kept from ball to ball, so that
+ * their storage is reused. */
+struct BallDistances
+{
+  std::vector<double> dy2, dz2;
+};
+
 /** Calls f(y, z, x0, x1) for each row y of voxels, in slices zFirst to zLast, whose centres from x0
  * to x1 lie in ball v, unless `painted` (may be null) knows them all painted already. It asks per
- * tile of rows and slices, then per block of rows of a slice, then per row. A tile or a block is
- * asked with the ball's span in its row nearest the centre, which holds the span of every other
- * row there (rounding is monotone, so this holds in floating point too). The tests compare squared
- * half-widths, without the square root. The order of the rows does not matter: one ball paints one
- * value. */
+ * tile of rows and slices: first with the ball's span in the tile's row nearest the centre, which
+ * holds the span of every other row there (rounding is monotone, so this holds in floating point
+ * too), against the run common to the tile's rows; then, if that does not settle the tile, with
+ * all its rows at once (UnpaintedVoxels::RowsThatMayNeedPainting); then row by row, for the rows
+ * that leaves. The tests compare squared half-widths, without the square root. The order of the
+ * rows does not matter: one ball paints one value. */
 template<typename F>
 void ForEachBallRow(const VoronoiSkeleton & skeleton,
                     const VoxelGrid & grid,
@@ -78,6 +93,7 @@ void ForEachBallRow(const VoronoiSkeleton & skeleton,
                     std::size_t zFirst,
                     std::size_t zLast,
                     const UnpaintedVoxels * painted,
+                    BallDistances & d,
                     F && f)
 {
   using U = UnpaintedVoxels;
@@ -85,48 +101,73 @@ void ForEachBallRow(const VoronoiSkeleton & skeleton,
   const double r = skeleton.radii[v], r2 = r * r, xScale = 1 / (spacing[0] * spacing[0]);
   const BallBox box = BoxOfBall(skeleton, grid, v);
   const auto & c = box.c;
-  // The squared half-width in x (in voxels after xScale) of the ball's disc in row y of slice z:
-  // negative outside the ball.
-  auto halfSquared = [&](std::size_t y, std::size_t z)
+  const std::size_t zLow = std::max(box.low[2], zFirst), zHigh = std::min(box.high[2], zLast);
+  // The squared physical distances from the centre to row y and slice z, and the squared
+  // half-width in x of the ball's disc in row y of slice z (physical; negative outside the ball).
+  auto dy2 = [&](std::size_t y) { return (double(y) - c[1]) * spacing[1] * ((double(y) - c[1]) * spacing[1]); };
+  auto dz2 = [&](std::size_t z) { return (double(z) - c[2]) * spacing[2] * ((double(z) - c[2]) * spacing[2]); };
+  auto halfSquared = [&](std::size_t y, std::size_t z) { return r2 - dz2(z) - dy2(y); };
+  auto paintRow = [&](std::size_t y, std::size_t z)
   {
-    const double dy = (double(y) - c[1]) * spacing[1], dz = (double(z) - c[2]) * spacing[2];
-    return r2 - dz * dz - dy * dy;
+    const double rest = halfSquared(y, z);
+    if (rest < 0 || (painted && painted->KnownPainted(y, z, c[0], rest * xScale)))
+      return;
+    // The row's voxels inside the ball, from the half-width in x.
+    const double half = std::sqrt(rest) / spacing[0];
+    const double x0 = std::max(double(box.low[0]), std::ceil(c[0] - half));
+    const double x1 = std::min(double(box.high[0]), std::floor(c[0] + half));
+    if (x0 <= x1)
+      f(y, z, static_cast<std::uint32_t>(x0), static_cast<std::uint32_t>(x1));
   };
-  auto known = [&](double rest, auto && test) { return rest < 0 || (painted && test(rest * xScale)); };
-  auto paintRows = [&](const Stretch & rows, std::size_t z)
+  // The test of a tile's rows all at once, with the distances to the rows and slices of every tile
+  // the box reaches, from its first tile's first row and slice: counted at the ball's first such
+  // test (a small ball never needs one).
+  const std::size_t yTile = box.low[1] - box.low[1] % U::RowsPerBlock, zTile = zLow - zLow % U::SlicesPerTile;
+  U::TileBall ball{ c[0], r2 * xScale, -1, xScale };
+  auto screen = [&](std::size_t yt, std::size_t zt)
   {
-    for (std::size_t y = rows.first; y <= rows.last; ++y)
+    if (ball.largestDistance < 0)
     {
-      const double rest = halfSquared(y, z);
-      if (known(rest, [&](double h2) { return painted->KnownPainted(y, z, c[0], h2); }))
-        continue;
-      // The row's voxels inside the ball, from the half-width in x.
-      const double half = std::sqrt(rest) / spacing[0];
-      const double x0 = std::max(double(box.low[0]), std::ceil(c[0] - half));
-      const double x1 = std::min(double(box.high[0]), std::floor(c[0] + half));
-      if (x0 <= x1)
-        f(y, z, static_cast<std::uint32_t>(x0), static_cast<std::uint32_t>(x1));
+      d.dy2.resize(box.high[1] - yTile + U::RowsPerBlock);
+      d.dz2.resize(zHigh - zTile + U::SlicesPerTile);
+      for (std::size_t i = 0; i < d.dy2.size(); ++i)
+        d.dy2[i] = dy2(yTile + i) * xScale;
+      for (std::size_t j = 0; j < d.dz2.size(); ++j)
+        d.dz2[j] = dz2(zTile + j) * xScale;
+      ball.largestDistance =
+        *std::max_element(d.dy2.begin(), d.dy2.end()) + *std::max_element(d.dz2.begin(), d.dz2.end());
     }
+    return painted->RowsThatMayNeedPainting(yt, zt, ball, d.dy2.data() + (yt - yTile), d.dz2.data() + (zt - zTile));
   };
-  const std::size_t zEnd = std::min(box.high[2], zLast);
-  for (std::size_t z0 = std::max(box.low[2], zFirst); z0 <= zEnd;)
+  const long yRounded = std::lround(c[1]), zRounded = std::lround(c[2]);
+  for (std::size_t z0 = zLow; z0 <= zHigh;)
   {
-    const Stretch slices = StretchFrom(z0, zEnd, U::SlicesPerTile, c[2]);
+    const Stretch slices = StretchFrom(z0, zHigh, U::SlicesPerTile, zRounded);
+    z0 = slices.last + 1;
     for (std::size_t y0 = box.low[1]; y0 <= box.high[1];)
     {
-      const Stretch rows = StretchFrom(y0, box.high[1], U::RowsPerBlock, c[1]);
+      const Stretch rows = StretchFrom(y0, box.high[1], U::RowsPerBlock, yRounded);
       y0 = rows.last + 1;
-      if (known(halfSquared(rows.nearest, slices.nearest),
-                [&](double h2) { return painted->KnownPaintedTile(rows.first, slices.first, c[0], h2); }))
+      const double rest = halfSquared(rows.nearest, slices.nearest);
+      if (rest < 0 || (painted && painted->KnownPaintedTile(rows.first, slices.first, c[0], rest * xScale)))
         continue;
-      for (std::size_t z = slices.first; z <= slices.last; ++z)
+      if (!painted || (rows.last - rows.first + 1) * (slices.last - slices.first + 1) < ScreenedRowsAtLeast)
       {
-        if (!known(halfSquared(rows.nearest, z),
-                   [&](double h2) { return painted->KnownPaintedBlock(rows.first, z, c[0], h2); }))
-          paintRows(rows, z);
+        for (std::size_t z = slices.first; z <= slices.last; ++z)
+          for (std::size_t y = rows.first; y <= rows.last; ++y)
+            paintRow(y, z);
+        continue;
+      }
+      const std::size_t yt = rows.first - rows.first % U::RowsPerBlock,
+                        zt = slices.first - slices.first % U::SlicesPerTile;
+      for (std::uint64_t left = screen(yt, zt); left != 0; left &= left - 1)
+      {
+        const auto k = static_cast<std::size_t>(__builtin_ctzll(left));
+        const std::size_t y = yt + k % U::RowsPerBlock, z = zt + k / U::RowsPerBlock;
+        if (y >= rows.first && y <= rows.last && z >= slices.first && z <= slices.last)
+          paintRow(y, z);
       }
     }
-    z0 = slices.last + 1;
   }
 }
 
@@ -224,6 +265,7 @@ void ForEachRowOfBalls(const VoronoiSkeleton & skeleton,
                        std::size_t zLast,
                        F && paintRow)
 {
+  BallDistances distances;
   for (const BallSlices & ball : balls)
   {
     if (ball.zHigh < zFirst || ball.zLow > zLast)
@@ -234,6 +276,7 @@ void ForEachRowOfBalls(const VoronoiSkeleton & skeleton,
                    zFirst,
                    zLast,
                    unpainted,
+                   distances,
                    [&](std::size_t y, std::size_t z, std::uint32_t x0, std::uint32_t x1)
                    { paintRow(ball.v, y, z, Offset(grid, 0, y, z), x0, x1); });
   }

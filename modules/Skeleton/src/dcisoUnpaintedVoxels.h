@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -14,46 +15,75 @@ namespace dciso
 {
 /** \brief The voxels of a grid that no ball has painted yet, row by row (x fastest).
  *
- * Two levels:
- * - next[o] for the voxel o at x in its row: x while o is unpainted, else a later x of the row
- *   whose voxels in between are painted (the row's length: none left), a disjoint-set forest per
- *   row. Painting a span then costs the unpainted voxels in it and one lookup, not its length.
- * - per row, one run of voxels known to be painted, and per block of RowsPerBlock rows of a
- *   slice, the run common to all of them. A span inside its row's run needs no lookup in next
- *   (whose rows are a cache miss each), and a ball's rows of one block are skipped together when
- *   its widest span there lies inside the block's run.
+ * Three levels:
+ * - one bit per voxel, 64 to a word: painting a span costs the words it covers (rows of 256 voxels
+ *   are 32 bytes, and all the bits of a 256^3 grid 2 MiB: a disjoint-set forest of one uint32 per
+ *   voxel, used before, was 64 MiB, and a cache miss on every span painted);
+ * - per row, one run of voxels known to be painted. A span inside its row's run is painted already;
+ * - per tile of RowsPerBlock rows by SlicesPerTile slices, the run common to all its rows (through
+ *   the blocks of RowsPerBlock rows of one slice), and each row's run again, in single precision,
+ *   for RowsThatMayNeedPainting. A ball's rows of one tile are skipped together when its widest
+ *   span there lies inside the tile's common run, or else when the test of each of them at once
+ *   finds them all inside their runs.
  *
  * The skeleton's balls overlap: on a smooth object by most of their volume. A plain fill costs the
- * sum of their volumes (67 s for a 256^3 ellipsoid whose triangulation takes 1.5 s); the forest
- * alone costs a lookup per row they span (10^9 rows on that ellipsoid, 99.9 % of them painted
- * already). (A pyramid of unpainted counts, tried too, was slower: every ball touches the surface,
- * and the voxels just outside it, never painted, sit next to its sphere around each contact point.
- * The runs do not mind them: they only say what is painted.) */
+ * sum of their volumes (67 s for a 256^3 ellipsoid whose triangulation takes 1.5 s); a lookup per
+ * row they span costs 0.7 x 10^9 rows on that ellipsoid, 99.8 % of them painted already, and the
+ * tiles' common runs alone leave 0.69 x 10^9 of them (the common run is the tile's narrowest
+ * row, the ball's span its widest: both narrow towards the object's border). Tested all at once,
+ * they leave 1.7 x 10^6 rows. (A pyramid of unpainted counts, tried too, was slower: every ball
+ * touches the surface, and the voxels just outside it, never painted, sit next to its sphere
+ * around each contact point. The runs do not mind them: they only say what is painted.) */
 class UnpaintedVoxels
 {
 public:
   /** Rows in a block: a ball's span in one row of the block is at most its span in the block's
    * row nearest its centre, so one test stands for all of them. Eight rows of a ball of radius 25
    * voxels are within 2 % of its widest row; more rows per block make the blocks' runs narrower
-   * near the object's border. */
+   * near the object's border. Eight blocks make a tile, and a tile's 64 rows one word of bits. */
   static constexpr std::size_t RowsPerBlock = 8;
   /** Slices in a tile: a tile's run is the run common to the blocks of RowsPerBlock rows in these
    * slices, and stands for them as a block stands for its rows. */
   static constexpr std::size_t SlicesPerTile = 8;
+  /** Rows in a tile: one bit each in the mask of RowsThatMayNeedPainting. */
+  static constexpr std::size_t RowsPerTile = RowsPerBlock * SlicesPerTile;
+  static_assert(RowsPerTile == 64, "a tile's rows are the bits of one 64-bit word");
+
+  /** A ball, for the tests of RowsThatMayNeedPainting, in voxels of x (physical squared lengths
+   * times xScale = 1 / spacing_x^2): its centre's x, its squared radius, and the largest squared
+   * distance from its centre to a row or slice it is tested on (the sum of the two). */
+  struct TileBall
+  {
+    double centre, radiusSquared, largestDistance, xScale;
+  };
 
   UnpaintedVoxels(std::size_t width, std::size_t height, std::size_t depth)
     : m_Width(static_cast<std::uint32_t>(width))
     , m_Height(height)
     , m_BlocksPerSlice((height + RowsPerBlock - 1) / RowsPerBlock)
-    , m_Next(width * height * depth)
+    , m_WordsPerRow((width + 63) / 64)
+    , m_Painted(m_WordsPerRow * height * depth, 0)
     , m_RowRun(height * depth, None)
     , m_BlockRun(m_BlocksPerSlice * depth, None)
     , m_TileRun(m_BlocksPerSlice * ((depth + SlicesPerTile - 1) / SlicesPerTile), None)
+    , m_TileEnds(m_TileRun.size() * 2 * RowsPerTile, 0.0f)
     , m_Depth(depth)
   {
-    for (std::size_t o = 0; o < m_Next.size(); ++o)
+    // Rows past the grid's last row or slice count as painted: no ball reaches them.
+    for (std::size_t tile = 0; tile < m_TileRun.size(); ++tile)
     {
-      m_Next[o] = static_cast<std::uint32_t>(o % width);
+      for (std::size_t k = 0; k < RowsPerTile; ++k)
+      {
+        m_TileEnds[2 * RowsPerTile * tile + k] = -NoRowEnd;
+        m_TileEnds[2 * RowsPerTile * tile + RowsPerTile + k] = NoRowEnd;
+      }
+    }
+    for (std::size_t z = 0; z < depth; ++z)
+    {
+      for (std::size_t y = 0; y < height; ++y)
+      {
+        UpdateTileEnds(y, z);
+      }
     }
   }
 
@@ -69,6 +99,7 @@ public:
     for (std::size_t r = 0; r < height * depth; ++r)
     {
       InitializeRow(r, flags.data() + r * width, tracked);
+      UpdateTileEnds(r % height, r / height);
     }
     for (std::size_t z = 0; z < depth; ++z)
     {
@@ -90,10 +121,19 @@ public:
       return;
     }
     const std::size_t row = std::size_t(m_Width) * (y + m_Height * z);
-    for (std::uint32_t x = Find(row, x0); x <= x1 && x < m_Width; x = Find(row, x + 1))
+    std::uint64_t * words = m_Painted.data() + m_WordsPerRow * (y + m_Height * z);
+    for (std::size_t w = x0 / 64; w <= x1 / 64; ++w)
     {
-      paint(row + x);
-      m_Next[row + x] = x + 1;
+      std::uint64_t span = ~std::uint64_t(0);
+      if (w == x0 / 64)
+        span &= span << (x0 % 64);
+      if (w == x1 / 64)
+        span &= ~std::uint64_t(0) >> (63 - x1 % 64);
+      for (std::uint64_t fresh = span & ~words[w]; fresh != 0; fresh &= fresh - 1)
+      {
+        paint(row + 64 * w + static_cast<std::size_t>(__builtin_ctzll(fresh)));
+      }
+      words[w] |= span;
     }
     // x0 to x1 is painted now: it joins the run it touches, or replaces a shorter one.
     if (run[0] <= run[1] && x0 <= run[1] + 1 && run[0] <= x1 + 1)
@@ -105,6 +145,7 @@ public:
       run = { x0, x1 };
     }
     UpdateBlock(y, z);
+    UpdateTileEnds(y, z);
   }
 
   /** True if every voxel of row y of slice z whose centre lies within a half-width h of x = centre
@@ -114,20 +155,78 @@ public:
     return Holds(m_RowRun[y + m_Height * z], centre, halfSquared);
   }
 
-  /** The same for every row of the block of rows that holds row y of slice z. */
-  bool KnownPaintedBlock(std::size_t y, std::size_t z, double centre, double halfSquared) const
-  {
-    return Holds(m_BlockRun[y / RowsPerBlock + m_BlocksPerSlice * z], centre, halfSquared);
-  }
-
   /** The same for every row of the tile that holds row y of slice z. */
   bool KnownPaintedTile(std::size_t y, std::size_t z, double centre, double halfSquared) const
   {
     return Holds(m_TileRun[y / RowsPerBlock + m_BlocksPerSlice * (z / SlicesPerTile)], centre, halfSquared);
   }
 
+  /** The rows of the tile that holds row y of slice z (bit RowsPerBlock (z' - z0) + (y' - y0)
+   * for row y' of slice z', from the tile's first row y0 and slice z0) that the ball may still
+   * have voxels to paint in: those whose span in the ball is not known to lie in the row's run.
+   * dy2[i] and dz2[j] are the ball's squared distances to row y0 + i and slice z0 + j, in voxels
+   * of x like the ball's.
+   *
+   * This is the row test of KnownPainted for all 64 rows at once, in single precision so that the
+   * compiler runs it four rows to an instruction (eight with AVX2: the function is compiled for
+   * both, and the loader picks one), made safe by margins: a row whose bit is clear would pass
+   * KnownPainted (or lies outside the ball) in double precision too. Each single-precision
+   * operation rounds by at most 2^-24 of its result, and the test takes a few of them, each bounded
+   * by the sum of the magnitudes it starts from (the squared radius and distances; the centre and
+   * the row's length), so a margin of ScreenMargin (2^-18, 64 times that) of those sums covers
+   * them all. A row whose span reaches within the margins of its run's ends keeps its bit, and the
+   * caller tests it in double precision. */
+  __attribute__((target_clones("avx2", "default"))) std::uint64_t RowsThatMayNeedPainting(std::size_t y,
+                                                                                          std::size_t z,
+                                                                                          const TileBall & ball,
+                                                                                          const double * dy2,
+                                                                                          const double * dz2) const
+  {
+    const std::size_t tile = y / RowsPerBlock + m_BlocksPerSlice * (z / SlicesPerTile);
+    const float * first = m_TileEnds.data() + 2 * RowsPerTile * tile;
+    const float * last = first + RowsPerTile;
+    const auto halfMargin = static_cast<float>((ball.radiusSquared + ball.largestDistance) * ScreenMargin);
+    const auto endMargin = static_cast<float>(1e-9 + (std::fabs(ball.centre) + double(m_Width)) * ScreenMargin);
+    const auto centre = static_cast<float>(ball.centre), beyondEnd = 1.0f - endMargin;
+    constexpr float shrink = 1.0f - float(ScreenMargin);
+    std::array<float, RowsPerTile> half;
+    for (std::size_t j = 0; j < SlicesPerTile; ++j)
+    {
+      const float inSlice = static_cast<float>(ball.radiusSquared) - static_cast<float>(dz2[j]) + halfMargin;
+      for (std::size_t i = 0; i < RowsPerBlock; ++i)
+      {
+        half[RowsPerBlock * j + i] = inSlice - static_cast<float>(dy2[i]);
+      }
+    }
+    std::array<std::int32_t, RowsPerTile> needs;
+    std::int32_t any = 0;
+    for (std::size_t k = 0; k < RowsPerTile; ++k)
+    {
+      const float a = centre - first[k], b = last[k] - centre;
+      const float room = (a < b ? a : b) + beyondEnd;
+      needs[k] = (half[k] >= 0) & ((room <= 0) | (half[k] >= room * room * shrink));
+      any |= needs[k];
+    }
+    if (any == 0)
+    {
+      return 0;
+    }
+    std::uint64_t mask = 0;
+    for (std::size_t k = 0; k < RowsPerTile; ++k)
+    {
+      mask |= std::uint64_t(needs[k] != 0) << k;
+    }
+    return mask;
+  }
+
 private:
   using Run = std::array<std::uint32_t, 2>;
+  /** Single-precision rounding is at most 2^-24 per operation: RowsThatMayNeedPainting's margins. */
+  static constexpr double ScreenMargin = 1.0 / (1 << 18);
+  /** A row end no x reaches: a row without a run has first = NoRowEnd and last = -NoRowEnd, so no
+   * ball's span fits; a row past the grid has the reverse, so every span fits. Its square is still
+   * a finite float. */
+  static constexpr float NoRowEnd = 1e18f;
   static constexpr Run None{ 1, 0 };
 
   static bool Holds(const Run & run, std::uint32_t x0, std::uint32_t x1) { return run[0] <= x0 && x1 <= run[1]; }
@@ -168,11 +267,23 @@ private:
                                                                        m_BlocksPerSlice);
   }
 
-  /** Row r's forest (each voxel not to paint points at the next one to paint) and, as its run, the
-   * longest stretch of voxels not to paint. */
+  /** Row y of slice z's run, in single precision, in its tile's ends (exact up to 2^24 voxels, and
+   * within RowsThatMayNeedPainting's margin beyond). */
+  void UpdateTileEnds(std::size_t y, std::size_t z)
+  {
+    const std::size_t tile = y / RowsPerBlock + m_BlocksPerSlice * (z / SlicesPerTile);
+    const std::size_t k = RowsPerBlock * (z % SlicesPerTile) + y % RowsPerBlock;
+    const Run & run = m_RowRun[y + m_Height * z];
+    float * ends = m_TileEnds.data() + 2 * RowsPerTile * tile;
+    ends[k] = run[0] <= run[1] ? float(run[0]) : NoRowEnd;
+    ends[RowsPerTile + k] = run[0] <= run[1] ? float(run[1]) : -NoRowEnd;
+  }
+
+  /** Row r's bits (set for each voxel not to paint) and, as its run, the longest stretch of voxels
+   * not to paint. */
   void InitializeRow(std::size_t r, const std::uint8_t * flags, bool tracked)
   {
-    const std::size_t row = r * m_Width;
+    std::uint64_t * words = m_Painted.data() + m_WordsPerRow * r;
     std::uint32_t next = m_Width;
     Run & run = m_RowRun[r];
     for (std::uint32_t x = m_Width; x-- > 0;)
@@ -180,38 +291,25 @@ private:
       if ((flags[x] != 0) == tracked)
       {
         next = x;
+        continue;
       }
-      else if (next - x > (run[0] <= run[1] ? run[1] - run[0] + 1 : 0))
+      words[x / 64] |= std::uint64_t(1) << (x % 64);
+      if (next - x > (run[0] <= run[1] ? run[1] - run[0] + 1 : 0))
       {
         run = { x, next - 1 };
       }
-      m_Next[row + x] = next;
     }
-  }
-
-  /** The first unpainted x at or after x in the row (m_Width: none), halving the paths on the way. */
-  std::uint32_t Find(std::size_t row, std::uint32_t x)
-  {
-    std::uint32_t root = x;
-    while (root < m_Width && m_Next[row + root] != root)
-    {
-      root = m_Next[row + root];
-    }
-    while (x < m_Width && m_Next[row + x] != x)
-    {
-      const std::uint32_t up = m_Next[row + x];
-      m_Next[row + x] = root;
-      x = up;
-    }
-    return root;
   }
 
   std::uint32_t m_Width;
-  std::size_t m_Height, m_BlocksPerSlice;
-  LargeArray<std::uint32_t> m_Next;
+  std::size_t m_Height, m_BlocksPerSlice, m_WordsPerRow;
+  /** Bit x % 64 of word x / 64 of each row: voxel x is painted (or not to paint). */
+  LargeArray<std::uint64_t> m_Painted;
   /** Per row (y + height z) and per block of rows: the first and last x of a painted run (first >
    * last: none). */
   std::vector<Run> m_RowRun, m_BlockRun, m_TileRun;
+  /** Per tile, the first x of each of its rows' runs, then the last x, as floats (NoRowEnd: none). */
+  std::vector<float> m_TileEnds;
   std::size_t m_Depth;
 };
 } // namespace dciso
