@@ -11,6 +11,15 @@
 #include <limits>
 #include <vector>
 
+/** RowsThatMayNeedPainting is built twice on x86-64 with glibc, for AVX2 (eight floats to an
+ * instruction) and for the baseline (four, SSE2), and the loader picks one for the processor it
+ * runs on (an ifunc). Elsewhere (ARM's NEON has four lanes as its baseline) it is built once. */
+#if defined(__x86_64__) && defined(__GLIBC__) && (defined(__GNUC__) || defined(__clang__))
+#define DCISO_WIDEST_VECTORS __attribute__((target_clones("avx2", "default")))
+#else
+#define DCISO_WIDEST_VECTORS
+#endif
+
 namespace dciso
 {
 /** \brief The voxels of a grid that no ball has painted yet, row by row (x fastest).
@@ -168,19 +177,19 @@ public:
    * of x like the ball's.
    *
    * This is the row test of KnownPainted for all 64 rows at once, in single precision so that the
-   * compiler runs it four rows to an instruction (eight with AVX2: the function is compiled for
-   * both, and the loader picks one), made safe by margins: a row whose bit is clear would pass
+   * compiler runs it four rows to an instruction (eight with AVX2, see DCISO_WIDEST_VECTORS), made
+   * safe by margins: a row whose bit is clear would pass
    * KnownPainted (or lies outside the ball) in double precision too. Each single-precision
    * operation rounds by at most 2^-24 of its result, and the test takes a few of them, each bounded
    * by the sum of the magnitudes it starts from (the squared radius and distances; the centre and
    * the row's length), so a margin of ScreenMargin (2^-18, 64 times that) of those sums covers
    * them all. A row whose span reaches within the margins of its run's ends keeps its bit, and the
    * caller tests it in double precision. */
-  __attribute__((target_clones("avx2", "default"))) std::uint64_t RowsThatMayNeedPainting(std::size_t y,
-                                                                                          std::size_t z,
-                                                                                          const TileBall & ball,
-                                                                                          const double * dy2,
-                                                                                          const double * dz2) const
+  DCISO_WIDEST_VECTORS std::uint64_t RowsThatMayNeedPainting(std::size_t y,
+                                                             std::size_t z,
+                                                             const TileBall & ball,
+                                                             const double * dy2,
+                                                             const double * dz2) const
   {
     const std::size_t tile = y / RowsPerBlock + m_BlocksPerSlice * (z / SlicesPerTile);
     const float * first = m_TileEnds.data() + 2 * RowsPerTile * tile;
