@@ -70,12 +70,19 @@ inline Stretch StretchFrom(std::size_t first, std::size_t last, std::size_t coun
  * tests of one row (28 ns against 4 ns each, ellipsoid 256^3). */
 constexpr std::size_t ScreenedRowsAtLeast = 16;
 
+/** A ball's tiles of one slice of tiles are tested all at once against their common runs
+ * (UnpaintedVoxels::TilesThatMayNeedRows) when they are at least this many, else one by one. */
+constexpr std::size_t TilesAtOnceAtLeast = 4;
+
 /** The squared distances from a ball's centre to the rows (dy2) and slices (dz2) of the tiles its
  * box reaches, in voxels of x (see UnpaintedVoxels::TileBall). Kept from ball to ball, so that
  * their storage is reused. */
 struct BallDistances
 {
   std::vector<double> dy2, dz2;
+  /** Per block of rows: the distance to its row nearest the centre; and that plus the distance to
+   * the slice nearest the centre in the tiles of one slice of tiles. */
+  std::vector<double> nearestRow, nearest;
 };
 
 /** Calls f(y, z, x0, x1) for each row y of voxels, in slices zFirst to zLast, whose centres from x0
@@ -102,6 +109,8 @@ void ForEachBallRow(const VoronoiSkeleton & skeleton,
   const BallBox box = BoxOfBall(skeleton, grid, v);
   const auto & c = box.c;
   const std::size_t zLow = std::max(box.low[2], zFirst), zHigh = std::min(box.high[2], zLast);
+  if (zLow > zHigh || box.low[1] > box.high[1])
+    return; // no row of the ball's reaches a voxel centre here
   // The squared physical distances from the centre to row y and slice z, and the squared
   // half-width in x of the ball's disc in row y of slice z (physical; negative outside the ball).
   auto dy2 = [&](std::size_t y) { return (double(y) - c[1]) * spacing[1] * ((double(y) - c[1]) * spacing[1]); };
@@ -119,31 +128,89 @@ void ForEachBallRow(const VoronoiSkeleton & skeleton,
     if (x0 <= x1)
       f(y, z, static_cast<std::uint32_t>(x0), static_cast<std::uint32_t>(x1));
   };
-  // The test of a tile's rows all at once, with the distances to the rows and slices of every tile
-  // the box reaches, from its first tile's first row and slice: counted at the ball's first such
-  // test (a small ball never needs one).
+  // The distances to the rows and slices of every tile the box reaches, from its first tile's
+  // first row and slice, in voxels of x, for the tests of many rows or tiles at once: counted at
+  // the first such test (a small ball never needs one).
   const std::size_t yTile = box.low[1] - box.low[1] % U::RowsPerBlock, zTile = zLow - zLow % U::SlicesPerTile;
   U::TileBall ball{ c[0], r2 * xScale, -1, xScale };
-  auto screen = [&](std::size_t yt, std::size_t zt)
+  auto countDistances = [&]
   {
-    if (ball.largestDistance < 0)
+    if (ball.largestDistance >= 0)
+      return;
+    d.dy2.resize(box.high[1] - yTile + U::RowsPerBlock);
+    d.dz2.resize(zHigh - zTile + U::SlicesPerTile);
+    for (std::size_t i = 0; i < d.dy2.size(); ++i)
+      d.dy2[i] = dy2(yTile + i) * xScale;
+    for (std::size_t j = 0; j < d.dz2.size(); ++j)
+      d.dz2[j] = dz2(zTile + j) * xScale;
+    ball.largestDistance =
+      *std::max_element(d.dy2.begin(), d.dy2.end()) + *std::max_element(d.dz2.begin(), d.dz2.end());
+  };
+  // A tile whose common run did not settle it: its rows all at once, then the rows that leaves,
+  // each on its own; or, if the ball has few rows there, each on its own at once.
+  auto settleTile = [&](const Stretch & rows, const Stretch & slices)
+  {
+    if (!painted || (rows.last - rows.first + 1) * (slices.last - slices.first + 1) < ScreenedRowsAtLeast)
     {
-      d.dy2.resize(box.high[1] - yTile + U::RowsPerBlock);
-      d.dz2.resize(zHigh - zTile + U::SlicesPerTile);
-      for (std::size_t i = 0; i < d.dy2.size(); ++i)
-        d.dy2[i] = dy2(yTile + i) * xScale;
-      for (std::size_t j = 0; j < d.dz2.size(); ++j)
-        d.dz2[j] = dz2(zTile + j) * xScale;
-      ball.largestDistance =
-        *std::max_element(d.dy2.begin(), d.dy2.end()) + *std::max_element(d.dz2.begin(), d.dz2.end());
+      for (std::size_t z = slices.first; z <= slices.last; ++z)
+        for (std::size_t y = rows.first; y <= rows.last; ++y)
+          paintRow(y, z);
+      return;
     }
-    return painted->RowsThatMayNeedPainting(yt, zt, ball, d.dy2.data() + (yt - yTile), d.dz2.data() + (zt - zTile));
+    countDistances();
+    const std::size_t yt = rows.first - rows.first % U::RowsPerBlock,
+                      zt = slices.first - slices.first % U::SlicesPerTile;
+    const std::uint64_t unsettled =
+      painted->RowsThatMayNeedPainting(yt, zt, ball, d.dy2.data() + (yt - yTile), d.dz2.data() + (zt - zTile));
+    for (std::uint64_t left = unsettled; left != 0; left &= left - 1)
+    {
+      const auto k = static_cast<std::size_t>(__builtin_ctzll(left));
+      const std::size_t y = yt + k % U::RowsPerBlock, z = zt + k / U::RowsPerBlock;
+      if (y >= rows.first && y <= rows.last && z >= slices.first && z <= slices.last)
+        paintRow(y, z);
+    }
   };
   const long yRounded = std::lround(c[1]), zRounded = std::lround(c[2]);
+  const std::size_t blocks = (box.high[1] - yTile) / U::RowsPerBlock + 1;
+  const bool manyTiles = painted && blocks >= TilesAtOnceAtLeast;
+  if (manyTiles)
+  {
+    // The distance to each block's row nearest the centre, for the tests of a row of tiles.
+    countDistances();
+    d.nearestRow.resize(blocks);
+    for (std::size_t j = 0; j < blocks; ++j)
+    {
+      const Stretch rows =
+        StretchFrom(std::max(box.low[1], yTile + j * U::RowsPerBlock), box.high[1], U::RowsPerBlock, yRounded);
+      d.nearestRow[j] = d.dy2[rows.nearest - yTile];
+    }
+    d.nearest.resize(blocks);
+  }
   for (std::size_t z0 = zLow; z0 <= zHigh;)
   {
     const Stretch slices = StretchFrom(z0, zHigh, U::SlicesPerTile, zRounded);
     z0 = slices.last + 1;
+    if (manyTiles)
+    {
+      // The tiles of this row of tiles that their common runs leave, tested all at once.
+      const double toSlice = d.dz2[slices.nearest - zTile];
+      for (std::size_t j = 0; j < blocks; ++j)
+        d.nearest[j] = d.nearestRow[j] + toSlice;
+      for (std::size_t j0 = 0; j0 < blocks; j0 += 64)
+      {
+        const std::size_t count = std::min<std::size_t>(64, blocks - j0);
+        const std::uint64_t unsettled =
+          painted->TilesThatMayNeedRows(yTile + j0 * U::RowsPerBlock, slices.first, count, ball, d.nearest.data() + j0);
+        for (std::uint64_t left = unsettled; left != 0; left &= left - 1)
+        {
+          const auto j = j0 + static_cast<std::size_t>(__builtin_ctzll(left));
+          settleTile(
+            StretchFrom(std::max(box.low[1], yTile + j * U::RowsPerBlock), box.high[1], U::RowsPerBlock, yRounded),
+            slices);
+        }
+      }
+      continue;
+    }
     for (std::size_t y0 = box.low[1]; y0 <= box.high[1];)
     {
       const Stretch rows = StretchFrom(y0, box.high[1], U::RowsPerBlock, yRounded);
@@ -151,22 +218,7 @@ void ForEachBallRow(const VoronoiSkeleton & skeleton,
       const double rest = halfSquared(rows.nearest, slices.nearest);
       if (rest < 0 || (painted && painted->KnownPaintedTile(rows.first, slices.first, c[0], rest * xScale)))
         continue;
-      if (!painted || (rows.last - rows.first + 1) * (slices.last - slices.first + 1) < ScreenedRowsAtLeast)
-      {
-        for (std::size_t z = slices.first; z <= slices.last; ++z)
-          for (std::size_t y = rows.first; y <= rows.last; ++y)
-            paintRow(y, z);
-        continue;
-      }
-      const std::size_t yt = rows.first - rows.first % U::RowsPerBlock,
-                        zt = slices.first - slices.first % U::SlicesPerTile;
-      for (std::uint64_t left = screen(yt, zt); left != 0; left &= left - 1)
-      {
-        const auto k = static_cast<std::size_t>(__builtin_ctzll(left));
-        const std::size_t y = yt + k % U::RowsPerBlock, z = zt + k / U::RowsPerBlock;
-        if (y >= rows.first && y <= rows.last && z >= slices.first && z <= slices.last)
-          paintRow(y, z);
-      }
+      settleTile(rows, slices);
     }
   }
 }

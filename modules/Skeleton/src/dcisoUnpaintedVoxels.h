@@ -76,6 +76,8 @@ public:
     , m_BlockRun(m_BlocksPerSlice * depth, None)
     , m_TileRun(m_BlocksPerSlice * ((depth + SlicesPerTile - 1) / SlicesPerTile), None)
     , m_TileEnds(m_TileRun.size() * 2 * RowsPerTile, 0.0f)
+    , m_TileCommonFirst(m_TileRun.size(), NoRowEnd)
+    , m_TileCommonLast(m_TileRun.size(), -NoRowEnd)
     , m_Depth(depth)
   {
     // Rows past the grid's last row or slice count as painted: no ball reaches them.
@@ -168,6 +170,53 @@ public:
   bool KnownPaintedTile(std::size_t y, std::size_t z, double centre, double halfSquared) const
   {
     return Holds(m_TileRun[y / RowsPerBlock + m_BlocksPerSlice * (z / SlicesPerTile)], centre, halfSquared);
+  }
+
+  /** The tiles of `count` (at most 64) consecutive blocks of rows, from the block that holds row y,
+   * in the tiles of slice z (bit j for the j-th), that a ball may still have voxels to paint in:
+   * those where its widest span is not known to lie in the tile's common run. nearest[j] is the
+   * ball's squared distance (in voxels of x) to the j-th tile's row nearest its centre, plus that to
+   * the tiles' slice nearest its centre. This is KnownPaintedTile for a row of tiles at once, in
+   * single precision with the margins of RowsThatMayNeedPainting (see there): a tile whose bit is
+   * clear would pass KnownPaintedTile in double precision too. */
+  DCISO_WIDEST_VECTORS std::uint64_t TilesThatMayNeedRows(std::size_t y,
+                                                          std::size_t z,
+                                                          std::size_t count,
+                                                          const TileBall & ball,
+                                                          const double * nearest) const
+  {
+    const std::size_t firstTile = y / RowsPerBlock + m_BlocksPerSlice * (z / SlicesPerTile);
+    const auto halfMargin = static_cast<float>((ball.radiusSquared + ball.largestDistance) * ScreenMargin);
+    const auto endMargin = static_cast<float>(1e-9 + (std::fabs(ball.centre) + double(m_Width)) * ScreenMargin);
+    const auto centre = static_cast<float>(ball.centre), beyondEnd = 1.0f - endMargin;
+    const float radiusSquared = static_cast<float>(ball.radiusSquared) + halfMargin;
+    constexpr float shrink = 1.0f - float(ScreenMargin);
+    constexpr std::size_t group = 8;
+    std::uint64_t mask = 0;
+    for (std::size_t g = 0; g < count; g += group)
+    {
+      // A group of 8 tiles; past `count`, tiles with no room and a ball that misses them.
+      std::array<float, group> first, last, half;
+      for (std::size_t i = 0; i < group; ++i)
+      {
+        const bool in = g + i < count;
+        first[i] = in ? m_TileCommonFirst[firstTile + g + i] : 0.0f;
+        last[i] = in ? m_TileCommonLast[firstTile + g + i] : 0.0f;
+        half[i] = in ? radiusSquared - static_cast<float>(nearest[g + i]) : -1.0f;
+      }
+      std::array<std::int32_t, group> needs;
+      for (std::size_t i = 0; i < group; ++i)
+      {
+        const float a = centre - first[i], b = last[i] - centre;
+        const float room = (a < b ? a : b) + beyondEnd;
+        needs[i] = (half[i] >= 0) & ((room <= 0) | (half[i] >= room * room * shrink));
+      }
+      for (std::size_t i = 0; i < group; ++i)
+      {
+        mask |= std::uint64_t(needs[i] != 0) << (g + i);
+      }
+    }
+    return mask;
   }
 
   /** The rows of the tile that holds row y of slice z (bit RowsPerBlock (z' - z0) + (y' - y0)
@@ -270,10 +319,14 @@ private:
     m_BlockRun[block + m_BlocksPerSlice * z] =
       Common(m_RowRun, firstRow + m_Height * z, std::min(RowsPerBlock, m_Height - firstRow), 1);
     const std::size_t firstSlice = z - z % SlicesPerTile;
-    m_TileRun[block + m_BlocksPerSlice * (z / SlicesPerTile)] = Common(m_BlockRun,
-                                                                       block + m_BlocksPerSlice * firstSlice,
-                                                                       std::min(SlicesPerTile, m_Depth - firstSlice),
-                                                                       m_BlocksPerSlice);
+    const std::size_t tile = block + m_BlocksPerSlice * (z / SlicesPerTile);
+    m_TileRun[tile] = Common(m_BlockRun,
+                             block + m_BlocksPerSlice * firstSlice,
+                             std::min(SlicesPerTile, m_Depth - firstSlice),
+                             m_BlocksPerSlice);
+    const Run & common = m_TileRun[tile];
+    m_TileCommonFirst[tile] = common[0] <= common[1] ? float(common[0]) : NoRowEnd;
+    m_TileCommonLast[tile] = common[0] <= common[1] ? float(common[1]) : -NoRowEnd;
   }
 
   /** Row y of slice z's run, in single precision, in its tile's ends (exact up to 2^24 voxels, and
@@ -319,6 +372,8 @@ private:
   std::vector<Run> m_RowRun, m_BlockRun, m_TileRun;
   /** Per tile, the first x of each of its rows' runs, then the last x, as floats (NoRowEnd: none). */
   std::vector<float> m_TileEnds;
+  /** Per tile, its common run's first and last x, as floats (NoRowEnd and -NoRowEnd: none). */
+  std::vector<float> m_TileCommonFirst, m_TileCommonLast;
   std::size_t m_Depth;
 };
 } // namespace dciso
