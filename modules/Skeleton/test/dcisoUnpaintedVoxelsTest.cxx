@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <ostream>
 #include <random>
 #include <vector>
 
@@ -22,6 +23,9 @@ using dciso::UnpaintedVoxels;
 
 constexpr std::size_t Width = 320, Height = 20, Depth = 19; // partial tiles in y and z
 const std::array<double, 3> Spacing{ 0.7, 1.0, 1.6 };
+const double xScale = 1 / (Spacing[0] * Spacing[0]);
+/** How far beyond (or, negative, inside) a run's end + 1 the balls' spans end, in voxels. */
+const std::array<double, 8> ends{ -1e-2, -1e-3, -1e-5, -1e-7, 1e-7, 1e-5, 1e-3, 1e-2 };
 
 struct Runs
 {
@@ -76,16 +80,37 @@ bool PaintsInRow(const std::array<long, 2> & run,
   const double x0 = std::max(0.0, std::ceil(c[0] - half)), x1 = std::min(double(Width - 1), std::floor(c[0] + half));
   return x0 <= x1 && (run[0] > run[1] || x0 < double(run[0]) || x1 > double(run[1]));
 }
+/** What a test cleared and kept, and how much of what it kept had nothing to paint. */
+struct Tally
+{
+  std::size_t cleared = 0, kept = 0, keptButNothingToPaint = 0;
+
+  /** Counts one row or tile; false if it was cleared with voxels to paint. */
+  bool Count(bool clear, bool paints)
+  {
+    cleared += clear;
+    kept += !clear;
+    keptButNothingToPaint += !clear && !paints;
+    return !(clear && paints);
+  }
+
+  /** The share of what had nothing to paint that was cleared. */
+  double ClearedShare() const { return double(cleared) / double(cleared + keptButNothingToPaint); }
+};
+
+std::ostream & operator<<(std::ostream & out, const Tally & t)
+{
+  return out << t.cleared << " cleared, " << t.keptButNothingToPaint << " kept with nothing to paint, " << t.kept
+             << " kept";
+}
 } // namespace
 
 TEST(UnpaintedVoxels, ClearsOnlyRowsOfATileWhereTheBallHasNothingLeftToPaint)
 {
   std::mt19937 random(5);
   const Runs runs(random, false);
-  const double xScale = 1 / (Spacing[0] * Spacing[0]);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const std::array<double, 8> ends{ -1e-2, -1e-3, -1e-5, -1e-7, 1e-7, 1e-5, 1e-3, 1e-2 };
-  std::size_t cleared = 0, kept = 0, keptButNothingToPaint = 0;
+  Tally tally;
   for (int b = 0; b < 20000; ++b)
   {
     // A row with a run, and a ball whose span in it ends just inside or outside the run's end + 1.
@@ -127,22 +152,12 @@ TEST(UnpaintedVoxels, ClearsOnlyRowsOfATileWhereTheBallHasNothingLeftToPaint)
       {
         continue;
       }
-      const bool paints = PaintsInRow(runs.run[yk + Height * zk], c, r, yk, zk);
-      if (((mask >> k) & 1) == 0)
-      {
-        ++cleared;
-        ASSERT_FALSE(paints) << "ball " << b << " row " << yk << " slice " << zk << ": cleared, with voxels to paint";
-      }
-      else
-      {
-        ++kept;
-        keptButNothingToPaint += !paints;
-      }
+      ASSERT_TRUE(tally.Count(((mask >> k) & 1) == 0, PaintsInRow(runs.run[yk + Height * zk], c, r, yk, zk)))
+        << "ball " << b << " row " << yk << " slice " << zk << ": cleared, with voxels to paint";
     }
   }
   // It also clears most of the rows with nothing to paint: it keeps only those within its margins.
-  EXPECT_GT(double(cleared), 0.9 * double(cleared + keptButNothingToPaint))
-    << cleared << " cleared, " << keptButNothingToPaint << " kept with nothing to paint, " << kept << " kept";
+  EXPECT_GT(tally.ClearedShare(), 0.9) << tally;
 }
 
 // The test of a row of tiles at once against their common runs (TilesThatMayNeedRows): a tile whose
@@ -154,12 +169,11 @@ TEST(UnpaintedVoxels, ClearsOnlyTilesWhereTheBallHasNothingLeftToPaint)
 {
   std::mt19937 random(6);
   const Runs runs(random, true);
-  const double xScale = 1 / (Spacing[0] * Spacing[0]);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const std::array<double, 8> ends{ -1e-2, -1e-3, -1e-5, -1e-7, 1e-7, 1e-5, 1e-3, 1e-2 };
   constexpr std::size_t B = UnpaintedVoxels::RowsPerBlock, S = UnpaintedVoxels::SlicesPerTile;
   const std::size_t blocks = (Height + B - 1) / B;
-  std::size_t cleared = 0, kept = 0, keptButNothingToPaint = 0, wellInside = 0, wellInsideCleared = 0;
+  Tally tally;
+  std::size_t wellInside = 0, wellInsideCleared = 0;
   for (int b = 0; b < 20000; ++b)
   {
     // The tiles of one slice of tiles; the common run of one of them, and a ball whose span in its
@@ -214,16 +228,8 @@ TEST(UnpaintedVoxels, ClearsOnlyTilesWhereTheBallHasNothingLeftToPaint)
       for (std::size_t z = zt; z <= lastSlice; ++z)
         for (std::size_t y = j * B; y < std::min(Height, j * B + B); ++y)
           paints = paints || PaintsInRow(runs.run[y + Height * z], c, r, y, z);
-      if (((mask >> j) & 1) == 0)
-      {
-        ++cleared;
-        ASSERT_FALSE(paints) << "ball " << b << " tile " << j << " of slice " << zt << ": cleared, with rows to paint";
-      }
-      else
-      {
-        ++kept;
-        keptButNothingToPaint += !paints;
-      }
+      ASSERT_TRUE(tally.Count(((mask >> j) & 1) == 0, paints))
+        << "ball " << b << " tile " << j << " of slice " << zt << ": cleared, with rows to paint";
     }
   }
   // It clears each tile where the ball's span is well inside, and most of those with nothing to
@@ -231,6 +237,5 @@ TEST(UnpaintedVoxels, ClearsOnlyTilesWhereTheBallHasNothingLeftToPaint)
   // beyond the common run and the others' do not).
   EXPECT_GT(wellInside, std::size_t(1000));
   EXPECT_EQ(wellInsideCleared, wellInside);
-  EXPECT_GT(double(cleared), 0.6 * double(cleared + keptButNothingToPaint))
-    << cleared << " cleared, " << keptButNothingToPaint << " kept with nothing to paint, " << kept << " kept";
+  EXPECT_GT(tally.ClearedShare(), 0.6) << tally;
 }
