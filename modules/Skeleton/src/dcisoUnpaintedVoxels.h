@@ -186,11 +186,7 @@ public:
                                                           const double * nearest) const
   {
     const std::size_t firstTile = y / RowsPerBlock + m_BlocksPerSlice * (z / SlicesPerTile);
-    const auto halfMargin = static_cast<float>((ball.radiusSquared + ball.largestDistance) * ScreenMargin);
-    const auto endMargin = static_cast<float>(1e-9 + (std::fabs(ball.centre) + double(m_Width)) * ScreenMargin);
-    const auto centre = static_cast<float>(ball.centre), beyondEnd = 1.0f - endMargin;
-    const float radiusSquared = static_cast<float>(ball.radiusSquared) + halfMargin;
-    constexpr float shrink = 1.0f - float(ScreenMargin);
+    const Screen screen(ball, m_Width);
     constexpr std::size_t group = 8;
     std::uint64_t mask = 0;
     for (std::size_t g = 0; g < count; g += group)
@@ -202,14 +198,12 @@ public:
         const bool in = g + i < count;
         first[i] = in ? m_TileCommonFirst[firstTile + g + i] : 0.0f;
         last[i] = in ? m_TileCommonLast[firstTile + g + i] : 0.0f;
-        half[i] = in ? radiusSquared - static_cast<float>(nearest[g + i]) : -1.0f;
+        half[i] = in ? screen.radiusSquared - static_cast<float>(nearest[g + i]) : -1.0f;
       }
       std::array<std::int32_t, group> needs;
       for (std::size_t i = 0; i < group; ++i)
       {
-        const float a = centre - first[i], b = last[i] - centre;
-        const float room = (a < b ? a : b) + beyondEnd;
-        needs[i] = (half[i] >= 0) & ((room <= 0) | (half[i] >= room * room * shrink));
+        needs[i] = screen.MayReachOut(half[i], first[i], last[i]);
       }
       for (std::size_t i = 0; i < group; ++i)
       {
@@ -227,8 +221,8 @@ public:
    *
    * This is the row test of KnownPainted for all 64 rows at once, in single precision so that the
    * compiler runs it four rows to an instruction (eight with AVX2, see DCISO_WIDEST_VECTORS), made
-   * safe by margins: a row whose bit is clear would pass
-   * KnownPainted (or lies outside the ball) in double precision too. Each single-precision
+   * safe by margins: a row whose bit is clear would pass KnownPainted (or lies outside the ball) in
+   * double precision too. Each single-precision
    * operation rounds by at most 2^-24 of its result, and the test takes a few of them, each bounded
    * by the sum of the magnitudes it starts from (the squared radius and distances; the centre and
    * the row's length), so a margin of ScreenMargin (2^-18, 64 times that) of those sums covers
@@ -243,14 +237,11 @@ public:
     const std::size_t tile = y / RowsPerBlock + m_BlocksPerSlice * (z / SlicesPerTile);
     const float * first = m_TileEnds.data() + 2 * RowsPerTile * tile;
     const float * last = first + RowsPerTile;
-    const auto halfMargin = static_cast<float>((ball.radiusSquared + ball.largestDistance) * ScreenMargin);
-    const auto endMargin = static_cast<float>(1e-9 + (std::fabs(ball.centre) + double(m_Width)) * ScreenMargin);
-    const auto centre = static_cast<float>(ball.centre), beyondEnd = 1.0f - endMargin;
-    constexpr float shrink = 1.0f - float(ScreenMargin);
+    const Screen screen(ball, m_Width);
     std::array<float, RowsPerTile> half;
     for (std::size_t j = 0; j < SlicesPerTile; ++j)
     {
-      const float inSlice = static_cast<float>(ball.radiusSquared) - static_cast<float>(dz2[j]) + halfMargin;
+      const float inSlice = screen.radiusSquared - static_cast<float>(dz2[j]);
       for (std::size_t i = 0; i < RowsPerBlock; ++i)
       {
         half[RowsPerBlock * j + i] = inSlice - static_cast<float>(dy2[i]);
@@ -260,9 +251,7 @@ public:
     std::int32_t any = 0;
     for (std::size_t k = 0; k < RowsPerTile; ++k)
     {
-      const float a = centre - first[k], b = last[k] - centre;
-      const float room = (a < b ? a : b) + beyondEnd;
-      needs[k] = (half[k] >= 0) & ((room <= 0) | (half[k] >= room * room * shrink));
+      needs[k] = screen.MayReachOut(half[k], first[k], last[k]);
       any |= needs[k];
     }
     if (any == 0)
@@ -285,6 +274,33 @@ private:
    * ball's span fits; a row past the grid has the reverse, so every span fits. Its square is still
    * a finite float. */
   static constexpr float NoRowEnd = 1e18f;
+
+  /** A ball in single precision, for the tests of many rows or tiles at once: its centre's x, its
+   * squared radius raised by the margin for the squared half-widths taken from it, and one minus
+   * the margin for the run's ends. */
+  struct Screen
+  {
+    float centre, beyondEnd, radiusSquared;
+
+    Screen(const TileBall & ball, std::uint32_t width)
+      : centre(static_cast<float>(ball.centre))
+      , beyondEnd(1.0f - static_cast<float>(1e-9 + (std::fabs(ball.centre) + double(width)) * ScreenMargin))
+      , radiusSquared(static_cast<float>(ball.radiusSquared) +
+                      static_cast<float>((ball.radiusSquared + ball.largestDistance) * ScreenMargin))
+    {
+    }
+
+    /** 1 if a span of squared half-width `half` (rounded up) around the centre may reach beyond
+     * the run from `first` to `last`, or if there is no such run and the span is not empty; else
+     * 0 (an int, for the vectorised loops). */
+    std::int32_t MayReachOut(float half, float first, float last) const
+    {
+      constexpr float shrink = 1.0f - float(ScreenMargin);
+      const float a = centre - first, b = last - centre;
+      const float room = (a < b ? a : b) + beyondEnd; // from the centre to the nearer end, plus one
+      return (half >= 0) & ((room <= 0) | (half >= room * room * shrink));
+    }
+  };
   static constexpr Run None{ 1, 0 };
 
   static bool Holds(const Run & run, std::uint32_t x0, std::uint32_t x1) { return run[0] <= x0 && x1 <= run[1]; }
