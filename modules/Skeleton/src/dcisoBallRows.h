@@ -13,6 +13,7 @@
 #include <limits>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 /** \file The rows of voxels that the skeleton's balls cover, ball by ball and slice by slice: what
@@ -85,14 +86,193 @@ struct BallDistances
   std::vector<double> nearestRow, nearest;
 };
 
+/** One ball's rows in slices zFirst to zLast, tile by tile, for ForEachBallRow (see there). */
+template<typename F>
+class BallTiles
+{
+public:
+  using U = UnpaintedVoxels;
+
+  BallTiles(const VoronoiSkeleton & skeleton,
+            const VoxelGrid & grid,
+            std::uint32_t v,
+            std::size_t zFirst,
+            std::size_t zLast,
+            const UnpaintedVoxels * painted,
+            BallDistances & d,
+            F & f)
+    : m_Spacing(grid.geometry.Spacing())
+    , m_R2(skeleton.radii[v] * skeleton.radii[v])
+    , m_XScale(1 / (m_Spacing[0] * m_Spacing[0]))
+    , m_Box(BoxOfBall(skeleton, grid, v))
+    , m_ZLow(std::max(m_Box.low[2], zFirst))
+    , m_ZHigh(std::min(m_Box.high[2], zLast))
+    , m_YTile(m_Box.low[1] - m_Box.low[1] % U::RowsPerBlock)
+    , m_ZTile(m_ZLow - m_ZLow % U::SlicesPerTile)
+    , m_YRounded(std::lround(m_Box.c[1]))
+    , m_ZRounded(std::lround(m_Box.c[2]))
+    , m_Painted(painted)
+    , m_D(d)
+    , m_F(f)
+    , m_Ball{ m_Box.c[0], m_R2 * m_XScale, -1, m_XScale }
+  {
+  }
+
+  void Run()
+  {
+    if (m_ZLow > m_ZHigh || m_Box.low[1] > m_Box.high[1])
+      return; // no row of the ball's reaches a voxel centre here
+    const std::size_t blocks = (m_Box.high[1] - m_YTile) / U::RowsPerBlock + 1;
+    const bool rowsOfTiles = m_Painted && blocks >= TilesAtOnceAtLeast;
+    if (rowsOfTiles)
+      CountNearestRows(blocks);
+    for (std::size_t z0 = m_ZLow; z0 <= m_ZHigh;)
+    {
+      const Stretch slices = StretchFrom(z0, m_ZHigh, U::SlicesPerTile, m_ZRounded);
+      z0 = slices.last + 1;
+      if (rowsOfTiles)
+        AskRowOfTiles(slices, blocks);
+      else
+        AskTilesOneByOne(slices);
+    }
+  }
+
+private:
+  /** The squared physical distances from the centre to row y and slice z, and the squared
+   * half-width in x of the ball's disc in row y of slice z (physical; negative outside the ball). */
+  double DistanceToRow(std::size_t y) const
+  {
+    return (double(y) - m_Box.c[1]) * m_Spacing[1] * ((double(y) - m_Box.c[1]) * m_Spacing[1]);
+  }
+  double DistanceToSlice(std::size_t z) const
+  {
+    return (double(z) - m_Box.c[2]) * m_Spacing[2] * ((double(z) - m_Box.c[2]) * m_Spacing[2]);
+  }
+  double HalfSquared(std::size_t y, std::size_t z) const { return m_R2 - DistanceToSlice(z) - DistanceToRow(y); }
+
+  /** The rows of the tile's block j (from the first tile's), cut to the box. */
+  Stretch Block(std::size_t j) const
+  {
+    return StretchFrom(
+      std::max(m_Box.low[1], m_YTile + j * U::RowsPerBlock), m_Box.high[1], U::RowsPerBlock, m_YRounded);
+  }
+
+  void PaintRow(std::size_t y, std::size_t z)
+  {
+    const double rest = HalfSquared(y, z);
+    const auto & c = m_Box.c;
+    if (rest < 0 || (m_Painted && m_Painted->KnownPainted(y, z, c[0], rest * m_XScale)))
+      return;
+    // The row's voxels inside the ball, from the half-width in x.
+    const double half = std::sqrt(rest) / m_Spacing[0];
+    const double x0 = std::max(double(m_Box.low[0]), std::ceil(c[0] - half));
+    const double x1 = std::min(double(m_Box.high[0]), std::floor(c[0] + half));
+    if (x0 <= x1)
+      m_F(y, z, static_cast<std::uint32_t>(x0), static_cast<std::uint32_t>(x1));
+  }
+
+  /** The distances to the rows and slices of every tile the box reaches, from its first tile's
+   * first row and slice, in voxels of x, for the tests of many rows or tiles at once: counted at
+   * the first such test (a small ball never needs one). */
+  void CountDistances()
+  {
+    if (m_Ball.largestDistance >= 0)
+      return;
+    m_D.dy2.resize(m_Box.high[1] - m_YTile + U::RowsPerBlock);
+    m_D.dz2.resize(m_ZHigh - m_ZTile + U::SlicesPerTile);
+    for (std::size_t i = 0; i < m_D.dy2.size(); ++i)
+      m_D.dy2[i] = DistanceToRow(m_YTile + i) * m_XScale;
+    for (std::size_t j = 0; j < m_D.dz2.size(); ++j)
+      m_D.dz2[j] = DistanceToSlice(m_ZTile + j) * m_XScale;
+    m_Ball.largestDistance =
+      *std::max_element(m_D.dy2.begin(), m_D.dy2.end()) + *std::max_element(m_D.dz2.begin(), m_D.dz2.end());
+  }
+
+  /** The distance to each block's row nearest the centre, for the tests of a row of tiles. */
+  void CountNearestRows(std::size_t blocks)
+  {
+    CountDistances();
+    m_D.nearestRow.resize(blocks);
+    for (std::size_t j = 0; j < blocks; ++j)
+      m_D.nearestRow[j] = m_D.dy2[Block(j).nearest - m_YTile];
+    m_D.nearest.resize(blocks);
+  }
+
+  /** Question 1 for each tile of these slices: the widest span against the tile's common run. */
+  void AskTilesOneByOne(const Stretch & slices)
+  {
+    for (std::size_t y0 = m_Box.low[1]; y0 <= m_Box.high[1];)
+    {
+      const Stretch rows = StretchFrom(y0, m_Box.high[1], U::RowsPerBlock, m_YRounded);
+      y0 = rows.last + 1;
+      const double rest = HalfSquared(rows.nearest, slices.nearest);
+      if (rest < 0 || (m_Painted && m_Painted->KnownPaintedTile(rows.first, slices.first, m_Box.c[0], rest * m_XScale)))
+        continue;
+      SettleTile(rows, slices);
+    }
+  }
+
+  /** Question 1 for the whole row of tiles of these slices at once. */
+  void AskRowOfTiles(const Stretch & slices, std::size_t blocks)
+  {
+    const double toSlice = m_D.dz2[slices.nearest - m_ZTile];
+    for (std::size_t j = 0; j < blocks; ++j)
+      m_D.nearest[j] = m_D.nearestRow[j] + toSlice;
+    for (std::size_t j0 = 0; j0 < blocks; j0 += 64)
+    {
+      const std::size_t count = std::min<std::size_t>(64, blocks - j0);
+      const std::uint64_t unsettled = m_Painted->TilesThatMayNeedRows(
+        m_YTile + j0 * U::RowsPerBlock, slices.first, count, m_Ball, m_D.nearest.data() + j0);
+      for (std::uint64_t left = unsettled; left != 0; left &= left - 1)
+        SettleTile(Block(j0 + static_cast<std::size_t>(__builtin_ctzll(left))), slices);
+    }
+  }
+
+  /** A tile that question 1 did not settle: question 2 (its rows all at once), then the row test
+   * for the rows that leaves; or, if the ball has few rows there, the row test for each at once. */
+  void SettleTile(const Stretch & rows, const Stretch & slices)
+  {
+    if (!m_Painted || (rows.last - rows.first + 1) * (slices.last - slices.first + 1) < ScreenedRowsAtLeast)
+    {
+      for (std::size_t z = slices.first; z <= slices.last; ++z)
+        for (std::size_t y = rows.first; y <= rows.last; ++y)
+          PaintRow(y, z);
+      return;
+    }
+    CountDistances();
+    const std::size_t yt = rows.first - rows.first % U::RowsPerBlock,
+                      zt = slices.first - slices.first % U::SlicesPerTile;
+    const std::uint64_t unsettled = m_Painted->RowsThatMayNeedPainting(
+      yt, zt, m_Ball, m_D.dy2.data() + (yt - m_YTile), m_D.dz2.data() + (zt - m_ZTile));
+    for (std::uint64_t left = unsettled; left != 0; left &= left - 1)
+    {
+      const auto k = static_cast<std::size_t>(__builtin_ctzll(left));
+      const std::size_t y = yt + k % U::RowsPerBlock, z = zt + k / U::RowsPerBlock;
+      if (y >= rows.first && y <= rows.last && z >= slices.first && z <= slices.last)
+        PaintRow(y, z);
+    }
+  }
+
+  const std::array<double, 3> & m_Spacing;
+  const double m_R2, m_XScale;
+  const BallBox m_Box;
+  const std::size_t m_ZLow, m_ZHigh, m_YTile, m_ZTile;
+  const long m_YRounded, m_ZRounded;
+  const UnpaintedVoxels * m_Painted;
+  BallDistances & m_D;
+  F & m_F;
+  U::TileBall m_Ball;
+};
+
 /** Calls f(y, z, x0, x1) for each row y of voxels, in slices zFirst to zLast, whose centres from x0
  * to x1 lie in ball v, unless `painted` (may be null) knows them all painted already. It asks per
  * tile of rows and slices: first with the ball's span in the tile's row nearest the centre, which
  * holds the span of every other row there (rounding is monotone, so this holds in floating point
- * too), against the run common to the tile's rows; then, if that does not settle the tile, with
- * all its rows at once (UnpaintedVoxels::RowsThatMayNeedPainting); then row by row, for the rows
- * that leaves. The tests compare squared half-widths, without the square root. The order of the
- * rows does not matter: one ball paints one value. */
+ * too), against the run common to the tile's rows (for a ball spanning TilesAtOnceAtLeast blocks,
+ * a row of tiles at once: UnpaintedVoxels::TilesThatMayNeedRows); then, if that does not settle
+ * the tile, with all its rows at once (UnpaintedVoxels::RowsThatMayNeedPainting); then row by row,
+ * for the rows that leaves. The tests compare squared half-widths, without the square root. The
+ * order of the rows does not matter: one ball paints one value. */
 template<typename F>
 void ForEachBallRow(const VoronoiSkeleton & skeleton,
                     const VoxelGrid & grid,
@@ -103,124 +283,7 @@ void ForEachBallRow(const VoronoiSkeleton & skeleton,
                     BallDistances & d,
                     F && f)
 {
-  using U = UnpaintedVoxels;
-  const auto & spacing = grid.geometry.Spacing();
-  const double r = skeleton.radii[v], r2 = r * r, xScale = 1 / (spacing[0] * spacing[0]);
-  const BallBox box = BoxOfBall(skeleton, grid, v);
-  const auto & c = box.c;
-  const std::size_t zLow = std::max(box.low[2], zFirst), zHigh = std::min(box.high[2], zLast);
-  if (zLow > zHigh || box.low[1] > box.high[1])
-    return; // no row of the ball's reaches a voxel centre here
-  // The squared physical distances from the centre to row y and slice z, and the squared
-  // half-width in x of the ball's disc in row y of slice z (physical; negative outside the ball).
-  auto dy2 = [&](std::size_t y) { return (double(y) - c[1]) * spacing[1] * ((double(y) - c[1]) * spacing[1]); };
-  auto dz2 = [&](std::size_t z) { return (double(z) - c[2]) * spacing[2] * ((double(z) - c[2]) * spacing[2]); };
-  auto halfSquared = [&](std::size_t y, std::size_t z) { return r2 - dz2(z) - dy2(y); };
-  auto paintRow = [&](std::size_t y, std::size_t z)
-  {
-    const double rest = halfSquared(y, z);
-    if (rest < 0 || (painted && painted->KnownPainted(y, z, c[0], rest * xScale)))
-      return;
-    // The row's voxels inside the ball, from the half-width in x.
-    const double half = std::sqrt(rest) / spacing[0];
-    const double x0 = std::max(double(box.low[0]), std::ceil(c[0] - half));
-    const double x1 = std::min(double(box.high[0]), std::floor(c[0] + half));
-    if (x0 <= x1)
-      f(y, z, static_cast<std::uint32_t>(x0), static_cast<std::uint32_t>(x1));
-  };
-  // The distances to the rows and slices of every tile the box reaches, from its first tile's
-  // first row and slice, in voxels of x, for the tests of many rows or tiles at once: counted at
-  // the first such test (a small ball never needs one).
-  const std::size_t yTile = box.low[1] - box.low[1] % U::RowsPerBlock, zTile = zLow - zLow % U::SlicesPerTile;
-  U::TileBall ball{ c[0], r2 * xScale, -1, xScale };
-  auto countDistances = [&]
-  {
-    if (ball.largestDistance >= 0)
-      return;
-    d.dy2.resize(box.high[1] - yTile + U::RowsPerBlock);
-    d.dz2.resize(zHigh - zTile + U::SlicesPerTile);
-    for (std::size_t i = 0; i < d.dy2.size(); ++i)
-      d.dy2[i] = dy2(yTile + i) * xScale;
-    for (std::size_t j = 0; j < d.dz2.size(); ++j)
-      d.dz2[j] = dz2(zTile + j) * xScale;
-    ball.largestDistance =
-      *std::max_element(d.dy2.begin(), d.dy2.end()) + *std::max_element(d.dz2.begin(), d.dz2.end());
-  };
-  // A tile whose common run did not settle it: its rows all at once, then the rows that leaves,
-  // each on its own; or, if the ball has few rows there, each on its own at once.
-  auto settleTile = [&](const Stretch & rows, const Stretch & slices)
-  {
-    if (!painted || (rows.last - rows.first + 1) * (slices.last - slices.first + 1) < ScreenedRowsAtLeast)
-    {
-      for (std::size_t z = slices.first; z <= slices.last; ++z)
-        for (std::size_t y = rows.first; y <= rows.last; ++y)
-          paintRow(y, z);
-      return;
-    }
-    countDistances();
-    const std::size_t yt = rows.first - rows.first % U::RowsPerBlock,
-                      zt = slices.first - slices.first % U::SlicesPerTile;
-    const std::uint64_t unsettled =
-      painted->RowsThatMayNeedPainting(yt, zt, ball, d.dy2.data() + (yt - yTile), d.dz2.data() + (zt - zTile));
-    for (std::uint64_t left = unsettled; left != 0; left &= left - 1)
-    {
-      const auto k = static_cast<std::size_t>(__builtin_ctzll(left));
-      const std::size_t y = yt + k % U::RowsPerBlock, z = zt + k / U::RowsPerBlock;
-      if (y >= rows.first && y <= rows.last && z >= slices.first && z <= slices.last)
-        paintRow(y, z);
-    }
-  };
-  const long yRounded = std::lround(c[1]), zRounded = std::lround(c[2]);
-  const std::size_t blocks = (box.high[1] - yTile) / U::RowsPerBlock + 1;
-  const bool manyTiles = painted && blocks >= TilesAtOnceAtLeast;
-  if (manyTiles)
-  {
-    // The distance to each block's row nearest the centre, for the tests of a row of tiles.
-    countDistances();
-    d.nearestRow.resize(blocks);
-    for (std::size_t j = 0; j < blocks; ++j)
-    {
-      const Stretch rows =
-        StretchFrom(std::max(box.low[1], yTile + j * U::RowsPerBlock), box.high[1], U::RowsPerBlock, yRounded);
-      d.nearestRow[j] = d.dy2[rows.nearest - yTile];
-    }
-    d.nearest.resize(blocks);
-  }
-  for (std::size_t z0 = zLow; z0 <= zHigh;)
-  {
-    const Stretch slices = StretchFrom(z0, zHigh, U::SlicesPerTile, zRounded);
-    z0 = slices.last + 1;
-    if (manyTiles)
-    {
-      // The tiles of this row of tiles that their common runs leave, tested all at once.
-      const double toSlice = d.dz2[slices.nearest - zTile];
-      for (std::size_t j = 0; j < blocks; ++j)
-        d.nearest[j] = d.nearestRow[j] + toSlice;
-      for (std::size_t j0 = 0; j0 < blocks; j0 += 64)
-      {
-        const std::size_t count = std::min<std::size_t>(64, blocks - j0);
-        const std::uint64_t unsettled =
-          painted->TilesThatMayNeedRows(yTile + j0 * U::RowsPerBlock, slices.first, count, ball, d.nearest.data() + j0);
-        for (std::uint64_t left = unsettled; left != 0; left &= left - 1)
-        {
-          const auto j = j0 + static_cast<std::size_t>(__builtin_ctzll(left));
-          settleTile(
-            StretchFrom(std::max(box.low[1], yTile + j * U::RowsPerBlock), box.high[1], U::RowsPerBlock, yRounded),
-            slices);
-        }
-      }
-      continue;
-    }
-    for (std::size_t y0 = box.low[1]; y0 <= box.high[1];)
-    {
-      const Stretch rows = StretchFrom(y0, box.high[1], U::RowsPerBlock, yRounded);
-      y0 = rows.last + 1;
-      const double rest = halfSquared(rows.nearest, slices.nearest);
-      if (rest < 0 || (painted && painted->KnownPaintedTile(rows.first, slices.first, c[0], rest * xScale)))
-        continue;
-      settleTile(rows, slices);
-    }
-  }
+  BallTiles<std::remove_reference_t<F>>(skeleton, grid, v, zFirst, zLast, painted, d, f).Run();
 }
 
 /** Slices per unit of work when the raster runs on several threads: each unit visits every ball
