@@ -13,7 +13,6 @@
 #include <limits>
 #include <stdexcept>
 #include <thread>
-#include <type_traits>
 #include <vector>
 
 /** \file The rows of voxels that the skeleton's balls cover, ball by ball and slice by slice: what
@@ -86,7 +85,14 @@ struct BallDistances
   std::vector<double> nearestRow, nearest;
 };
 
-/** One ball's rows in slices zFirst to zLast, tile by tile, for ForEachBallRow (see there). */
+/** One ball v's rows, tile by tile: Run() calls f(y, z, x0, x1) for each row y of voxels, in
+ * slices zFirst to zLast, whose centres from x0 to x1 lie in ball v, unless `painted` (may be null)
+ * knows them all painted already. It asks per tile of rows and slices: first with the ball's span in the tile's row
+ * nearest the centre, which holds the span of every other row there (rounding is monotone, so this holds in floating
+ * point too), against the run common to the tile's rows (for a ball spanning TilesAtOnceAtLeast blocks, a row of tiles
+ * at once: UnpaintedVoxels::TilesThatMayNeedRows); then, if that does not settle the tile, with all its rows at once
+ * (UnpaintedVoxels::RowsThatMayNeedPainting); then row by row, for the rows that leaves. The tests compare squared
+ * half-widths, without the square root. The order of the rows does not matter: one ball paints one value. */
 template<typename F>
 class BallTiles
 {
@@ -264,28 +270,6 @@ private:
   U::TileBall m_Ball;
 };
 
-/** Calls f(y, z, x0, x1) for each row y of voxels, in slices zFirst to zLast, whose centres from x0
- * to x1 lie in ball v, unless `painted` (may be null) knows them all painted already. It asks per
- * tile of rows and slices: first with the ball's span in the tile's row nearest the centre, which
- * holds the span of every other row there (rounding is monotone, so this holds in floating point
- * too), against the run common to the tile's rows (for a ball spanning TilesAtOnceAtLeast blocks,
- * a row of tiles at once: UnpaintedVoxels::TilesThatMayNeedRows); then, if that does not settle
- * the tile, with all its rows at once (UnpaintedVoxels::RowsThatMayNeedPainting); then row by row,
- * for the rows that leaves. The tests compare squared half-widths, without the square root. The
- * order of the rows does not matter: one ball paints one value. */
-template<typename F>
-void ForEachBallRow(const VoronoiSkeleton & skeleton,
-                    const VoxelGrid & grid,
-                    std::uint32_t v,
-                    std::size_t zFirst,
-                    std::size_t zLast,
-                    const UnpaintedVoxels * painted,
-                    BallDistances & d,
-                    F && f)
-{
-  BallTiles<std::remove_reference_t<F>>(skeleton, grid, v, zFirst, zLast, painted, d, f).Run();
-}
-
 /** Slices per unit of work when the raster runs on several threads: each unit visits every ball
  * that reaches it (its box computed again), so the units should be few, but enough for the threads
  * to share them out (16 units on a 256^3 grid). */
@@ -385,15 +369,9 @@ void ForEachRowOfBalls(const VoronoiSkeleton & skeleton,
   {
     if (ball.zHigh < zFirst || ball.zLow > zLast)
       continue;
-    ForEachBallRow(skeleton,
-                   grid,
-                   ball.v,
-                   zFirst,
-                   zLast,
-                   unpainted,
-                   distances,
-                   [&](std::size_t y, std::size_t z, std::uint32_t x0, std::uint32_t x1)
-                   { paintRow(ball.v, y, z, Offset(grid, 0, y, z), x0, x1); });
+    auto paint = [&](std::size_t y, std::size_t z, std::uint32_t x0, std::uint32_t x1)
+    { paintRow(ball.v, y, z, Offset(grid, 0, y, z), x0, x1); };
+    BallTiles<decltype(paint)>(skeleton, grid, ball.v, zFirst, zLast, unpainted, distances, paint).Run();
   }
 }
 } // namespace dciso::ballrows
