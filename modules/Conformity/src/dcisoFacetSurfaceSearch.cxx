@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <deque>
 #include <numeric>
+#include <unordered_map>
 #include <utility>
 
 namespace dciso
@@ -86,6 +87,27 @@ public:
 
   std::size_t NodesLeft() const { return m_NodesLeft; }
 
+  /** The edges this search asked the triangulation about, in the order it asked them, and their
+   * answers (the problem's vertices w, as local ids, each edge's ended by -1). */
+  const std::vector<std::pair<int, int>> & Asked() const { return m_Asked; }
+  const std::vector<int> & Answers() const { return m_Ring; }
+
+  /** Asks the triangulation the edges `asked`, in order: true if it answers each as `answers` says
+   * (then a search would make the nodes it made), false at the first answer that differs. */
+  bool AnswersAsBefore(const std::vector<std::pair<int, int>> & asked, const std::vector<int> & answers)
+  {
+    for (const auto & [a, b] : asked)
+    {
+      const std::size_t start = FacetRing(a, b);
+      if (m_Ring.size() > answers.size() ||
+          !std::equal(m_Ring.begin() + std::ptrdiff_t(start), m_Ring.end(), answers.begin() + std::ptrdiff_t(start)))
+      {
+        return false;
+      }
+    }
+    return m_Valid && m_Ring.size() == answers.size();
+  }
+
   bool Run(std::vector<std::array<std::uint32_t, 3>> & triangles)
   {
     if (!m_Valid)
@@ -146,6 +168,7 @@ private:
     std::int64_t & start = m_RingStart[std::min(a, b) * m_N + std::max(a, b)];
     if (start < 0)
     {
+      m_Asked.emplace_back(a, b);
       start = static_cast<std::int64_t>(m_Ring.size());
       m_Delaunay.FacetsOnEdge(m_Problem.vertices[a], m_Problem.vertices[b], m_Thirds);
       const std::size_t first = m_Ring.size();
@@ -444,9 +467,10 @@ private:
   std::vector<int> m_Around;
   std::vector<std::int64_t> m_RingStart; // a * n + b, a < b: see FacetRing, -1 not asked
   std::vector<int> m_Ring;
-  std::vector<std::uint32_t> m_Thirds; // FacetsOnEdge's answer
-  std::vector<int> m_Preferred;        // sorted triples, sorted
-  int m_Discrepancies{ -1 };           // choices left that leave the preferred order (-1: no limit)
+  std::vector<std::pair<int, int>> m_Asked; // FacetRing's edges, in the order asked
+  std::vector<std::uint32_t> m_Thirds;      // FacetsOnEdge's answer
+  std::vector<int> m_Preferred;             // sorted triples, sorted
+  int m_Discrepancies{ -1 };                // choices left that leave the preferred order (-1: no limit)
   /** Half-edges that still need a triangle: unused boundary edges, and the twins of interior
    * half-edges used once. */
   std::vector<std::pair<int, int>> m_Open;
@@ -459,17 +483,125 @@ private:
 };
 } // namespace
 
+struct FacetSurfaceSearchMemo::Record
+{
+  FacetSurfaceProblem problem;
+  std::size_t nodeLimit{ 0 };
+  std::vector<std::pair<int, int>> asked;
+  std::vector<int> answers;
+  bool found{ false };
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::size_t nodes{ 0 };
+};
+
+namespace
+{
+bool SameProblem(const FacetSurfaceProblem & a, const FacetSurfaceProblem & b)
+{
+  return a.boundary == b.boundary && a.vertices == b.vertices && a.faces == b.faces && a.forbidden == b.forbidden &&
+         a.preferred == b.preferred && a.eulerCharacteristic == b.eulerCharacteristic;
+}
+
+std::uint64_t Key(const FacetSurfaceProblem & problem, std::size_t nodeLimit)
+{
+  std::uint64_t h = 1469598103934665603ull; // FNV-1a over the problem's numbers
+  const auto mix = [&](std::uint64_t x)
+  {
+    h ^= x;
+    h *= 1099511628211ull;
+  };
+  mix(nodeLimit);
+  mix(std::uint64_t(std::int64_t(problem.eulerCharacteristic)));
+  for (const std::uint32_t v : problem.vertices)
+    mix(v);
+  for (const auto & [u, v] : problem.boundary)
+    mix(std::uint64_t(u) << 32 | v);
+  for (const auto & [u, v] : problem.forbidden)
+    mix(std::uint64_t(u) << 32 | v);
+  for (const std::uint8_t f : problem.faces)
+    mix(f);
+  for (const auto & t : problem.preferred)
+    mix(std::uint64_t(t[0]) << 42 ^ std::uint64_t(t[1]) << 21 ^ t[2]);
+  return h;
+}
+} // namespace
+
+struct FacetSurfaceSearchMemo::Records
+{
+  std::unordered_map<std::uint64_t, Record> byKey;
+};
+
+FacetSurfaceSearchMemo::FacetSurfaceSearchMemo(std::size_t minimumNodes)
+  : m_Records(std::make_unique<Records>())
+  , m_MinimumNodes(minimumNodes)
+{
+}
+
+FacetSurfaceSearchMemo::~FacetSurfaceSearchMemo() = default;
+
+const FacetSurfaceSearchMemo::Record * FacetSurfaceSearchMemo::Find(const FacetSurfaceProblem & problem,
+                                                                    std::size_t nodeLimit) const
+{
+  const auto it = m_Records->byKey.find(Key(problem, nodeLimit));
+  return it != m_Records->byKey.end() && it->second.nodeLimit == nodeLimit && SameProblem(it->second.problem, problem)
+           ? &it->second
+           : nullptr;
+}
+
+void FacetSurfaceSearchMemo::Store(Record record)
+{
+  const FacetSurfaceProblem & p = record.problem;
+  const std::size_t bytes = sizeof(Record) + p.boundary.size() * sizeof(p.boundary[0]) +
+                            p.vertices.size() * (sizeof(p.vertices[0]) + 1) +
+                            p.forbidden.size() * sizeof(p.forbidden[0]) + p.preferred.size() * sizeof(p.preferred[0]) +
+                            record.asked.size() * sizeof(record.asked[0]) + record.answers.size() * sizeof(int) +
+                            record.triangles.size() * sizeof(record.triangles[0]);
+  if (m_Bytes + bytes > MaximumBytes)
+  {
+    m_Records->byKey.clear();
+    m_Bytes = 0;
+  }
+  m_Bytes += bytes; // a record it replaces stays counted until the memo starts again
+  const std::uint64_t key = Key(record.problem, record.nodeLimit);
+  m_Records->byKey[key] = std::move(record);
+}
+
 bool FindFacetSurface(const FacetSurfaceProblem & problem,
                       const FacetQuery & delaunay,
                       std::vector<std::array<std::uint32_t, 3>> & triangles,
                       std::size_t nodeLimit,
-                      std::size_t * nodesUsed)
+                      std::size_t * nodesUsed,
+                      FacetSurfaceSearchMemo * memo)
 {
+  const FacetSurfaceSearchMemo::Record * before = memo != nullptr ? memo->Find(problem, nodeLimit) : nullptr;
+  if (before != nullptr && Search(problem, delaunay, nodeLimit).AnswersAsBefore(before->asked, before->answers))
+  {
+    if (before->found)
+    {
+      triangles = before->triangles;
+    }
+    if (nodesUsed != nullptr)
+    {
+      *nodesUsed = before->nodes;
+    }
+    memo->CountReplay(before->nodes);
+    return before->found;
+  }
   Search search(problem, delaunay, nodeLimit);
   const bool found = search.Run(triangles);
+  const std::size_t nodes = nodeLimit - search.NodesLeft();
   if (nodesUsed != nullptr)
   {
-    *nodesUsed = nodeLimit - search.NodesLeft();
+    *nodesUsed = nodes;
+  }
+  if (memo != nullptr && nodes >= memo->RecordedFrom())
+  {
+    FacetSurfaceSearchMemo::Record record{ problem, nodeLimit, search.Asked(), search.Answers(), found, {}, nodes };
+    if (found)
+    {
+      record.triangles = triangles;
+    }
+    memo->Store(std::move(record));
   }
   return found;
 }

@@ -110,6 +110,17 @@ public:
   /** See SteinerRefinementOutcome. */
   std::uint64_t cornerRingRepairs{ 0 }, mergesWithNewPoints{ 0 };
 
+  /** FindFacetSurface, through the refinement's memo of large searches (the same outcomes). */
+  bool FindSurface(const FacetSurfaceProblem & problem,
+                   const FacetQuery & facets,
+                   std::vector<Triangle> & found,
+                   std::size_t nodeLimit = DefaultSearchNodeLimit,
+                   std::size_t * nodesUsed = nullptr)
+  {
+    return FindFacetSurface(problem, facets, found, nodeLimit, nodesUsed, &m_SearchMemo);
+  }
+  const FacetSurfaceSearchMemo & SearchMemo() const { return m_SearchMemo; }
+
   /** Loop i, held from now on. */
   LoopState & Loop(std::size_t i)
   {
@@ -615,6 +626,7 @@ private:
   std::unordered_map<std::uint32_t, LoopState> m_Held;
   std::unordered_map<std::uint32_t, std::uint32_t> m_AbsorbedInto;
   std::vector<std::uint32_t> m_Removed;
+  FacetSurfaceSearchMemo m_SearchMemo;
 };
 } // namespace dciso
 

@@ -24,7 +24,7 @@ bool Refinement::MergeWithNeighbours(std::size_t i, std::size_t maximumVertices,
       return false;
     }
     std::vector<Triangle> found;
-    bool ok = FindFacetSurface(problem, m_Delaunay, found, nodeLimit);
+    bool ok = FindSurface(problem, m_Delaunay, found, nodeLimit);
     if (!ok && !inner.empty())
     {
       FacetSurfaceProblem without = problem;
@@ -38,7 +38,7 @@ bool Refinement::MergeWithNeighbours(std::size_t i, std::size_t maximumVertices,
       {
         m_Delaunay.Remove(v);
       }
-      ok = FindFacetSurface(without, m_Delaunay, found, nodeLimit);
+      ok = FindSurface(without, m_Delaunay, found, nodeLimit);
       if (ok)
       {
         m_Removed.insert(m_Removed.end(), inner.begin(), inner.end());
@@ -128,7 +128,7 @@ bool Refinement::MergeWithPoints(std::vector<std::uint32_t> & region,
     {
       problem.vertices.insert(problem.vertices.end(), ids.begin(), ids.end());
       problem.faces.resize(problem.vertices.size(), 0);
-      if (FindFacetSurface(problem, m_Delaunay, found, nodeLimit))
+      if (FindSurface(problem, m_Delaunay, found, nodeLimit))
       {
         region = grown;
         return true;

@@ -26,7 +26,7 @@ bool Refinement::Repair(std::size_t i)
   {
     return true;
   }
-  if (loop.tube && FindFacetSurface(st.problem, m_Delaunay, st.found))
+  if (loop.tube && FindSurface(st.problem, m_Delaunay, st.found))
   {
     loop.triangles = st.found;
     return true;
@@ -146,7 +146,7 @@ bool Refinement::TryRepairPoints(RepairState & st, const std::vector<Point> & po
     const std::size_t perTry =
       points.size() > 8 ? RefinementLimits::NodesPerRingStackTry : RefinementLimits::NodesPerPointTry;
     const bool surface =
-      st.budget > 0 && FindFacetSurface(withPoints, facets, st.found, std::min(st.budget, perTry), &nodes);
+      st.budget > 0 && FindSurface(withPoints, facets, st.found, std::min(st.budget, perTry), &nodes);
     st.budget -= std::min(st.budget, nodes);
     st.surfaces += surface ? 1 : 0;
     if (onTrial && !surface)
@@ -241,7 +241,7 @@ bool Refinement::Mendable(const std::vector<std::uint32_t> & ids,
       FacetSurfaceProblem problem = BoundaryProblem(copy);
       problem.vertices.insert(problem.vertices.end(), copy.interior.begin(), copy.interior.end());
       problem.faces.resize(problem.vertices.size(), 0);
-      if (!copy.Local() || !FindFacetSurface(problem, m_Delaunay, found))
+      if (!copy.Local() || !FindSurface(problem, m_Delaunay, found))
       {
         unmended.push_back(j);
         continue;

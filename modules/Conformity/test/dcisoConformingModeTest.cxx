@@ -362,3 +362,133 @@ TEST(ConformingMode, SubdividesAgainAcrossFlatNeighboursWhereEdgeSplitsLeftNeedl
   const Surface conforming = ExpectConformingNoise(16, ConnectednessPair::Pair6_26, 32, { 0.7, 1.0, 1.6 });
   EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
 }
+
+namespace
+{
+/** A triangulation stand-in for the search: every triangle of vertices 0 to n - 1 is a facet,
+ * except those listed (as sorted triples). */
+class AllTrianglesBut final : public dciso::FacetQuery
+{
+public:
+  AllTrianglesBut(std::uint32_t n, std::vector<std::array<std::uint32_t, 3>> missing)
+    : m_N(n)
+    , m_Missing(std::move(missing))
+  {
+  }
+  bool IsFacet(std::uint32_t a, std::uint32_t b, std::uint32_t c) const override
+  {
+    std::array<std::uint32_t, 3> t{ a, b, c };
+    std::sort(t.begin(), t.end());
+    return t[0] != t[1] && t[1] != t[2] && t[2] < m_N &&
+           std::find(m_Missing.begin(), m_Missing.end(), t) == m_Missing.end();
+  }
+  void FacetsOnEdge(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t> & out) const override
+  {
+    out.clear();
+    for (std::uint32_t w = 0; w < m_N; ++w)
+    {
+      if (IsFacet(a, b, w))
+      {
+        out.push_back(w);
+      }
+    }
+  }
+
+private:
+  std::uint32_t m_N;
+  std::vector<std::array<std::uint32_t, 3>> m_Missing;
+};
+
+/** A hexagon with three points inside, all triangles among them facets but `missing`. */
+dciso::FacetSurfaceProblem HexagonWithThreeInside()
+{
+  dciso::FacetSurfaceProblem problem;
+  for (std::uint32_t k = 0; k < 6; ++k)
+  {
+    problem.boundary.emplace_back(k, (k + 1) % 6);
+  }
+  problem.vertices = { 0, 1, 2, 3, 4, 5, 6, 7, 8 };
+  problem.faces.assign(9, 0);
+  return problem;
+}
+} // namespace
+
+TEST(FacetSurfaceSearch, GivesARecordedSearchAgainOnlyWhileTheTriangulationAnswersAsBefore)
+{
+  // No surface has Euler characteristic 3: the search makes its whole node limit.
+  dciso::FacetSurfaceProblem problem = HexagonWithThreeInside();
+  problem.eulerCharacteristic = 3;
+  const std::size_t limit = 4 * dciso::FacetSurfaceSearchMemo::MinimumNodes;
+  const AllTrianglesBut all(9, {});
+  dciso::FacetSurfaceSearchMemo memo;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::size_t nodes = 0;
+  EXPECT_FALSE(dciso::FindFacetSurface(problem, all, triangles, limit, &nodes, &memo));
+  EXPECT_EQ(nodes, limit);
+  EXPECT_EQ(memo.Replays(), 0u);
+  // The same search again: given from the memo, with the same outcome and node count.
+  nodes = 0;
+  EXPECT_FALSE(dciso::FindFacetSurface(problem, all, triangles, limit, &nodes, &memo));
+  EXPECT_EQ(nodes, limit);
+  EXPECT_EQ(memo.Replays(), 1u);
+  EXPECT_EQ(memo.NodesSaved(), limit);
+  // Another limit is another search.
+  EXPECT_FALSE(dciso::FindFacetSurface(problem, all, triangles, limit + 1, &nodes, &memo));
+  EXPECT_EQ(memo.Replays(), 1u);
+  // The same problem where boundary edge (0, 1) has no facet: the search ends at its first node,
+  // not after the recorded search's limit.
+  const AllTrianglesBut noFacetOnTheFirstEdge(
+    9, { { 0, 1, 2 }, { 0, 1, 3 }, { 0, 1, 4 }, { 0, 1, 5 }, { 0, 1, 6 }, { 0, 1, 7 }, { 0, 1, 8 } });
+  EXPECT_FALSE(dciso::FindFacetSurface(problem, noFacetOnTheFirstEdge, triangles, limit, &nodes, &memo));
+  EXPECT_EQ(nodes, 1u);
+  EXPECT_EQ(memo.Replays(), 1u);
+}
+
+TEST(FacetSurfaceSearch, GivesARecordedSurfaceAgainAndSearchesAgainWhereAFacetItUsedIsGone)
+{
+  // A disk over the hexagon and the three points inside, with few facets: found after a few
+  // hundred nodes (a memo that records searches of any size).
+  const dciso::FacetSurfaceProblem problem = HexagonWithThreeInside();
+  const std::vector<std::array<std::uint32_t, 3>> facets{
+    { 0, 1, 3 }, { 0, 1, 6 }, { 0, 1, 8 }, { 0, 2, 7 }, { 0, 2, 8 }, { 0, 3, 5 }, { 0, 4, 8 }, { 0, 5, 8 }, { 0, 6, 8 },
+    { 0, 7, 8 }, { 1, 2, 5 }, { 1, 2, 7 }, { 1, 3, 4 }, { 1, 3, 6 }, { 1, 3, 7 }, { 1, 3, 8 }, { 1, 4, 5 }, { 1, 4, 8 },
+    { 1, 5, 6 }, { 1, 5, 7 }, { 1, 6, 8 }, { 2, 3, 6 }, { 2, 3, 7 }, { 2, 3, 8 }, { 2, 4, 5 }, { 2, 4, 6 }, { 2, 5, 6 },
+    { 2, 5, 7 }, { 2, 5, 8 }, { 2, 6, 7 }, { 2, 6, 8 }, { 2, 7, 8 }, { 3, 4, 5 }, { 3, 4, 7 }, { 3, 4, 8 }, { 3, 5, 6 },
+    { 3, 6, 8 }, { 3, 7, 8 }, { 4, 5, 6 }, { 4, 5, 8 }, { 5, 6, 7 }, { 5, 6, 8 }, { 6, 7, 8 }
+  };
+  std::vector<std::array<std::uint32_t, 3>> missing;
+  for (std::uint32_t a = 0; a < 9; ++a)
+    for (std::uint32_t b = a + 1; b < 9; ++b)
+      for (std::uint32_t c = b + 1; c < 9; ++c)
+        if (std::find(facets.begin(), facets.end(), std::array<std::uint32_t, 3>{ a, b, c }) == facets.end())
+          missing.push_back({ a, b, c });
+  const AllTrianglesBut some(9, missing);
+  const std::size_t limit = 100000;
+  std::vector<std::array<std::uint32_t, 3>> fresh, first, again;
+  std::size_t freshNodes = 0, nodes = 0;
+  ASSERT_TRUE(dciso::FindFacetSurface(problem, some, fresh, limit, &freshNodes));
+  ASSERT_GT(freshNodes, 100u);
+  dciso::FacetSurfaceSearchMemo memo(1);
+  ASSERT_TRUE(dciso::FindFacetSurface(problem, some, first, limit, &nodes, &memo));
+  EXPECT_EQ(first, fresh);
+  EXPECT_EQ(nodes, freshNodes);
+  EXPECT_EQ(memo.Replays(), 0u);
+  ASSERT_TRUE(dciso::FindFacetSurface(problem, some, again, limit, &nodes, &memo));
+  EXPECT_EQ(again, fresh);
+  EXPECT_EQ(nodes, freshNodes);
+  EXPECT_EQ(memo.Replays(), 1u);
+  // Without one of the surface's facets, the search runs again and finds what a search without a
+  // memo finds (another surface, or none).
+  std::array<std::uint32_t, 3> used = fresh.front();
+  std::sort(used.begin(), used.end());
+  missing.push_back(used);
+  const AllTrianglesBut fewer(9, missing);
+  std::vector<std::array<std::uint32_t, 3>> without, withMemo;
+  std::size_t withoutNodes = 0;
+  const bool found = dciso::FindFacetSurface(problem, fewer, without, limit, &withoutNodes);
+  EXPECT_EQ(dciso::FindFacetSurface(problem, fewer, withMemo, limit, &nodes, &memo), found);
+  EXPECT_EQ(withMemo, without);
+  EXPECT_EQ(nodes, withoutNodes);
+  EXPECT_NE(nodes, freshNodes);
+  EXPECT_EQ(memo.Replays(), 1u);
+}
