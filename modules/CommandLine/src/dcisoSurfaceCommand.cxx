@@ -1,6 +1,7 @@
 #include "dcisoArguments.h"
 #include "dcisoAtomicOutput.h"
 #include "dcisoCommands.h"
+#include "dcisoCrossingTriangles.h"
 #include "dcisoDelaunayTriangulation.h"
 #include "dcisoSurfaceStage.h"
 #include "dcisoDigitalTopology.h"
@@ -30,12 +31,32 @@ Arguments MakeArguments()
     "surface", SurfaceOptions({ { "-o", "MESH", "output mesh: .vtp .vtu .vtk .obj .ply .stl .off" } }), { "IMAGE" });
 }
 
-/** The Delaunay conformity of the file as written, and what it was measured on. */
+/** The Delaunay conformity of the file as written, and what it was measured on; and the pairs of
+ * triangles that cross, on the surface's doubles. */
 struct WrittenConformity
 {
   dciso::DelaunayConformity conformity;
   std::string measuredOn;
+  std::size_t crossingPairs{ 0 };
 };
+
+/** The pairs of triangles that cross each other. None if every triangle is a facet of `delaunay`
+ * (the triangulation of these points): two facets of one triangulation never cross. Else the
+ * triangles that are not facets are the suspects, each tested against the triangles near it. */
+std::size_t CrossingPairs(const dciso::DelaunayTriangulation & delaunay,
+                          const std::vector<double> & points,
+                          const std::vector<std::uint32_t> & triangles)
+{
+  std::vector<std::uint32_t> suspects;
+  for (std::size_t t = 0; t < triangles.size() / 3; ++t)
+  {
+    if (!delaunay.IsFacet(triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]))
+    {
+      suspects.push_back(static_cast<std::uint32_t>(t));
+    }
+  }
+  return dciso::CountCrossingTrianglePairs(points, triangles, suspects);
+}
 
 /** Does the triangulation hold, as its vertex i, exactly the doubles of point i? */
 bool HoldsThePoints(const dciso::DelaunayTriangulation & delaunay, const std::vector<double> & points)
@@ -105,18 +126,31 @@ WrittenConformity MeasureWrittenConformity(const dciso::DelaunayTriangulation * 
                                            const std::vector<std::uint32_t> & triangles,
                                            const std::string & extension)
 {
+  WrittenConformity written;
+  // The triangulation of the doubles: the filter's if it holds them, else a fresh one.
+  const bool filters = delaunay != nullptr && HoldsThePoints(*delaunay, points);
+  std::shared_ptr<const dciso::DelaunayTriangulation> fresh;
+  if (!filters)
+  {
+    fresh = dciso::DelaunayTriangulation::Build(points.data(), points.size() / 3, true);
+  }
+  const dciso::DelaunayTriangulation & ofTheDoubles = filters ? *delaunay : *fresh;
+  const dciso::DelaunayConformity onTheDoubles = dciso::MeasureDelaunayConformity(ofTheDoubles, triangles);
+  written.crossingPairs =
+    onTheDoubles.facets == onTheDoubles.triangles ? 0 : CrossingPairs(ofTheDoubles, points, triangles);
   if (extension == ".stl")
   {
-    return { ConformityAfterRoundingToFloat(points, triangles),
-             "written coordinates rounded to float (.stl stores float), a fresh Delaunay triangulation" };
+    written.conformity = ConformityAfterRoundingToFloat(points, triangles);
+    written.measuredOn = "written coordinates rounded to float (.stl stores float), a fresh Delaunay triangulation";
   }
-  if (delaunay != nullptr && HoldsThePoints(*delaunay, points))
+  else
   {
-    return { dciso::MeasureDelaunayConformity(*delaunay, triangles),
-             "written coordinates, double (the filter's Delaunay triangulation holds exactly these points)" };
+    written.conformity = onTheDoubles;
+    written.measuredOn =
+      filters ? "written coordinates, double (the filter's Delaunay triangulation holds exactly these points)"
+              : "written coordinates, double, a fresh Delaunay triangulation";
   }
-  return { dciso::MeasureDelaunayConformity(points, triangles),
-           "written coordinates, double, a fresh Delaunay triangulation" };
+  return written;
 }
 
 } // namespace
@@ -140,22 +174,24 @@ int RunSurface(const std::vector<std::string> & argv)
   const auto * mesh = stage.mesh.GetPointer();
   const SurfaceCounts & counts = stage.counts;
   const bool conforming = stage.mode == dciso::TriangulationMode::Conforming;
-  if (conforming && counts.nonConformingLoops > 0)
-  {
-    std::cerr << "dciso surface: warning: " << counts.nonConformingLoops
-              << " loop(s) kept triangles that are not Delaunay facets ("
-              << mesh->GetNumberOfCells() - counts.delaunayFacets << " of " << mesh->GetNumberOfCells()
-              << " triangles); the surface is still a closed oriented manifold, but near those loops it may"
-                 " cross itself, and the volume and skeleton stages will refuse it\n";
-  }
   auto start = std::chrono::steady_clock::now();
   const auto [points, triangles] = dciso::ToArrays(mesh);
   const auto report = dciso::AnalyzeSurfaceMesh(points, triangles);
   const auto & size = stage.grid.size;
   const long long digital = dciso::DigitalEulerCharacteristic(stage.inner, { size[0], size[1], size[2] }, stage.pair);
-  const auto [conformity, measuredOn] =
+  const auto [conformity, measuredOn, crossingPairs] =
     MeasureWrittenConformity(stage.delaunay.get(), points, triangles, dciso::LowerCaseExtension(output));
   const double analysisSeconds = SecondsSince(start);
+  if (conforming && counts.nonConformingLoops > 0)
+  {
+    std::cerr << "dciso surface: warning: " << counts.nonConformingLoops
+              << " loop(s) kept triangles that are not Delaunay facets ("
+              << mesh->GetNumberOfCells() - counts.delaunayFacets << " of " << mesh->GetNumberOfCells()
+              << " triangles); the surface is still a closed oriented manifold, but "
+              << (crossingPairs > 0 ? std::to_string(crossingPairs) + " pair(s) of its triangles cross each other"
+                                    : std::string("none of its triangles cross each other"))
+              << ", and the volume and skeleton stages will refuse it\n";
+  }
   if (dciso::LowerCaseExtension(output) == ".stl" && conformity.facets < conformity.triangles)
   {
     std::cerr << "dciso surface: warning: .stl stores float coordinates; after that rounding "
@@ -172,7 +208,11 @@ int RunSurface(const std::vector<std::string> & argv)
             << report.eulerCharacteristic << " (" << report.Summary() << "; digital topology predicts " << 2 * digital
             << "); Delaunay facets " << conformity.facets << " of " << conformity.triangles << " ("
             << 100.0 * conformity.FacetShare() << " %)"
-            << (conforming ? ", Steiner points " + std::to_string(counts.steinerPoints) : std::string()) << "\n";
+            << (conforming ? ", Steiner points " + std::to_string(counts.steinerPoints) : std::string())
+            << (conformity.facets < conformity.triangles
+                  ? "; pairs of triangles that cross: " + std::to_string(crossingPairs)
+                  : std::string())
+            << "\n";
   if (args.Has("--report"))
   {
     nlohmann::json j;
@@ -194,6 +234,7 @@ int RunSurface(const std::vector<std::string> & argv)
     j["delaunay_measured_on"] = measuredOn;
     j["delaunay_edges"] = conformity.delaunayEdges;
     j["delaunay_edge_share"] = conformity.EdgeShare();
+    j["crossing_triangle_pairs"] = crossingPairs;
     j["timings_s"] = { { "read", stage.log.Seconds("read") },
                        { "surface", stage.log.Seconds("surface") },
                        { "conforming_within_surface", counts.conformingSeconds },

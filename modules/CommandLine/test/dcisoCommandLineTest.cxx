@@ -98,7 +98,8 @@ TEST(CommandLine, SurfaceWritesAMeshAndAReport)
   EXPECT_EQ(report["delaunay_facets"], report["triangles"]);
   EXPECT_DOUBLE_EQ(report["delaunay_facet_share"].get<double>(), 1.0);
   EXPECT_EQ(report["non_conforming_loops"], 0);
-  EXPECT_EQ(report["merged_patches"], 0); // the last resort is for thin noise tubes, not a torus
+  EXPECT_EQ(report["crossing_triangle_pairs"], 0); // facets of one triangulation never cross
+  EXPECT_EQ(report["merged_patches"], 0);          // the last resort is for thin noise tubes, not a torus
   EXPECT_EQ(report["subdivided_patches"], 0);
   // More work units than cores: the same surface, and nothing on stderr (TBB warns when asked for
   // more threads than it may run).

@@ -1,3 +1,4 @@
+#include "dcisoCrossingTriangles.h"
 #include "dcisoDelaunayTriangulation.h"
 
 #include <gtest/gtest.h>
@@ -476,4 +477,65 @@ TEST(DelaunayTriangulation, TakingBackTheLatestInsertionsGivesTheTriangulationBa
     more.insert(more.end(), c.begin(), c.end());
     ExpectSameTriangulation(*dt, *dciso::DelaunayTriangulation::Build(more.data(), n + 1));
   }
+}
+
+namespace
+{
+std::vector<std::uint32_t> AllOf(const std::vector<std::uint32_t> & triangles)
+{
+  std::vector<std::uint32_t> all(triangles.size() / 3);
+  for (std::uint32_t t = 0; t < all.size(); ++t)
+  {
+    all[t] = t;
+  }
+  return all;
+}
+} // namespace
+
+TEST(CrossingTriangles, CountsPairsThatMeetBeyondWhatTheyShare)
+{
+  // Points: a triangle in z = 0, and others placed against it.
+  const std::vector<double> points{
+    0,   0,   0,  // 0
+    4,   0,   0,  // 1
+    0,   4,   0,  // 2
+    1,   1,   -1, // 3: below the first triangle
+    1,   1,   1,  // 4: above it
+    1.5, 0.5, 1,  // 5
+    3,   3,   0,  // 6: in its plane, beyond edge (1, 2)
+    1,   0.5, 0,  // 7: in its plane, inside it
+    -1,  -1,  5,  // 8: far above
+  };
+  const auto pairs = [&](std::vector<std::uint32_t> triangles, std::vector<std::uint32_t> suspects)
+  { return dciso::CountCrossingTrianglePairs(points, triangles, suspects); };
+  // No common vertex: (3, 4, 5) pierces (0, 1, 2); (4, 5, 8) stays above it.
+  EXPECT_EQ(pairs({ 0, 1, 2, 3, 4, 5 }, { 1 }), 1u);
+  EXPECT_EQ(pairs({ 0, 1, 2, 4, 5, 8 }, { 1 }), 0u);
+  // One common vertex (0): (0, 3, 4) crosses the plane through the triangle's inside; (0, 4, 8)
+  // leaves it at 0 only; (0, 7, 4) lies in part inside it.
+  EXPECT_EQ(pairs({ 0, 1, 2, 0, 3, 4 }, { 1 }), 1u);
+  EXPECT_EQ(pairs({ 0, 1, 2, 0, 4, 8 }, { 1 }), 0u);
+  EXPECT_EQ(pairs({ 0, 1, 2, 0, 7, 4 }, { 1 }), 1u);
+  // A common edge (1, 2): (2, 1, 6) in the same plane on the other side is a flat fold of the
+  // surface, fine; (2, 1, 7) folds back onto the triangle; (2, 1, 4) bends away.
+  EXPECT_EQ(pairs({ 0, 1, 2, 2, 1, 6 }, { 1 }), 0u);
+  EXPECT_EQ(pairs({ 0, 1, 2, 2, 1, 7 }, { 1 }), 1u);
+  EXPECT_EQ(pairs({ 0, 1, 2, 2, 1, 4 }, { 1 }), 0u);
+  // Only pairs with a suspect are looked at, and a pair of suspects counts once.
+  EXPECT_EQ(pairs({ 0, 1, 2, 3, 4, 5 }, {}), 0u);
+  EXPECT_EQ(pairs({ 0, 1, 2, 3, 4, 5 }, { 0, 1 }), 1u);
+  EXPECT_EQ(pairs({ 0, 1, 2, 3, 4, 5, 0, 3, 4 }, { 0, 1, 2 }), 2u);
+}
+
+TEST(CrossingTriangles, FindsNoneOnAClosedSurfaceAndTheOneFaceASpikePierces)
+{
+  // An octahedron: eight triangles meeting only in their vertices and edges.
+  std::vector<double> points{ 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1 };
+  std::vector<std::uint32_t> triangles{ 0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5 };
+  EXPECT_EQ(dciso::CountCrossingTrianglePairs(points, triangles, AllOf(triangles)), 0u);
+  // A spike from inside to outside through the centre of face (0, 2, 4), x + y + z = 1.
+  points.insert(points.end(), { 0.2, 0.2, 0.2, 0.6, 0.6, 0.6, 0.7, 0.3, 0.3 });
+  triangles.insert(triangles.end(), { 6, 7, 8 });
+  EXPECT_EQ(dciso::CountCrossingTrianglePairs(points, triangles, { 8 }), 1u);
+  EXPECT_EQ(dciso::CountCrossingTrianglePairs(points, triangles, AllOf(triangles)), 1u);
 }
