@@ -40,24 +40,6 @@ struct WrittenConformity
   std::size_t crossingPairs{ 0 };
 };
 
-/** The pairs of triangles that cross each other. None if every triangle is a facet of `delaunay`
- * (the triangulation of these points): two facets of one triangulation never cross. Else the
- * triangles that are not facets are the suspects, each tested against the triangles near it. */
-std::size_t CrossingPairs(const dciso::DelaunayTriangulation & delaunay,
-                          const std::vector<double> & points,
-                          const std::vector<std::uint32_t> & triangles)
-{
-  std::vector<std::uint32_t> suspects;
-  for (std::size_t t = 0; t < triangles.size() / 3; ++t)
-  {
-    if (!delaunay.IsFacet(triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]))
-    {
-      suspects.push_back(static_cast<std::uint32_t>(t));
-    }
-  }
-  return dciso::CountCrossingTrianglePairs(points, triangles, suspects);
-}
-
 /** Does the triangulation hold, as its vertex i, exactly the doubles of point i? */
 bool HoldsThePoints(const dciso::DelaunayTriangulation & delaunay, const std::vector<double> & points)
 {
@@ -135,9 +117,11 @@ WrittenConformity MeasureWrittenConformity(const dciso::DelaunayTriangulation * 
     fresh = dciso::DelaunayTriangulation::Build(points.data(), points.size() / 3, true);
   }
   const dciso::DelaunayTriangulation & ofTheDoubles = filters ? *delaunay : *fresh;
-  const dciso::DelaunayConformity onTheDoubles = dciso::MeasureDelaunayConformity(ofTheDoubles, triangles);
-  written.crossingPairs =
-    onTheDoubles.facets == onTheDoubles.triangles ? 0 : CrossingPairs(ofTheDoubles, points, triangles);
+  // Two facets of one triangulation never cross: the triangles that are not facets are the only
+  // ones that may (none where all are facets), each tested against the triangles near it.
+  std::vector<std::uint32_t> nonFacets;
+  const dciso::DelaunayConformity onTheDoubles = dciso::MeasureDelaunayConformity(ofTheDoubles, triangles, &nonFacets);
+  written.crossingPairs = dciso::CountCrossingTrianglePairs(points, triangles, nonFacets);
   if (extension == ".stl")
   {
     written.conformity = ConformityAfterRoundingToFloat(points, triangles);

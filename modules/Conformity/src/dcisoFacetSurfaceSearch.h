@@ -94,6 +94,13 @@ public:
   std::size_t Replays() const { return m_Replays; }
   std::size_t NodesSaved() const { return m_NodesSaved; }
 
+private:
+  friend bool FindFacetSurface(const FacetSurfaceProblem &,
+                               const FacetQuery &,
+                               std::vector<std::array<std::uint32_t, 3>> &,
+                               std::size_t,
+                               std::size_t *,
+                               FacetSurfaceSearchMemo *);
   struct Record;
   /** The record of this problem and limit, or null. */
   const Record * Find(const FacetSurfaceProblem & problem, std::size_t nodeLimit) const;
@@ -104,7 +111,6 @@ public:
     m_NodesSaved += nodes;
   }
 
-private:
   struct Records;
   std::unique_ptr<Records> m_Records;
   std::size_t m_MinimumNodes, m_Bytes{ 0 };

@@ -159,12 +159,14 @@ private:
 };
 
 /** Share of the triangles (three vertex ids each) that are facets, and of their edges that are
- * edges, of `delaunay`. */
+ * edges, of `delaunay`. With `nonFacets`, also the triangles (indices, in order) that are not. */
 DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
                                              const std::uint32_t * triangles,
-                                             std::size_t numberOfTriangles);
+                                             std::size_t numberOfTriangles,
+                                             std::vector<std::uint32_t> * nonFacets = nullptr);
 DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
-                                             const std::vector<std::uint32_t> & triangles);
+                                             const std::vector<std::uint32_t> & triangles,
+                                             std::vector<std::uint32_t> * nonFacets = nullptr);
 
 /** Facets only (no edge check): the hot path of the conforming mode. With `inIndexedExtent`, the
  * caller knows that every triangle fits in the index's extent (IsFacetInIndexedExtent). */

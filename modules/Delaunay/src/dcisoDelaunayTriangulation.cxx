@@ -365,14 +365,16 @@ bool DelaunayTriangulation::IsFacetInIndexedExtent(std::uint32_t a, std::uint32_
 }
 
 DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
-                                             const std::vector<std::uint32_t> & triangles)
+                                             const std::vector<std::uint32_t> & triangles,
+                                             std::vector<std::uint32_t> * nonFacets)
 {
-  return MeasureDelaunayConformity(delaunay, triangles.data(), triangles.size() / 3);
+  return MeasureDelaunayConformity(delaunay, triangles.data(), triangles.size() / 3, nonFacets);
 }
 
 DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delaunay,
                                              const std::uint32_t * triangles,
-                                             std::size_t numberOfTriangles)
+                                             std::size_t numberOfTriangles,
+                                             std::vector<std::uint32_t> * nonFacets)
 {
   DelaunayConformity c;
   c.triangles = numberOfTriangles;
@@ -387,6 +389,17 @@ DelaunayConformity MeasureDelaunayConformity(const DelaunayTriangulation & delau
                       }
                     });
   c.facets = std::size_t(std::count(facet.begin(), facet.end(), char(1)));
+  if (nonFacets != nullptr)
+  {
+    nonFacets->clear();
+    for (std::size_t t = 0; t < numberOfTriangles; ++t)
+    {
+      if (!facet[t])
+      {
+        nonFacets->push_back(static_cast<std::uint32_t>(t));
+      }
+    }
+  }
   // Each edge {a, b} (a < b) listed at a, with a flag: is it a side of a facet (then it is a
   // Delaunay edge, with no question to CGAL)? A counting sort by a, then small sorts.
   std::uint32_t numberOfVertices = 0;
