@@ -399,7 +399,8 @@ private:
   std::vector<std::array<std::uint32_t, 3>> m_Missing;
 };
 
-/** A hexagon with three points inside, all triangles among them facets but `missing`. */
+/** The disk problem of a hexagon (boundary 0 to 5) with three points inside (6, 7, 8); which of their
+ * triangles are facets is the stand-in triangulation's to say. */
 dciso::FacetSurfaceProblem HexagonWithThreeInside()
 {
   dciso::FacetSurfaceProblem problem;
