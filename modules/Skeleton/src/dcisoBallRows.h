@@ -87,12 +87,14 @@ struct BallDistances
 
 /** One ball v's rows, tile by tile: Run() calls f(y, z, x0, x1) for each row y of voxels, in
  * slices zFirst to zLast, whose centres from x0 to x1 lie in ball v, unless `painted` (may be null)
- * knows them all painted already. It asks per tile of rows and slices: first with the ball's span in the tile's row
- * nearest the centre, which holds the span of every other row there (rounding is monotone, so this holds in floating
- * point too), against the run common to the tile's rows (for a ball spanning TilesAtOnceAtLeast blocks, a row of tiles
- * at once: UnpaintedVoxels::TilesThatMayNeedRows); then, if that does not settle the tile, with all its rows at once
- * (UnpaintedVoxels::RowsThatMayNeedPainting); then row by row, for the rows that leaves. The tests compare squared
- * half-widths, without the square root. The order of the rows does not matter: one ball paints one value. */
+ * knows them all painted already. It asks per tile of rows and slices: first with the ball's span
+ * in the tile's row nearest the centre, which holds the span of every other row there (rounding is
+ * monotone, so this holds in floating point too), against the run common to the tile's rows (for
+ * a ball spanning TilesAtOnceAtLeast blocks, a row of tiles at once:
+ * UnpaintedVoxels::TilesThatMayNeedRows); then, if that does not settle the tile, with all its
+ * rows at once (UnpaintedVoxels::RowsThatMayNeedPainting); then row by row, for the rows that
+ * leaves. The tests compare squared half-widths, without the square root. The order of the rows
+ * does not matter: one ball paints one value. */
 template<typename F>
 class BallTiles
 {

@@ -11,9 +11,10 @@
 #include <limits>
 #include <vector>
 
-/** RowsThatMayNeedPainting is built twice on x86-64 with glibc, for AVX2 (eight floats to an
- * instruction) and for the baseline (four, SSE2), and the loader picks one for the processor it
- * runs on (an ifunc). Elsewhere (ARM's NEON has four lanes as its baseline) it is built once. */
+/** The tests of many rows or tiles at once (RowsThatMayNeedPainting, TilesThatMayNeedRows) are
+ * built twice on x86-64 with glibc, for AVX2 (eight floats to an instruction) and for the baseline
+ * (four, SSE2), and the loader picks one for the processor it runs on (an ifunc). Elsewhere (ARM's
+ * NEON has four lanes as its baseline) they are built once. */
 #if defined(__x86_64__) && defined(__GLIBC__) && (defined(__GNUC__) || defined(__clang__))
 #define DCISO_WIDEST_VECTORS __attribute__((target_clones("avx2", "default")))
 #else
@@ -222,12 +223,11 @@ public:
    * This is the row test of KnownPainted for all 64 rows at once, in single precision so that the
    * compiler runs it four rows to an instruction (eight with AVX2, see DCISO_WIDEST_VECTORS), made
    * safe by margins: a row whose bit is clear would pass KnownPainted (or lies outside the ball) in
-   * double precision too. Each single-precision
-   * operation rounds by at most 2^-24 of its result, and the test takes a few of them, each bounded
-   * by the sum of the magnitudes it starts from (the squared radius and distances; the centre and
-   * the row's length), so a margin of ScreenMargin (2^-18, 64 times that) of those sums covers
-   * them all. A row whose span reaches within the margins of its run's ends keeps its bit, and the
-   * caller tests it in double precision. */
+   * double precision too. Each single-precision operation rounds by at most 2^-24 of its result,
+   * and the test takes a few of them, each bounded by the sum of the magnitudes it starts from (the
+   * squared radius and distances; the centre and the row's length), so a margin of ScreenMargin
+   * (2^-18, 64 times that) of those sums covers them all. A row whose span reaches within the
+   * margins of its run's ends keeps its bit, and the caller tests it in double precision. */
   DCISO_WIDEST_VECTORS std::uint64_t RowsThatMayNeedPainting(std::size_t y,
                                                              std::size_t z,
                                                              const TileBall & ball,
