@@ -17,7 +17,7 @@ namespace dciso
  * search (FindFacetSurface); lengths are in voxels (cube-local units). The values are those the
  * refinement was tuned with: every stress seed of docs/conformity.md conforms with them, and a
  * loop that hits one is left to the next strategy (edge splits, then the merge, then the
- * subdivision), never to a wrong surface. */
+ * subdivision, then the wide merge), never to a wrong surface. */
 struct RefinementLimits
 {
   /** Search work on one repair of a loop; a loop that needs more is left for the edge splits. */
@@ -32,6 +32,14 @@ struct RefinementLimits
   /** A merge takes neighbouring loops up to this many vertices, with this search budget. */
   static constexpr std::size_t MergeMaximumVertices = 64;
   static constexpr std::size_t MergeNodeLimit = 200000;
+  /** The wide merge, for the loops every subdivision left: regions of up to this many vertices,
+   * with this search budget (so the merge with new points gets 100,000 nodes a try). It runs only
+   * where a loop would be left, so no surface that conforms without it changes; the merge above
+   * keeps its limits, which bound the cost of every surface that conforms (a region grows one loop
+   * at a time, each size searched anew). On anisotropic noise (40^3 at 0.7 x 1 x 1.6 mm) the wide
+   * merge makes surfaces conform that kept a loop (docs/conformity.md has the counts). */
+  static constexpr std::size_t WideMergeMaximumVertices = 96;
+  static constexpr std::size_t WideMergeNodeLimit = 1000000;
   /** The Steiner points one subdivision of a patch may add before it is taken back: enough for
    * every stress seed of docs/conformity.md. The patches that hit it were still shrinking their
    * pieces (to 1e-4 mm and below); five times as many did not finish one of them. */

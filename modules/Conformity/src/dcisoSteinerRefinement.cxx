@@ -45,7 +45,8 @@ public:
   /** After the rounds: the loops around the last round's points, checked once more (every other
    * loop's state is known). A loop still not made of facets is triangulated again with its
    * neighbours (a merge changes no loop outside its patch), else subdivided: with midpoint splits,
-   * then, for the loops that leaves, on concentric shells, then across flat neighbours too. */
+   * then, for the loops that leaves, on concentric shells, then across flat neighbours too; and
+   * what is left, merged again over wider regions. */
   void MergeAndSubdivide(SteinerRefinementOutcome & outcome)
   {
     MarkAroundInserted();
@@ -76,6 +77,16 @@ public:
         {
           ++outcome.subdividedPatches;
         }
+      }
+    }
+    // The wide merge, for the loops that every subdivision left too: larger regions, larger
+    // searches. Only surfaces that would keep a loop otherwise see it.
+    for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
+    {
+      if (!r.settled[i] &&
+          r.MergeWithNeighbours(i, RefinementLimits::WideMergeMaximumVertices, RefinementLimits::WideMergeNodeLimit))
+      {
+        ++outcome.mergedPatches;
       }
     }
   }

@@ -363,6 +363,15 @@ TEST(ConformingMode, SubdividesAgainAcrossFlatNeighboursWhereEdgeSplitsLeftNeedl
   EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
 }
 
+TEST(ConformingMode, MergesWiderRegionsWhereEverySubdivisionLeftALoop)
+{
+  // Noise 40^3, seed 1, at 0.7 x 1 x 1.6 mm, (18,6): after the rounds, the merges (regions of up
+  // to 64 vertices, 200,000 nodes) and the three subdivisions, one loop is left, and its patch
+  // crosses the surface around it. The wide merge (regions of up to 96 vertices, 1,000,000
+  // nodes) triangulates it again with facets. Without the wide merge, this test fails.
+  ExpectConformingNoise(1, ConnectednessPair::Pair18_6, 40, { 0.7, 1.0, 1.6 });
+}
+
 namespace
 {
 /** A triangulation stand-in for the search: every triangle of vertices 0 to n - 1 is a facet,
