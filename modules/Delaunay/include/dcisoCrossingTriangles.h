@@ -1,6 +1,7 @@
 #ifndef dcisoCrossingTriangles_h
 #define dcisoCrossingTriangles_h
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -18,6 +19,13 @@ namespace dciso
 std::size_t CountCrossingTrianglePairs(const std::vector<double> & points,
                                        const std::vector<std::uint32_t> & triangles,
                                        const std::vector<std::uint32_t> & suspects);
+
+/** The pair test of CountCrossingTrianglePairs for two triangles a and b (point ids into `points`:
+ * x, y, z per point): do they meet other than in the vertices they share? False if either is
+ * degenerate. */
+bool TrianglesCross(const double * points,
+                    const std::array<std::uint32_t, 3> & a,
+                    const std::array<std::uint32_t, 3> & b);
 } // namespace dciso
 
 #endif

@@ -15,6 +15,55 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
 
+/** Do the triangles with corners a and b (point ids into `points`: x, y, z per point) meet other
+ * than in their common vertices? */
+bool CornersCross(const double * points, const std::array<std::uint32_t, 3> & a, const std::array<std::uint32_t, 3> & b)
+{
+  const auto at = [&](std::uint32_t id) { return Point(points[3 * id], points[3 * id + 1], points[3 * id + 2]); };
+  const auto triangle = [&](const std::array<std::uint32_t, 3> & c)
+  { return Kernel::Triangle_3(at(c[0]), at(c[1]), at(c[2])); };
+  std::array<int, 3> inB{ -1, -1, -1 }; // per corner of a, its corner in b
+  int shared = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      if (a[i] == b[j])
+      {
+        inB[i] = j;
+        ++shared;
+      }
+    }
+  }
+  if (shared == 0)
+  {
+    return CGAL::do_intersect(triangle(a), triangle(b));
+  }
+  if (shared == 1)
+  {
+    // They meet beyond the common vertex v iff the edge opposite v of one meets the other.
+    const int i = int(std::find_if(inB.begin(), inB.end(), [](int j) { return j >= 0; }) - inB.begin());
+    const int j = inB[i];
+    const Kernel::Segment_3 oppositeInA(at(a[(i + 1) % 3]), at(a[(i + 2) % 3]));
+    const Kernel::Segment_3 oppositeInB(at(b[(j + 1) % 3]), at(b[(j + 2) % 3]));
+    return CGAL::do_intersect(oppositeInA, triangle(b)) || CGAL::do_intersect(oppositeInB, triangle(a));
+  }
+  if (shared == 2)
+  {
+    // Across their common edge (p, q) they meet only if they lie in one plane on one side of it.
+    const int r = int(std::find(inB.begin(), inB.end(), -1) - inB.begin());
+    const std::uint32_t p = a[(r + 1) % 3], q = a[(r + 2) % 3];
+    std::uint32_t other = b[0];
+    for (const std::uint32_t x : b)
+    {
+      other = (x != p && x != q) ? x : other;
+    }
+    const Point pp = at(p), pq = at(q), pr = at(a[r]), ps = at(other);
+    return CGAL::coplanar(pp, pq, pr, ps) && CGAL::coplanar_orientation(pp, pq, pr, ps) == CGAL::POSITIVE;
+  }
+  return true; // the same three vertices twice
+}
+
 class Crossings
 {
 public:
@@ -29,11 +78,6 @@ public:
   {
     return { m_Triangles[3 * t], m_Triangles[3 * t + 1], m_Triangles[3 * t + 2] };
   }
-  Kernel::Triangle_3 Triangle(std::uint32_t t) const
-  {
-    const auto c = Corners(t);
-    return { At(c[0]), At(c[1]), At(c[2]) };
-  }
   bool Degenerate(std::uint32_t t) const
   {
     const auto c = Corners(t);
@@ -46,56 +90,25 @@ public:
   }
 
   /** Do triangles s and t meet other than in their common vertices? */
-  bool Cross(std::uint32_t s, std::uint32_t t) const
-  {
-    const auto a = Corners(s), b = Corners(t);
-    std::array<int, 3> inB{ -1, -1, -1 }; // per corner of a, its corner in b
-    int shared = 0;
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int j = 0; j < 3; ++j)
-      {
-        if (a[i] == b[j])
-        {
-          inB[i] = j;
-          ++shared;
-        }
-      }
-    }
-    if (shared == 0)
-    {
-      return CGAL::do_intersect(Triangle(s), Triangle(t));
-    }
-    if (shared == 1)
-    {
-      // They meet beyond the common vertex v iff the edge opposite v of one meets the other.
-      const int i = int(std::find_if(inB.begin(), inB.end(), [](int j) { return j >= 0; }) - inB.begin());
-      const int j = inB[i];
-      const Kernel::Segment_3 oppositeInA(At(a[(i + 1) % 3]), At(a[(i + 2) % 3]));
-      const Kernel::Segment_3 oppositeInB(At(b[(j + 1) % 3]), At(b[(j + 2) % 3]));
-      return CGAL::do_intersect(oppositeInA, Triangle(t)) || CGAL::do_intersect(oppositeInB, Triangle(s));
-    }
-    if (shared == 2)
-    {
-      // Across their common edge (p, q) they meet only if they lie in one plane on one side of it.
-      const int r = int(std::find(inB.begin(), inB.end(), -1) - inB.begin());
-      const std::uint32_t p = a[(r + 1) % 3], q = a[(r + 2) % 3];
-      std::uint32_t other = b[0];
-      for (const std::uint32_t x : b)
-      {
-        other = (x != p && x != q) ? x : other;
-      }
-      const Point pp = At(p), pq = At(q), pr = At(a[r]), ps = At(other);
-      return CGAL::coplanar(pp, pq, pr, ps) && CGAL::coplanar_orientation(pp, pq, pr, ps) == CGAL::POSITIVE;
-    }
-    return true; // the same three vertices twice
-  }
+  bool Cross(std::uint32_t s, std::uint32_t t) const { return CornersCross(m_Points.data(), Corners(s), Corners(t)); }
 
 private:
   const std::vector<double> & m_Points;
   const std::vector<std::uint32_t> & m_Triangles;
 };
 } // namespace
+
+bool TrianglesCross(const double * points,
+                    const std::array<std::uint32_t, 3> & a,
+                    const std::array<std::uint32_t, 3> & b)
+{
+  const auto degenerate = [&](const std::array<std::uint32_t, 3> & c)
+  {
+    const auto at = [&](std::uint32_t id) { return Point(points[3 * id], points[3 * id + 1], points[3 * id + 2]); };
+    return CGAL::collinear(at(c[0]), at(c[1]), at(c[2]));
+  };
+  return !degenerate(a) && !degenerate(b) && CornersCross(points, a, b);
+}
 
 std::size_t CountCrossingTrianglePairs(const std::vector<double> & points,
                                        const std::vector<std::uint32_t> & triangles,

@@ -527,6 +527,35 @@ TEST(CrossingTriangles, CountsPairsThatMeetBeyondWhatTheyShare)
   EXPECT_EQ(pairs({ 0, 1, 2, 3, 4, 5, 0, 3, 4 }, { 0, 1, 2 }), 2u);
 }
 
+TEST(CrossingTriangles, TellsOnePairAsTheCountDoesAndSkipsDegenerateTriangles)
+{
+  // The points of the test above, and one on the line from point 0 to point 6.
+  const std::vector<double> points{
+    0,   0,   0,  // 0
+    4,   0,   0,  // 1
+    0,   4,   0,  // 2
+    1,   1,   -1, // 3
+    1,   1,   1,  // 4
+    1.5, 0.5, 1,  // 5
+    3,   3,   0,  // 6
+    1,   0.5, 0,  // 7
+    -1,  -1,  5,  // 8
+    1.5, 1.5, 0,  // 9: between 0 and 6
+  };
+  const auto cross = [&](std::array<std::uint32_t, 3> a, std::array<std::uint32_t, 3> b)
+  { return dciso::TrianglesCross(points.data(), a, b); };
+  EXPECT_TRUE(cross({ 0, 1, 2 }, { 3, 4, 5 }));
+  EXPECT_FALSE(cross({ 0, 1, 2 }, { 4, 5, 8 }));
+  EXPECT_TRUE(cross({ 0, 1, 2 }, { 0, 7, 4 }));
+  EXPECT_FALSE(cross({ 0, 1, 2 }, { 0, 4, 8 }));
+  EXPECT_TRUE(cross({ 0, 1, 2 }, { 2, 1, 7 }));
+  EXPECT_FALSE(cross({ 0, 1, 2 }, { 2, 1, 6 }));
+  EXPECT_TRUE(cross({ 3, 4, 5 }, { 0, 1, 2 }));
+  // (0, 9, 6) is a segment through (1, 1, 0), on the edge (3, 4) of (3, 4, 5): skipped, as the
+  // count skips it.
+  EXPECT_FALSE(cross({ 0, 9, 6 }, { 3, 4, 5 }));
+}
+
 TEST(CrossingTriangles, FindsNoneOnAClosedSurfaceAndTheOneFaceASpikePierces)
 {
   // An octahedron: eight triangles meeting only in their vertices and edges.
