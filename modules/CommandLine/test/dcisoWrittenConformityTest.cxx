@@ -413,14 +413,15 @@ TEST(WrittenConformityOfStl, TheReportMeasuresTheFloatCoordinatesThatStlStores)
 
 TEST(WrittenCrossings, TheReportCountsTheTrianglesThatCrossWhereALoopIsLeftAndTheCheckerAgrees)
 {
-  // Uniform noise 24^3 on 0.7 x 1 x 1.6 mm voxels, seed 15, under (26,6): the refinement leaves
-  // loops, and near them triangles of one loop pierce another's (docs/conformity.md). The report
-  // counts the pairs on the written doubles; CGAL's self-intersection test on the file as read
-  // back must agree that some cross. (About 20 s: the refinement's worst case among the small ones.)
+  // Uniform noise 24^3 on 0.7 x 1 x 1.6 mm voxels, seed 34, under (26,6): the refinement leaves a
+  // loop after both its attempts, and near it triangles of one loop pierce another's
+  // (docs/conformity.md). The report counts the pairs on the written doubles; CGAL's
+  // self-intersection test on the file as read back must agree that some cross. (About 30 s: the
+  // refinement's worst case among the small ones.)
   const std::string image = (Scratch() / "crossing-noise.nrrd").string();
   const std::string mesh = (Scratch() / "crossing-noise.vtp").string();
   const std::string report = (Scratch() / "crossing-noise.json").string();
-  ASSERT_EQ(RunDciso("phantom noise --size 24,24,24 --seed 15 --spacing 0.7,1,1.6 -o " + image).exitCode, 0);
+  ASSERT_EQ(RunDciso("phantom noise --size 24,24,24 --seed 34 --spacing 0.7,1,1.6 -o " + image).exitCode, 0);
   const Result r = RunDciso("surface " + image + " --level 500 --connectivity 26,6 --threads 1 --quiet -o " + mesh +
                             " --report " + report);
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -430,7 +431,7 @@ TEST(WrittenCrossings, TheReportCountsTheTrianglesThatCrossWhereALoopIsLeftAndTh
   const Checked c = Check(mesh);
   EXPECT_EQ(c.selfIntersecting, 1);
   EXPECT_GT(j["crossing_triangle_pairs"].get<int>(), 0);
-  // A surface left in hull mode has triangles that are not facets too (35 % of them here), but
+  // A surface left in hull mode has triangles that are not facets too (a third of them here), but
   // none that cross: the count is made, and the checker agrees.
   const std::string hull = (Scratch() / "crossing-hull.vtp").string();
   const std::string hullReport = (Scratch() / "crossing-hull.json").string();

@@ -74,7 +74,11 @@ struct SteinerRefinementOutcome
  *    its least reachable C-edges to be split in the next round.
  * After the rounds, a loop still not made of facets is triangulated again together with the loops
  * around it (the merge), and if that fails, its triangles are subdivided, with the loops the new
- * points break, until every piece is a facet (SubdividedPatch; the surface keeps its shape).
+ * points break, until every piece is a facet (SubdividedPatch; the surface keeps its shape); what
+ * is left is merged again over wider regions. If loops are left even so, all of it is done again
+ * from the start, refusing the repairs whose surface crosses another loop of its cube; that
+ * attempt is kept if it leaves fewer loops, else the first attempt's surface and Steiner points
+ * are put back.
  * Steiner points are added to `delaunay` and appended to `points` (index coordinates; the
  * triangulation holds geometry.Apply of them, the doubles the output will hold); points taken out again are dropped and
  * the ids compacted, in the triangulation too. Rounds stop when nothing is left to fix, or after `maximumRounds`.

@@ -107,6 +107,9 @@ public:
   std::set<std::pair<std::uint32_t, std::uint32_t>> toSplit;
   /** Set by a repair that asked for splits: its loop is checked again in the next round. */
   bool retry{ false };
+  /** Refuse a repair whose surface crosses another loop of its cube (CrossesOtherLoopsOfItsCube):
+   * the second attempt's rule, for a surface that keeps loops without it. */
+  bool refuseCrossings{ false };
   /** See SteinerRefinementOutcome. */
   std::uint64_t cornerRingRepairs{ 0 }, mergesWithNewPoints{ 0 };
 
@@ -380,6 +383,12 @@ public:
                 std::vector<std::pair<std::size_t, std::vector<Triangle>>> & mended,
                 std::vector<std::uint32_t> & unmended);
 
+  /** Does a triangle of `triangles` (a surface for loop `self`) cross a triangle of another loop
+   * of the same cube (or of the patch that absorbed it)? The loops of one cube have disjoint
+   * cycles on its faces, so they have surfaces that do not cross; a repair whose surface crosses
+   * a neighbour's can leave that neighbour no surface of facets at all. */
+  bool CrossesOtherLoopsOfItsCube(std::size_t self, const std::vector<Triangle> & triangles) const;
+
   /** Gives loop `i` a surface of facets over its boundary: its interior points are taken out, then
    * the facet programme (disks) or the facet surface search (tubes), then the search around one new
    * point inside the cube, taken from a list of candidates; a candidate is kept only if it breaks
@@ -508,24 +517,58 @@ public:
     return j;
   }
 
+  /** Takes every Steiner point out of the triangulation and the point array: the triangulation is
+   * the one of the surface vertices again (it is unique), under their ids, for another attempt
+   * from the start. Afterwards only CompactPoints may be used, once this refinement's points are
+   * put back into `points`. */
+  void TakeBackSteinerPoints()
+  {
+    const std::size_t n = m_Points.size() / 3;
+    std::vector<char> removed(n, 0);
+    for (const std::uint32_t id : m_Removed)
+    {
+      removed[id] = 1;
+    }
+    for (std::size_t id = n; id-- > m_SurfaceVertices;)
+    {
+      if (!removed[id])
+      {
+        m_Delaunay.Remove(std::uint32_t(id));
+      }
+    }
+    std::vector<std::uint32_t> same(n);
+    std::iota(same.begin(), same.end(), 0u);
+    m_Delaunay.Renumber(same);
+    m_Points.resize(3 * m_SurfaceVertices);
+  }
+
   /** Drops the removed points from `points`, renumbers the rest (and the triangulation). */
   void Compact(TriangleVector & triangles)
   {
-    if (m_Removed.empty())
+    if (!m_Removed.empty())
     {
-      return;
+      m_Delaunay.Renumber(CompactPoints(triangles));
     }
+  }
+
+  /** The same for `points` and `triangles` alone; returns the new ids (by old id). */
+  std::vector<std::uint32_t> CompactPoints(TriangleVector & triangles)
+  {
     // Only Steiner points are removed: the ids below the first removed one stay, and only the
     // triangles of held loops have larger ones.
     const std::size_t n = m_Points.size() / 3;
+    std::vector<std::uint32_t> newId(n);
+    std::iota(newId.begin(), newId.end(), 0u);
+    if (m_Removed.empty())
+    {
+      return newId;
+    }
     const std::uint32_t first = *std::min_element(m_Removed.begin(), m_Removed.end());
     std::vector<char> removed(n, 0);
     for (const std::uint32_t id : m_Removed)
     {
       removed[id] = 1;
     }
-    std::vector<std::uint32_t> newId(n);
-    std::iota(newId.begin(), newId.begin() + first, 0u);
     std::size_t next = first;
     for (std::size_t old = first; old < n; ++old)
     {
@@ -552,7 +595,7 @@ public:
       }
       v = newId[v];
     }
-    m_Delaunay.Renumber(newId);
+    return newId;
   }
 
 private:

@@ -1,6 +1,8 @@
 // The repair of one loop: a surface of facets over its boundary, with points inside its cube.
 #include "dcisoRefinement.h"
 
+#include "dcisoCrossingTriangles.h"
+
 #include <optional>
 
 namespace dciso
@@ -103,9 +105,10 @@ bool Refinement::TryRepairs(RepairState & st)
   return false;
 }
 
-/** Inserts the points, looks for a surface over the boundary and them, and keeps it if it breaks
- * no settled loop beyond mending, or (twice per loop at most) if it does: the loops it broke are
- * repaired in the next round, under the rule that they break nothing. Else takes them back. */
+/** Inserts the points, looks for a surface over the boundary and them (under refuseCrossings, one
+ * that crosses no other loop of the cube), and keeps it if it breaks no settled loop beyond
+ * mending, or (twice per loop at most) if it does: the loops it broke are repaired in the next
+ * round, under the rule that they break nothing. Else takes them back. */
 bool Refinement::TryRepairPoints(RepairState & st, const std::vector<Point> & points)
 {
   LoopState & loop = st.loop;
@@ -145,10 +148,12 @@ bool Refinement::TryRepairPoints(RepairState & st, const std::vector<Point> & po
     // A stack of rings has a larger search than one or two points.
     const std::size_t perTry =
       points.size() > 8 ? RefinementLimits::NodesPerRingStackTry : RefinementLimits::NodesPerPointTry;
-    const bool surface =
-      st.budget > 0 && FindSurface(withPoints, facets, st.found, std::min(st.budget, perTry), &nodes);
+    const bool found = st.budget > 0 && FindSurface(withPoints, facets, st.found, std::min(st.budget, perTry), &nodes);
     st.budget -= std::min(st.budget, nodes);
-    st.surfaces += surface ? 1 : 0;
+    st.surfaces += found ? 1 : 0;
+    // Under refuseCrossings, a surface that crosses another loop of the cube counts as found (no
+    // splits are asked for), but is not kept.
+    const bool surface = found && !(refuseCrossings && CrossesOtherLoopsOfItsCube(st.i, st.found));
     if (onTrial && !surface)
     {
       return false; // nothing was inserted
@@ -250,5 +255,32 @@ bool Refinement::Mendable(const std::vector<std::uint32_t> & ids,
     mended.emplace_back(j, std::move(found));
   }
   return unmended.empty();
+}
+
+bool Refinement::CrossesOtherLoopsOfItsCube(std::size_t self, const std::vector<Triangle> & triangles) const
+{
+  const std::uint32_t cube = m_CubeOfLoop[self], mine = Absorber(std::uint32_t(self));
+  std::vector<std::uint32_t> others;
+  for (std::uint64_t j = m_LoopStart[cube]; j < m_LoopStart[cube + 1]; ++j)
+  {
+    const std::uint32_t k = Absorber(std::uint32_t(j));
+    if (k != mine && std::find(others.begin(), others.end(), k) == others.end())
+    {
+      others.push_back(k);
+    }
+  }
+  bool crosses = false;
+  for (const std::uint32_t k : others)
+  {
+    ForTriangles(k,
+                 [&](const Triangle & t)
+                 {
+                   for (std::size_t n = 0; !crosses && n < triangles.size(); ++n)
+                   {
+                     crosses = TrianglesCross(m_Points.data(), triangles[n], t);
+                   }
+                 });
+  }
+  return crosses;
 }
 } // namespace dciso

@@ -3,6 +3,8 @@
 // strategies are Refinement's, in dcisoRefinement*.cxx).
 #include "dcisoRefinement.h"
 
+#include <memory>
+
 namespace dciso
 {
 namespace
@@ -270,7 +272,43 @@ private:
   const DelaunayTriangulation & delaunay;
   LargeArray<char> candidate, changed;
 };
+
+/** One attempt of the refinement: its rounds, then the merges and subdivisions, and the count of
+ * what is left. */
+SteinerRefinementOutcome Attempt(Refinement & r, DelaunayTriangulation & delaunay, int maximumRounds)
+{
+  Rounds rounds(r, delaunay);
+  SteinerRefinementOutcome outcome;
+  for (int round = 0; round < maximumRounds && rounds.Run(outcome); ++round)
+  {
+    outcome.rounds = round + 1;
+  }
+  rounds.MergeAndSubdivide(outcome);
+  rounds.CountResidual(outcome);
+  return outcome;
+}
 } // namespace
+
+/** Puts the points of `points` from `first` on into `delaunay`, under their ids (the triangulation
+ * holds the surface vertices alone): it is then the triangulation it was with them (it is
+ * unique). */
+template<typename TPointVector>
+void PutBackPointsFrom(std::size_t first,
+                       const TPointVector & points,
+                       const IndexToPhysical & geometry,
+                       DelaunayTriangulation & delaunay)
+{
+  std::uint32_t near = UINT32_MAX;
+  for (std::size_t id = first; id < points.size() / 3; ++id)
+  {
+    const Point p = geometry.Apply({ points[3 * id], points[3 * id + 1], points[3 * id + 2] });
+    near = delaunay.Insert(p[0], p[1], p[2], near);
+    if (near != id)
+    {
+      throw std::logic_error("a Steiner point put back got another id");
+    }
+  }
+}
 
 template<typename TPointVector, typename TTriangleVector>
 SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & table,
@@ -282,21 +320,44 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
                                                  int maximumRounds)
 {
   const std::size_t surfaceVertices = points.size() / 3;
-  Refinement r(table, cubes, triangles, geometry, delaunay, points);
-  Rounds rounds(r, delaunay);
-  SteinerRefinementOutcome outcome;
-  for (int round = 0; round < maximumRounds && rounds.Run(outcome); ++round)
+  Refinement first(table, cubes, triangles, geometry, delaunay, points);
+  SteinerRefinementOutcome outcome = Attempt(first, delaunay, maximumRounds);
+  TTriangleVector rebuilt = first.Rebuild();
+  const Refinement * kept = &first;
+  std::unique_ptr<Refinement> second;
+  if (outcome.residualLoops == 0)
   {
-    outcome.rounds = round + 1;
+    first.Compact(rebuilt);
   }
-  rounds.MergeAndSubdivide(outcome);
-  rounds.CountResidual(outcome);
-  TTriangleVector rebuilt = r.Rebuild();
+  else
+  {
+    // Where loops are left: again from the start, refusing the repairs whose surface crosses
+    // another loop of its cube (such a repair can leave that loop no surface of facets). That
+    // attempt is kept if it leaves fewer loops; else the first attempt's points are put back.
+    TPointVector firstPoints(points.begin(), points.end());
+    first.TakeBackSteinerPoints();
+    second = std::make_unique<Refinement>(table, cubes, triangles, geometry, delaunay, points);
+    second->refuseCrossings = true;
+    const SteinerRefinementOutcome again = Attempt(*second, delaunay, maximumRounds);
+    if (again.residualLoops < outcome.residualLoops)
+    {
+      outcome = again;
+      rebuilt = second->Rebuild();
+      second->Compact(rebuilt);
+      kept = second.get();
+    }
+    else
+    {
+      second->TakeBackSteinerPoints();
+      points.swap(firstPoints);
+      first.CompactPoints(rebuilt);
+      PutBackPointsFrom(surfaceVertices, points, geometry, delaunay);
+    }
+  }
   triangles.swap(rebuilt);
-  r.Compact(triangles);
   outcome.steinerPoints = points.size() / 3 - surfaceVertices;
-  outcome.cornerRingRepairs = r.cornerRingRepairs;
-  outcome.mergesWithNewPoints = r.mergesWithNewPoints;
+  outcome.cornerRingRepairs = kept->cornerRingRepairs;
+  outcome.mergesWithNewPoints = kept->mergesWithNewPoints;
   return outcome;
 }
 

@@ -365,11 +365,23 @@ TEST(ConformingMode, SubdividesAgainAcrossFlatNeighboursWhereEdgeSplitsLeftNeedl
 
 TEST(ConformingMode, MergesWiderRegionsWhereEverySubdivisionLeftALoop)
 {
-  // Noise 40^3, seed 1, at 0.7 x 1 x 1.6 mm, (18,6): after the rounds, the merges (regions of up
-  // to 64 vertices, 200,000 nodes) and the three subdivisions, one loop is left, and its patch
-  // crosses the surface around it. The wide merge (regions of up to 96 vertices, 1,000,000
-  // nodes) triangulates it again with facets. Without the wide merge, this test fails.
-  ExpectConformingNoise(1, ConnectednessPair::Pair18_6, 40, { 0.7, 1.0, 1.6 });
+  // Noise 40^3, seed 6, at 0.7 x 1 x 1.6 mm, (26,6): after the rounds, the merges (regions of up
+  // to 64 vertices, 200,000 nodes) and the three subdivisions, one loop is left, and a second
+  // attempt that refuses crossing repairs leaves one too. The wide merge (regions of up to 96
+  // vertices, 1,000,000 nodes) triangulates it again with facets in the first attempt. Without
+  // the wide merge, this test fails.
+  ExpectConformingNoise(6, ConnectednessPair::Pair26_6, 40, { 0.7, 1.0, 1.6 });
+}
+
+TEST(ConformingMode, RefinesAgainRefusingRepairsWhoseSurfaceCrossesAnotherLoopOfItsCube)
+{
+  // Noise 24^3, seed 15, at 0.7 x 1 x 1.6 mm, (26,6): a repair with points inside a cube of two
+  // loops found a surface of facets that passes through the other loop's triangles; that loop
+  // then had no surface of facets, nor did every merge and subdivision after it, and the surface
+  // crossed itself (4 loops left, 3 pairs of triangles that cross). Where loops are left, the
+  // refinement runs again from the start, refusing such repairs, and there every loop conforms.
+  // Without the second attempt, this test fails.
+  ExpectConformingNoise(15, ConnectednessPair::Pair26_6, 24, { 0.7, 1.0, 1.6 });
 }
 
 namespace
