@@ -287,7 +287,6 @@ SteinerRefinementOutcome Attempt(Refinement & r, DelaunayTriangulation & delauna
   rounds.CountResidual(outcome);
   return outcome;
 }
-} // namespace
 
 /** Puts the points of `points` from `first` on into `delaunay`, under their ids (the triangulation
  * holds the surface vertices alone): it is then the triangulation it was with them (it is
@@ -309,6 +308,7 @@ void PutBackPointsFrom(std::size_t first,
     }
   }
 }
+} // namespace
 
 template<typename TPointVector, typename TTriangleVector>
 SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & table,
