@@ -524,11 +524,7 @@ public:
   void TakeBackSteinerPoints()
   {
     const std::size_t n = m_Points.size() / 3;
-    std::vector<char> removed(n, 0);
-    for (const std::uint32_t id : m_Removed)
-    {
-      removed[id] = 1;
-    }
+    const std::vector<char> removed = RemovedMask();
     for (std::size_t id = n; id-- > m_SurfaceVertices;)
     {
       if (!removed[id])
@@ -540,6 +536,17 @@ public:
     std::iota(same.begin(), same.end(), 0u);
     m_Delaunay.Renumber(same);
     m_Points.resize(3 * m_SurfaceVertices);
+  }
+
+  /** Per point id: was it taken out of the triangulation (m_Removed)? */
+  std::vector<char> RemovedMask() const
+  {
+    std::vector<char> removed(m_Points.size() / 3, 0);
+    for (const std::uint32_t id : m_Removed)
+    {
+      removed[id] = 1;
+    }
+    return removed;
   }
 
   /** Drops the removed points from `points`, renumbers the rest (and the triangulation). */
@@ -564,11 +571,7 @@ public:
       return newId;
     }
     const std::uint32_t first = *std::min_element(m_Removed.begin(), m_Removed.end());
-    std::vector<char> removed(n, 0);
-    for (const std::uint32_t id : m_Removed)
-    {
-      removed[id] = 1;
-    }
+    const std::vector<char> removed = RemovedMask();
     std::size_t next = first;
     for (std::size_t old = first; old < n; ++old)
     {

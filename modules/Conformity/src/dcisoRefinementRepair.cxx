@@ -270,9 +270,9 @@ bool Refinement::CrossesOtherLoopsOfItsCube(std::size_t self, const std::vector<
     }
   }
   bool crosses = false;
-  for (const std::uint32_t k : others)
+  for (std::size_t m = 0; !crosses && m < others.size(); ++m)
   {
-    ForTriangles(k,
+    ForTriangles(others[m],
                  [&](const Triangle & t)
                  {
                    for (std::size_t n = 0; !crosses && n < triangles.size(); ++n)
