@@ -144,21 +144,6 @@ private:
 
   bool IsBoundary(int a, int b) const { return m_Boundary[a * m_N + b] || m_Boundary[b * m_N + a]; }
 
-  /** May a triangle traverse a -> b? Not against a boundary edge, not twice, not on a forbidden
-   * edge, not on a cube face. */
-  bool MayTraverse(int a, int b) const
-  {
-    if (m_Used[a * m_N + b])
-    {
-      return false;
-    }
-    if (IsBoundary(a, b))
-    {
-      return m_Boundary[a * m_N + b] != 0;
-    }
-    return (m_Problem.faces[a] & m_Problem.faces[b]) == 0;
-  }
-
   /** The vertices w of the problem, in increasing order and ended by -1, that make a Delaunay
    * facet (a, b, w): where they start in m_Ring, found once per edge. One walk around the edge
    * answers for every w; a query per w walked around a vertex each time (a noisy anisotropic
@@ -203,8 +188,9 @@ private:
     return (a * int(m_N) + b) * int(m_N) + c;
   }
 
-  /** May a triangle ever traverse a -> b, whatever else the surface holds? The part of MayTraverse
-   * that does not change during the search. */
+  /** May a triangle ever traverse a -> b, whatever else the surface holds? Not against a boundary
+   * edge, not on a cube face. (Whether it may now is this and a -> b not used yet: not twice, not
+   * on a forbidden edge.) */
   bool MayEverTraverse(int a, int b) const
   {
     if (IsBoundary(a, b))
@@ -245,8 +231,10 @@ private:
     out.clear();
     for (std::size_t k = FacetsAround(a, b); m_Around[k] >= 0 && out.size() < limit; ++k)
     {
+      // m_Around holds only the w that MayEverTraverse allows both ways: what is left to ask is
+      // whether the search has used b -> w or w -> a (a forbidden edge counts as used).
       const int w = m_Around[k];
-      if (MayTraverse(b, w) && MayTraverse(w, a) && !m_TriangleUsed[TripleIndex(a, b, w)] && !Closed(w))
+      if (!m_Used[b * m_N + w] && !m_Used[w * m_N + a] && !Closed(w) && !m_TriangleUsed[TripleIndex(a, b, w)])
       {
         out.push_back(w);
       }
