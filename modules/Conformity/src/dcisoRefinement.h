@@ -437,6 +437,13 @@ public:
    * (the pieces have shrunk to rounding), everything is taken back. */
   bool Subdivide(std::size_t i, std::size_t maximumPoints, SubdivisionRule rule);
 
+  /** Subdivide with midpoint splits; where they need more than
+   * RefinementLimits::MidpointSubdivisionPoints points, they are taken back, and the concentric
+   * shells, then the shells across flat neighbours, get a try with fewer points than they needed.
+   * The first that makes every piece a facet is kept; if neither does, the midpoint splits again
+   * (the triangulation is as it was, so they give the same points). */
+  bool SubdivideWithFewerPoints(std::size_t i, std::size_t maximumPoints);
+
   /** Where a subdivision puts its next point for piece t (index coordinates); `edge` is the edge
    * split (t[edge] to t[edge + 1]), or -1 for a point inside t. The longest edge of t that is not
    * a Delaunay edge; else t's circumcentre if it lies inside t and in no edge's diametral ball

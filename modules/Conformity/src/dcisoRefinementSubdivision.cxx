@@ -96,6 +96,21 @@ public:
     return true;
   }
 
+  /** Subdivides loop i's patch until every piece is a facet (true), or until a point cannot be
+   * placed (false: see Step). */
+  bool Run(std::size_t i, std::size_t maximumPoints)
+  {
+    Pull(std::uint32_t(i));
+    CheckChanged();
+    bool ok = true;
+    while (Step(maximumPoints, ok))
+    {
+    }
+    return ok;
+  }
+
+  std::size_t PointsAdded() const { return added.size(); }
+
   /** Puts every loop back as it was, and takes the points out. */
   void TakeBack()
   {
@@ -229,19 +244,44 @@ private:
 bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints, SubdivisionRule rule)
 {
   Subdivision subdivision(*this, rule);
-  subdivision.Pull(std::uint32_t(i));
-  subdivision.CheckChanged();
-  bool ok = true;
-  while (subdivision.Step(maximumPoints, ok))
-  {
-  }
-  if (!ok)
+  if (!subdivision.Run(i, maximumPoints))
   {
     subdivision.TakeBack();
     return false;
   }
   subdivision.Keep();
   return true;
+}
+
+bool Refinement::SubdivideWithFewerPoints(std::size_t i, std::size_t maximumPoints)
+{
+  std::size_t midpointPoints = 0;
+  {
+    Subdivision midpoints(*this, SubdivisionRule::Midpoints);
+    const bool ok = midpoints.Run(i, maximumPoints);
+    midpointPoints = midpoints.PointsAdded();
+    if (ok && midpointPoints <= RefinementLimits::MidpointSubdivisionPoints)
+    {
+      midpoints.Keep();
+      return true;
+    }
+    midpoints.TakeBack(); // the triangulation and the loops are as they were
+    if (!ok)
+    {
+      return false;
+    }
+  }
+  for (const SubdivisionRule rule : { SubdivisionRule::Shells, SubdivisionRule::ShellsAndFlatNeighbours })
+  {
+    Subdivision shells(*this, rule);
+    if (shells.Run(i, midpointPoints - 1))
+    {
+      shells.Keep();
+      return true;
+    }
+    shells.TakeBack();
+  }
+  return Subdivide(i, maximumPoints, SubdivisionRule::Midpoints);
 }
 
 /** Where a subdivision puts its next point for piece t (index coordinates); `edge` is the edge

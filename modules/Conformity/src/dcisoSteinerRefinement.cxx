@@ -46,9 +46,9 @@ public:
 
   /** After the rounds: the loops around the last round's points, checked once more (every other
    * loop's state is known). A loop still not made of facets is triangulated again with its
-   * neighbours (a merge changes no loop outside its patch), else subdivided: with midpoint splits,
-   * then, for the loops that leaves, on concentric shells, then across flat neighbours too; and
-   * what is left, merged again over wider regions. */
+   * neighbours (a merge changes no loop outside its patch), else subdivided: with midpoint splits
+   * (or shells, where those need fewer points), then, for the loops that leaves, on concentric
+   * shells, then across flat neighbours too; and what is left, merged again over wider regions. */
   void MergeAndSubdivide(SteinerRefinementOutcome & outcome)
   {
     MarkAroundInserted();
@@ -63,7 +63,7 @@ public:
       {
         ++outcome.mergedPatches;
       }
-      if (!r.settled[i] && r.Subdivide(i, RefinementLimits::SubdivisionPoints, Refinement::SubdivisionRule::Midpoints))
+      if (!r.settled[i] && r.SubdivideWithFewerPoints(i, RefinementLimits::SubdivisionPoints))
       {
         ++outcome.subdividedPatches;
       }

@@ -264,19 +264,10 @@ TEST(FacetSurfaceSearch, GivesOnePieceOnly)
   EXPECT_EQ(triangles.size(), 1u);
 }
 
-/** Noise n^3 (what `dciso phantom noise --size n,n,n --seed S --spacing ...` writes) in conforming
- * mode: every triangle a Delaunay facet (on an independent triangulation), no loop left, and hull
- * mode's closed oriented manifold and Euler characteristic. */
-Surface ExpectConformingNoise(std::uint64_t seed,
-                              ConnectednessPair pair,
-                              unsigned n = 48,
-                              const std::array<double, 3> & spacing = { 1, 1, 1 })
+/** The entry in conforming mode: every triangle a Delaunay facet (on an independent
+ * triangulation), no loop left, and hull mode's closed oriented manifold and Euler characteristic. */
+Surface ExpectConforming(const CorpusEntry & entry, ConnectednessPair pair)
 {
-  auto noise = itk::NoiseImageSource<ImageType>::New();
-  noise->SetSeed(seed);
-  noise->SetMinimum(0);
-  noise->SetMaximum(1000);
-  const CorpusEntry entry{ "noise", dciso::RenderPhantom(noise.GetPointer(), { n, n, n }, spacing), 500.0 };
   const Surface hull = Extract(entry, pair, TriangulationMode::Hull);
   Surface conforming = Extract(entry, pair, TriangulationMode::Conforming);
   EXPECT_EQ(conforming.filter->GetNumberOfNonConformingLoops(), 0u);
@@ -286,6 +277,54 @@ Surface ExpectConformingNoise(std::uint64_t seed,
   EXPECT_EQ(conforming.report.eulerCharacteristic, hull.report.eulerCharacteristic);
   EXPECT_EQ(conforming.report.numberOfReferencedPoints, conforming.report.numberOfPoints);
   return conforming;
+}
+
+/** Noise n^3 (what `dciso phantom noise --size n,n,n --seed S --spacing ...` writes) in conforming
+ * mode, as ExpectConforming checks it. */
+Surface ExpectConformingNoise(std::uint64_t seed,
+                              ConnectednessPair pair,
+                              unsigned n = 48,
+                              const std::array<double, 3> & spacing = { 1, 1, 1 })
+{
+  auto noise = itk::NoiseImageSource<ImageType>::New();
+  noise->SetSeed(seed);
+  noise->SetMinimum(0);
+  noise->SetMaximum(1000);
+  return ExpectConforming({ "noise", dciso::RenderPhantom(noise.GetPointer(), { n, n, n }, spacing), 500.0 }, pair);
+}
+
+/** The voxels `first` to `first + size - 1` of `image`, at the same physical points. */
+ImageType::Pointer Crop(const ImageType & image,
+                        const std::array<unsigned, 3> & first,
+                        const std::array<unsigned, 3> & size)
+{
+  auto crop = ImageType::New();
+  ImageType::SizeType s;
+  ImageType::IndexType start;
+  for (unsigned a = 0; a < 3; ++a)
+  {
+    s[a] = size[a];
+    start[a] = first[a];
+  }
+  crop->SetRegions(s);
+  crop->SetSpacing(image.GetSpacing());
+  crop->SetDirection(image.GetDirection());
+  ImageType::PointType origin;
+  image.TransformIndexToPhysicalPoint(start, origin);
+  crop->SetOrigin(origin);
+  crop->Allocate();
+  for (unsigned z = 0; z < size[2]; ++z)
+  {
+    for (unsigned y = 0; y < size[1]; ++y)
+    {
+      for (unsigned x = 0; x < size[0]; ++x)
+      {
+        const ImageType::IndexType at{ { start[0] + x, start[1] + y, start[2] + z } };
+        crop->SetPixel({ { x, y, z } }, image.GetPixel(at));
+      }
+    }
+  }
+  return crop;
 }
 
 TEST(ConformingMode, ConformsNoiseInItsRoundsOfEdgeSplitsAndRepairsWithoutALastResort)
@@ -361,6 +400,33 @@ TEST(ConformingMode, SubdividesAgainAcrossFlatNeighboursWhereEdgeSplitsLeftNeedl
   // Without the joining, this test fails.
   const Surface conforming = ExpectConformingNoise(16, ConnectednessPair::Pair6_26, 32, { 0.7, 1.0, 1.6 });
   EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
+}
+
+TEST(ConformingMode, SubdividesOnConcentricShellsWhereMidpointSplitsRunAway)
+{
+  // 8 x 8 x 7 voxels, from (100, 46, 2), of the noisy anisotropic bone of issue 17 (`dciso phantom
+  // bone --size 128,128,12 --spacing 0.5,0.5,1.25 --noise 2 --blur 0.7 --radius 28.575 --period
+  // 9.525 --center 31.75,31.75,7.5`, level 100), (26,6). The merge leaves one loop, and midpoint
+  // splits make it conform only after 17,739 points: 34,644 triangles in one cube, with edges of
+  // 1e-4 mm. A midpoint subdivision of more than 2,000 points is weighed against the concentric
+  // shells now (RefinementLimits::MidpointSubdivisionPoints): those across flat neighbours need
+  // 435 points, 514 for the whole surface. Without the weighing, this test fails (17,818).
+  auto bone = itk::TrabecularBoneImageSource<ImageType>::New();
+  dciso::TrabecularParameters p;
+  p.containerRadius = 28.575;
+  p.period = 9.525;
+  p.porosity = 0.7;
+  p.noiseAmplitude = 0.3;
+  bone->SetTrabecularParameters(p);
+  bone->SetCenter({ 31.75, 31.75, 7.5 });
+  bone->SetBlurSigma(0.7);
+  bone->SetNoiseSigma(2.0);
+  bone->SetSeed(1);
+  const auto slab = dciso::RenderPhantom(bone.GetPointer(), { 128, 128, 12 }, { 0.5, 0.5, 1.25 });
+  const Surface conforming =
+    ExpectConforming({ "bone crop", Crop(*slab, { 100, 46, 2 }, { 8, 8, 7 }), 100.0 }, ConnectednessPair::Pair26_6);
+  EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
+  EXPECT_LT(conforming.filter->GetNumberOfSteinerPoints(), 2000u);
 }
 
 TEST(ConformingMode, MergesWiderRegionsWhereEverySubdivisionLeftALoop)
