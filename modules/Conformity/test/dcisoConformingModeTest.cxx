@@ -4,6 +4,8 @@
 #include "dcisoFacetSurfaceSearch.h"
 #include "dcisoPhantomCorpus.h"
 
+#include <itkRegionOfInterestImageFilter.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -294,36 +296,14 @@ Surface ExpectConformingNoise(std::uint64_t seed,
 }
 
 /** The voxels `first` to `first + size - 1` of `image`, at the same physical points. */
-ImageType::Pointer Crop(const ImageType & image,
-                        const std::array<unsigned, 3> & first,
-                        const std::array<unsigned, 3> & size)
+ImageType::Pointer Crop(const ImageType * image, const ImageType::IndexType & first, const ImageType::SizeType & size)
 {
-  auto crop = ImageType::New();
-  ImageType::SizeType s;
-  ImageType::IndexType start;
-  for (unsigned a = 0; a < 3; ++a)
-  {
-    s[a] = size[a];
-    start[a] = first[a];
-  }
-  crop->SetRegions(s);
-  crop->SetSpacing(image.GetSpacing());
-  crop->SetDirection(image.GetDirection());
-  ImageType::PointType origin;
-  image.TransformIndexToPhysicalPoint(start, origin);
-  crop->SetOrigin(origin);
-  crop->Allocate();
-  for (unsigned z = 0; z < size[2]; ++z)
-  {
-    for (unsigned y = 0; y < size[1]; ++y)
-    {
-      for (unsigned x = 0; x < size[0]; ++x)
-      {
-        const ImageType::IndexType at{ { start[0] + x, start[1] + y, start[2] + z } };
-        crop->SetPixel({ { x, y, z } }, image.GetPixel(at));
-      }
-    }
-  }
+  auto roi = itk::RegionOfInterestImageFilter<ImageType, ImageType>::New();
+  roi->SetInput(image);
+  roi->SetRegionOfInterest(ImageType::RegionType(first, size));
+  roi->Update();
+  ImageType::Pointer crop = roi->GetOutput();
+  crop->DisconnectPipeline();
   return crop;
 }
 
@@ -423,8 +403,8 @@ TEST(ConformingMode, SubdividesOnConcentricShellsWhereMidpointSplitsRunAway)
   bone->SetNoiseSigma(2.0);
   bone->SetSeed(1);
   const auto slab = dciso::RenderPhantom(bone.GetPointer(), { 128, 128, 12 }, { 0.5, 0.5, 1.25 });
-  const Surface conforming =
-    ExpectConforming({ "bone crop", Crop(*slab, { 100, 46, 2 }, { 8, 8, 7 }), 100.0 }, ConnectednessPair::Pair26_6);
+  const Surface conforming = ExpectConforming({ "bone crop", Crop(slab, { { 100, 46, 2 } }, { { 8, 8, 7 } }), 100.0 },
+                                              ConnectednessPair::Pair26_6);
   EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
   EXPECT_LT(conforming.filter->GetNumberOfSteinerPoints(), 2000u);
 }
