@@ -15,11 +15,23 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
 
+/** Point `id` of `points` (x, y, z per point). */
+Point PointAt(const double * points, std::uint32_t id)
+{
+  return Point(points[3 * id], points[3 * id + 1], points[3 * id + 2]);
+}
+
+/** Are the corners of triangle c collinear (a degenerate triangle)? */
+bool Collinear(const double * points, const std::array<std::uint32_t, 3> & c)
+{
+  return CGAL::collinear(PointAt(points, c[0]), PointAt(points, c[1]), PointAt(points, c[2]));
+}
+
 /** Do the triangles with corners a and b (point ids into `points`: x, y, z per point) meet other
  * than in their common vertices? */
 bool CornersCross(const double * points, const std::array<std::uint32_t, 3> & a, const std::array<std::uint32_t, 3> & b)
 {
-  const auto at = [&](std::uint32_t id) { return Point(points[3 * id], points[3 * id + 1], points[3 * id + 2]); };
+  const auto at = [&](std::uint32_t id) { return PointAt(points, id); };
   const auto triangle = [&](const std::array<std::uint32_t, 3> & c)
   { return Kernel::Triangle_3(at(c[0]), at(c[1]), at(c[2])); };
   std::array<int, 3> inB{ -1, -1, -1 }; // per corner of a, its corner in b
@@ -73,16 +85,12 @@ public:
   {
   }
 
-  Point At(std::uint32_t id) const { return Point(m_Points[3 * id], m_Points[3 * id + 1], m_Points[3 * id + 2]); }
+  Point At(std::uint32_t id) const { return PointAt(m_Points.data(), id); }
   std::array<std::uint32_t, 3> Corners(std::uint32_t t) const
   {
     return { m_Triangles[3 * t], m_Triangles[3 * t + 1], m_Triangles[3 * t + 2] };
   }
-  bool Degenerate(std::uint32_t t) const
-  {
-    const auto c = Corners(t);
-    return CGAL::collinear(At(c[0]), At(c[1]), At(c[2]));
-  }
+  bool Degenerate(std::uint32_t t) const { return Collinear(m_Points.data(), Corners(t)); }
   Box BoxOf(std::uint32_t t) const
   {
     const auto c = Corners(t);
@@ -102,12 +110,7 @@ bool TrianglesCross(const double * points,
                     const std::array<std::uint32_t, 3> & a,
                     const std::array<std::uint32_t, 3> & b)
 {
-  const auto degenerate = [&](const std::array<std::uint32_t, 3> & c)
-  {
-    const auto at = [&](std::uint32_t id) { return Point(points[3 * id], points[3 * id + 1], points[3 * id + 2]); };
-    return CGAL::collinear(at(c[0]), at(c[1]), at(c[2]));
-  };
-  return !degenerate(a) && !degenerate(b) && CornersCross(points, a, b);
+  return !Collinear(points, a) && !Collinear(points, b) && CornersCross(points, a, b);
 }
 
 std::size_t CountCrossingTrianglePairs(const std::vector<double> & points,
