@@ -1,4 +1,4 @@
-dciso_add_module(NAME DcisoMeshAnalysis SOURCES src/dcisoSurfaceMeshAnalysis.cxx PRIVATE_DEPENDS DcisoCommon)
+dciso_add_module(NAME DcisoMeshAnalysis SOURCES src/dcisoSurfaceMeshAnalysis.cxx src/dcisoMeshQuality.cxx PRIVATE_DEPENDS DcisoCommon)
 find_package(Threads REQUIRED)
 target_link_libraries(DcisoMeshAnalysis PRIVATE Threads::Threads)
-dciso_add_test(NAME DcisoMeshAnalysisTests SOURCES test/dcisoSurfaceMeshAnalysisTest.cxx DEPENDS DcisoMeshAnalysis)
+dciso_add_test(NAME DcisoMeshAnalysisTests SOURCES test/dcisoSurfaceMeshAnalysisTest.cxx test/dcisoMeshQualityTest.cxx DEPENDS DcisoMeshAnalysis)
