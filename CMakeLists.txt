@@ -33,7 +33,7 @@ if(DCISO_RENDER_FIGURES)
   set(DCISO_VTK_RENDERING RenderingCore RenderingOpenGL2 RenderingFreeType IOImage InteractionStyle)
 endif()
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel IOXML IOLegacy IOGeometry IOPLY FiltersCore ${DCISO_VTK_RENDERING})
+  CommonCore CommonDataModel IOXML IOLegacy IOGeometry IOPLY FiltersCore FiltersVerdict ${DCISO_VTK_RENDERING})
 find_package(nlohmann_json 3 REQUIRED)
 
 # Warnings on our own code only (dependencies come in as SYSTEM includes). Exported with the

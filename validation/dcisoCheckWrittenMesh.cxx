@@ -4,8 +4,9 @@
 // dciso. Its points are triangulated again by a fresh CGAL Delaunay_triangulation_3 (exact
 // predicates), and every triangle is looked up with is_facet. Area, signed enclosed volume, Euler
 // characteristic and edge-manifoldness are computed here too, so that a test (or a reviewer) can
-// compare them with a run on another direction matrix. Nothing of the toolkit is linked: this is
-// the check "triangulate the written points again" that anyone can run.
+// compare them with a run on another direction matrix, and the elements' shape (edge lengths here,
+// angles and radius ratios by VTK's vtkMeshQuality), to compare with a report's. Nothing of the
+// toolkit is linked: this is the check "triangulate the written points again" that anyone can run.
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OBJ.h>
@@ -18,12 +19,16 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <vtkCellArray.h>
+#include <vtkCellType.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
+#include <vtkMeshQuality.h>
 #include <vtkPointSet.h>
 #include <vtkPoints.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
@@ -50,6 +55,8 @@ struct Soup
 {
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
+  /** The tetrahedra of a .vtu volume mesh (VTK_TETRA cells), kept apart from the polygons. */
+  std::vector<std::array<vtkIdType, 4>> tetrahedra;
   std::string pointType{ "double" };
 };
 
@@ -83,6 +90,11 @@ bool ReadWithVtk(const std::string & path, Soup & soup)
   for (vtkIdType c = 0; c < data->GetNumberOfCells(); ++c)
   {
     data->GetCellPoints(c, ids);
+    if (data->GetCellType(c) == VTK_TETRA)
+    {
+      soup.tetrahedra.push_back({ ids->GetId(0), ids->GetId(1), ids->GetId(2), ids->GetId(3) });
+      continue;
+    }
     std::vector<std::size_t> polygon;
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
     {
@@ -142,6 +154,74 @@ int SelfIntersecting(const Soup & soup)
   CGAL::Surface_mesh<Point> mesh;
   PMP::polygon_soup_to_polygon_mesh(soup.points, soup.polygons, mesh);
   return PMP::does_self_intersect(mesh) ? 1 : 0;
+}
+
+/** VTK's vtkMeshQuality (Verdict) on the soup's triangles and tetrahedra: the smallest and largest
+ * triangle angle, the smallest dihedral angle and the largest radius ratio of the tetrahedra
+ * (degrees; 0 where there is no such cell), and the shortest and longest edge, measured here. */
+struct Shape
+{
+  double minAngle{ 0 }, maxAngle{ 0 }, minDihedral{ 0 }, maxRadiusRatio{ 0 };
+  double shortestEdge{ HUGE_VAL }, longestEdge{ 0 };
+};
+
+/** The statistic `component` (0 the minimum, 2 the maximum) of vtkMeshQuality's field array
+ * `name` after `configure` chose the measure. */
+template<typename Configure>
+double Quality(vtkUnstructuredGrid * grid, const char * name, int component, Configure && configure)
+{
+  auto quality = vtkSmartPointer<vtkMeshQuality>::New();
+  quality->SetInputData(grid);
+  configure(quality.Get());
+  quality->Update();
+  vtkDataArray * a = quality->GetOutput()->GetFieldData()->GetArray(name);
+  return a != nullptr && a->GetComponent(0, 4) > 0 ? a->GetComponent(0, component) : 0.0;
+}
+
+Shape MeasureShape(const Soup & soup)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  for (const Point & p : soup.points)
+  {
+    points->InsertNextPoint(p.x(), p.y(), p.z());
+  }
+  grid->SetPoints(points);
+  Shape s;
+  auto edge = [&](std::size_t a, std::size_t b)
+  {
+    const double length = std::sqrt(CGAL::squared_distance(soup.points[a], soup.points[b]));
+    s.shortestEdge = std::min(s.shortestEdge, length);
+    s.longestEdge = std::max(s.longestEdge, length);
+  };
+  for (const auto & polygon : soup.polygons)
+  {
+    if (polygon.size() == 3)
+    {
+      const vtkIdType ids[3] = { vtkIdType(polygon[0]), vtkIdType(polygon[1]), vtkIdType(polygon[2]) };
+      grid->InsertNextCell(VTK_TRIANGLE, 3, ids);
+      for (int k = 0; k < 3; ++k)
+        edge(polygon[k], polygon[(k + 1) % 3]);
+    }
+  }
+  for (const auto & t : soup.tetrahedra)
+  {
+    grid->InsertNextCell(VTK_TETRA, 4, t.data());
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        edge(std::size_t(t[i]), std::size_t(t[j]));
+  }
+  s.shortestEdge = s.shortestEdge == HUGE_VAL ? 0 : s.shortestEdge;
+  s.minAngle =
+    Quality(grid, "Mesh Triangle Quality", 0, [](vtkMeshQuality * q) { q->SetTriangleQualityMeasureToMinAngle(); });
+  s.maxAngle =
+    Quality(grid, "Mesh Triangle Quality", 2, [](vtkMeshQuality * q) { q->SetTriangleQualityMeasureToMaxAngle(); });
+  s.minDihedral =
+    Quality(grid, "Mesh Tetrahedron Quality", 0, [](vtkMeshQuality * q) { q->SetTetQualityMeasureToMinAngle(); });
+  s.maxRadiusRatio =
+    Quality(grid, "Mesh Tetrahedron Quality", 2, [](vtkMeshQuality * q) { q->SetTetQualityMeasureToRadiusRatio(); });
+  return s;
 }
 
 Measures Measure(const Soup & soup)
@@ -218,7 +298,9 @@ int main(int argc, char * argv[])
                  "Reads each mesh with CGAL's or VTK's reader, triangulates its points with a fresh CGAL\n"
                  "Delaunay_triangulation_3 and prints, one line per file: the triangles, how many are Delaunay\n"
                  "facets, area, signed volume, Euler characteristic, orientation, and whether two triangles\n"
-                 "cross (1, 0, or -1 when the file is not a polygon mesh). Exit 1 if a file cannot be read.\n";
+                 "cross (1, 0, or -1 when the file is not a polygon mesh); then the shortest and longest edge, and\n"
+                 "VTK's vtkMeshQuality: the smallest and largest triangle angle, and for a .vtu of tetrahedra their\n"
+                 "number, smallest dihedral angle and largest radius ratio. Exit 1 if a file cannot be read.\n";
     return 2;
   }
   int status = 0;
@@ -237,7 +319,11 @@ int main(int argc, char * argv[])
               << m.otherCells << " facets " << m.facets << " facet_share "
               << (m.triangles ? double(m.facets) / double(m.triangles) : 1.0) << " area " << m.area << " volume "
               << m.volume << " euler " << m.euler << " edge_manifold " << (m.edgeManifold ? 1 : 0) << " oriented "
-              << (m.oriented ? 1 : 0) << " self_intersecting " << SelfIntersecting(soup) << "\n";
+              << (m.oriented ? 1 : 0) << " self_intersecting " << SelfIntersecting(soup);
+    const Shape shape = MeasureShape(soup);
+    std::cout << " shortest_edge " << shape.shortestEdge << " longest_edge " << shape.longestEdge << " min_angle_deg "
+              << shape.minAngle << " max_angle_deg " << shape.maxAngle << " tetrahedra " << soup.tetrahedra.size()
+              << " min_dihedral_deg " << shape.minDihedral << " max_radius_ratio " << shape.maxRadiusRatio << "\n";
   }
   return status;
 }

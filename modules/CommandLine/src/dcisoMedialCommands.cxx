@@ -154,6 +154,9 @@ void WriteThicknessImage(const SurfaceStage & stage, const MedialBallRaster & ra
 struct MedialResults
 {
   SurfaceMeshReport surface;
+  /** The surface's and the tetrahedra's "surface_quality", "tetrahedra_quality" and
+   * "steiner_points_per_cube", for the report. */
+  nlohmann::json shape;
   double tetrahedraVolume{ 0 };
   std::size_t tetrahedra{ 0 };
   /** The skeleton's counts before pruning (the skeleton itself is released once pruned). */
@@ -257,6 +260,14 @@ std::shared_ptr<const InnerCells> RunVolumeStage(SurfaceStage & stage,
   r.tetrahedra = inner->numberOfInnerCells;
   r.tetrahedraVolume = InnerCellsVolume(*inner, surface.points.data());
   r.log.Mark("volume", start);
+  start = std::chrono::steady_clock::now();
+  r.shape["tetrahedra_quality"] = ReportMeshQuality(
+    TetrahedronQuality(
+      surface.points.data(), inner->cells.vertices.data(), inner->cells.NumberOfCells(), inner->inner.data()),
+    stage.grid);
+  r.shape["surface_quality"] = ReportMeshQuality(TriangleQuality(surface.points, surface.triangles), stage.grid);
+  ReportSteinerPointsPerCube(stage, surface.points, r.shape);
+  r.log.Mark("mesh_quality", start);
   if (wanted.writeVolume)
   {
     start = std::chrono::steady_clock::now();
@@ -354,6 +365,7 @@ void WriteReport(const Arguments & args,
   }
   nlohmann::json j;
   ReportSurfaceStage(stage, j);
+  j.update(r.shape);
   j["output"] = output;
   stageReport(j);
   r.log.Report(j);
@@ -535,6 +547,7 @@ int RunAll(const std::vector<std::string> & argv)
   j["area_mm2"] = r.surface.area;
   j["euler_characteristic"] = r.surface.eulerCharacteristic;
   j["closed_oriented_manifold"] = r.surface.IsClosedOrientedManifold();
+  j.update(r.shape);
   ReportVolume(r, j);
   ReportSkeleton(r, pruning, j);
   ReportThickness(r, j);

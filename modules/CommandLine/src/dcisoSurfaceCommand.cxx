@@ -165,6 +165,7 @@ int RunSurface(const std::vector<std::string> & argv)
   const long long digital = dciso::DigitalEulerCharacteristic(stage.inner, { size[0], size[1], size[2] }, stage.pair);
   const auto [conformity, measuredOn, crossingPairs] =
     MeasureWrittenConformity(stage.delaunay.get(), points, triangles, dciso::LowerCaseExtension(output));
+  const dciso::MeshQuality quality = dciso::TriangleQuality(points, triangles);
   const double analysisSeconds = SecondsSince(start);
   if (conforming && counts.nonConformingLoops > 0)
   {
@@ -219,6 +220,11 @@ int RunSurface(const std::vector<std::string> & argv)
     j["delaunay_edges"] = conformity.delaunayEdges;
     j["delaunay_edge_share"] = conformity.EdgeShare();
     j["crossing_triangle_pairs"] = crossingPairs;
+    j["surface_quality"] = ReportMeshQuality(quality, stage.grid);
+    if (conforming)
+    {
+      ReportSteinerPointsPerCube(stage, points, j);
+    }
     j["timings_s"] = { { "read", stage.log.Seconds("read") },
                        { "surface", stage.log.Seconds("surface") },
                        { "conforming_within_surface", counts.conformingSeconds },

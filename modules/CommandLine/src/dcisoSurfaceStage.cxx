@@ -10,7 +10,10 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <map>
 #include <sstream>
 
 namespace dciso::cli
@@ -249,5 +252,59 @@ void ReportSurfaceStage(const SurfaceStage & stage, nlohmann::json & j)
     j["non_conforming_loops"] = c.nonConformingLoops;
     j["conforming_loops"] = c.conformingLoops;
   }
+}
+nlohmann::json ReportMeshQuality(const MeshQuality & q, const VoxelGrid & grid)
+{
+  const auto & spacing = grid.geometry.Spacing();
+  const double smallestSpacing = *std::min_element(spacing.begin(), spacing.end());
+  nlohmann::json j{ { "elements", q.elements },
+                    { "shortest_edge_mm", q.shortestEdge },
+                    { "shortest_edge_voxels", q.shortestEdge / smallestSpacing },
+                    { "longest_edge_mm", q.longestEdge },
+                    { "smallest_angle_deg", q.smallestAngle },
+                    { "largest_angle_deg", q.largestAngle },
+                    { "smallest_angle_histogram",
+                      { { "bin_deg", AngleBinWidthDegrees }, { "counts", q.smallestAngleHistogram } } } };
+  if (q.largestRadiusRatio > 0)
+  {
+    j["largest_radius_ratio"] = q.largestRadiusRatio;
+  }
+  return j;
+}
+
+namespace
+{
+/** How near (in voxels) an index coordinate must be to a whole number for a point to count as on
+ * that grid plane: far above the rounding of the physical-to-index map (1e-15 voxels times the
+ * index), far below any distance the refinement puts between a Steiner point and a face. */
+constexpr double OnGridPlane = 1e-9;
+} // namespace
+
+void ReportSteinerPointsPerCube(const SurfaceStage & stage, const std::vector<double> & points, nlohmann::json & j)
+{
+  const std::size_t n = points.size() / 3, steiner = std::min<std::size_t>(stage.counts.steinerPoints, n);
+  std::map<std::array<long long, 3>, std::size_t> perCube;
+  for (std::size_t p = n - steiner; p < n; ++p)
+  {
+    const auto index = stage.grid.geometry.Inverse({ points[3 * p], points[3 * p + 1], points[3 * p + 2] });
+    // A point on a cube face (a midpoint of a C-edge there) goes to the cube above it, whatever the
+    // last bit of its index coordinate.
+    std::array<long long, 3> cube;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double nearest = std::round(index[a]);
+      cube[a] = static_cast<long long>(std::abs(index[a] - nearest) <= OnGridPlane ? nearest : std::floor(index[a]));
+    }
+    ++perCube[cube];
+  }
+  auto most = perCube.cend();
+  for (auto it = perCube.cbegin(); it != perCube.cend(); ++it)
+  {
+    most = most == perCube.cend() || it->second > most->second ? it : most;
+  }
+  j["steiner_points_per_cube"] = { { "cubes", perCube.size() },
+                                   { "most_in_one_cube", most == perCube.cend() ? 0 : most->second },
+                                   { "cube_with_most",
+                                     most == perCube.cend() ? nlohmann::json(nullptr) : nlohmann::json(most->first) } };
 }
 } // namespace dciso::cli

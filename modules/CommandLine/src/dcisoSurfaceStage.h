@@ -7,6 +7,7 @@
 #include "dcisoIsoSurfaceExtractor.h"
 #include "dcisoMeshTypes.h"
 #include "dcisoMedialBalls.h"
+#include "dcisoMeshQuality.h"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -92,6 +93,15 @@ SurfaceStage RunSurfaceStage(const Arguments & args, const std::string & command
 
 /** The surface part of a report: the parameters and the filter's counts. */
 void ReportSurfaceStage(const SurfaceStage & stage, nlohmann::json & report);
+
+/** The shape of a mesh's elements (dciso::MeshQuality) as a report's "mesh_quality": with the
+ * shortest edge in voxels too (of the grid's smallest spacing). */
+nlohmann::json ReportMeshQuality(const MeshQuality & quality, const VoxelGrid & grid);
+
+/** Where the Steiner points of a conforming surface lie: "steiner_points_per_cube", the grid cubes
+ * that hold one or more (by the floor of their index coordinates; the Steiner points are the
+ * surface's last points) and the one that holds the most, with its first voxel's index. */
+void ReportSteinerPointsPerCube(const SurfaceStage & stage, const std::vector<double> & points, nlohmann::json & j);
 
 /** Throws UsageError unless `path` ends in one of `extensions` ("output mesh 'x': use ..."). */
 void CheckExtension(const std::string & what, const std::string & path, const std::vector<std::string> & extensions);

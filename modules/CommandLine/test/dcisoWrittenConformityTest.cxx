@@ -43,6 +43,10 @@ struct Checked
   /** 1 if two triangles cross, 0 if none do, -1 if the file is not a polygon mesh. */
   double selfIntersecting{ -1 };
   std::string pointType;
+  /** Edge lengths, and VTK's vtkMeshQuality: triangle angles; tetrahedra, their smallest dihedral
+   * angle and largest radius ratio. */
+  double shortestEdge{ 0 }, longestEdge{ 0 }, minAngle{ 0 }, maxAngle{ 0 }, tetrahedra{ 0 }, minDihedral{ 0 },
+    maxRadiusRatio{ 0 };
 };
 
 Checked Check(const std::string & file)
@@ -66,6 +70,13 @@ Checked Check(const std::string & file)
   c.edgeManifold = std::stod(fields.at("edge_manifold"));
   c.selfIntersecting = std::stod(fields.at("self_intersecting"));
   c.pointType = fields.at("point_type");
+  c.shortestEdge = std::stod(fields.at("shortest_edge"));
+  c.longestEdge = std::stod(fields.at("longest_edge"));
+  c.minAngle = std::stod(fields.at("min_angle_deg"));
+  c.maxAngle = std::stod(fields.at("max_angle_deg"));
+  c.tetrahedra = std::stod(fields.at("tetrahedra"));
+  c.minDihedral = std::stod(fields.at("min_dihedral_deg"));
+  c.maxRadiusRatio = std::stod(fields.at("max_radius_ratio"));
   return c;
 }
 
@@ -443,4 +454,108 @@ TEST(WrittenCrossings, TheReportCountsTheTrianglesThatCrossWhereALoopIsLeftAndTh
   ASSERT_LT(h["delaunay_facet_share"].get<double>(), 0.95);
   EXPECT_EQ(h["crossing_triangle_pairs"].get<int>(), 0);
   EXPECT_EQ(Check(hull).selfIntersecting, 0);
+}
+
+namespace
+{
+/** VTK's angles come from acos, which loses digits near 0 and 180 degrees (about 1e-8 radians at
+ * worst in double); the report's come from atan2. Measured apart: 1.2e-9 degrees at a dihedral
+ * angle of 3.6e-4 degrees. */
+constexpr double AngleAgreementDegrees = 1e-6;
+
+/** The Steiner points of a surface written as .obj (the grid: origin 0, identity direction,
+ * `spacing`), found by their place: a C-vertex lies on a grid edge (two of its index coordinates
+ * whole numbers), a Steiner point inside a cube or on a face. Per cube (the floor of the index, a
+ * point on a face going to the cube above it). */
+std::map<std::array<long long, 3>, int> SteinerPointsPerCube(const std::string & obj,
+                                                             const std::array<double, 3> & spacing)
+{
+  std::map<std::array<long long, 3>, int> cubes;
+  std::istringstream lines(Slurp(obj));
+  std::string line;
+  while (std::getline(lines, line))
+  {
+    std::istringstream words(line);
+    std::string tag;
+    std::array<double, 3> p;
+    if (!(words >> tag >> p[0] >> p[1] >> p[2]) || tag != "v")
+      continue;
+    std::array<long long, 3> cube;
+    int whole = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double index = p[a] / spacing[a], nearest = std::round(index);
+      const bool onPlane = std::abs(index - nearest) <= 1e-9;
+      whole += onPlane ? 1 : 0;
+      cube[a] = static_cast<long long>(onPlane ? nearest : std::floor(index));
+    }
+    if (whole < 2)
+      ++cubes[cube];
+  }
+  return cubes;
+}
+} // namespace
+
+// The report's mesh quality is what someone else's code measures on the written files: the edges
+// as read back, and VTK's vtkMeshQuality (Verdict) for the triangles' angles and the tetrahedra's
+// dihedral angles and radius ratios. The Steiner points per cube are counted again from the
+// written points' places alone. Uniform noise 12^3 on 0.7 x 1 x 1.6 mm voxels, seed 1, under
+// (26,6): 185 Steiner points in 117 cubes.
+TEST(WrittenMeshQuality, TheReportsShapeMeasuresAreVtksOnTheWrittenFiles)
+{
+  const std::array<double, 3> spacing{ 0.7, 1, 1.6 };
+  const std::string image = (Scratch() / "noise.nrrd").string();
+  ASSERT_EQ(RunDciso("phantom noise --size 12,12,12 --seed 1 --spacing 0.7,1,1.6 -o " + image).exitCode, 0);
+  const std::string options = " --level 500 --connectivity 26,6 --quiet ";
+  const std::string surface = (Scratch() / "surface.obj").string(), volume = (Scratch() / "volume.vtu").string();
+  Result r = RunDciso("surface " + image + options + "-o " + surface + " --report " + surface + ".json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = RunDciso("volume " + image + options + "-o " + volume + " --report " + volume + ".json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto s = nlohmann::json::parse(Slurp(surface + ".json"));
+  const auto v = nlohmann::json::parse(Slurp(volume + ".json"));
+
+  const Checked written = Check(surface);
+  const auto & q = s["surface_quality"];
+  EXPECT_EQ(q["elements"].get<double>(), written.triangles);
+  EXPECT_DOUBLE_EQ(q["shortest_edge_mm"].get<double>(), written.shortestEdge);
+  EXPECT_DOUBLE_EQ(q["longest_edge_mm"].get<double>(), written.longestEdge);
+  EXPECT_NEAR(q["smallest_angle_deg"].get<double>(), written.minAngle, AngleAgreementDegrees);
+  EXPECT_NEAR(q["largest_angle_deg"].get<double>(), written.maxAngle, AngleAgreementDegrees);
+  EXPECT_EQ(v["surface_quality"], q); // the same surface, measured by the volume command too
+
+  const Checked tetrahedra = Check(volume);
+  const auto & t = v["tetrahedra_quality"];
+  ASSERT_GT(tetrahedra.tetrahedra, 0);
+  EXPECT_EQ(t["elements"].get<double>(), tetrahedra.tetrahedra);
+  EXPECT_EQ(v["tetrahedra"].get<double>(), tetrahedra.tetrahedra);
+  EXPECT_NEAR(t["smallest_angle_deg"].get<double>(), tetrahedra.minDihedral, AngleAgreementDegrees);
+  EXPECT_NEAR(t["largest_radius_ratio"].get<double>() / tetrahedra.maxRadiusRatio, 1.0, 1e-9);
+  EXPECT_DOUBLE_EQ(t["shortest_edge_mm"].get<double>(), tetrahedra.shortestEdge);
+  EXPECT_DOUBLE_EQ(t["longest_edge_mm"].get<double>(), tetrahedra.longestEdge);
+  // The histogram counts every element once.
+  double counted = 0;
+  for (const auto & n : t["smallest_angle_histogram"]["counts"])
+    counted += n.get<double>();
+  EXPECT_EQ(counted, tetrahedra.tetrahedra);
+
+  const auto cubes = SteinerPointsPerCube(surface, spacing);
+  int points = 0, most = 0;
+  std::array<long long, 3> cubeWithMost{};
+  for (const auto & [cube, n] : cubes)
+  {
+    points += n;
+    if (n > most)
+    {
+      most = n;
+      cubeWithMost = cube;
+    }
+  }
+  ASSERT_GT(points, 0);
+  EXPECT_EQ(points, s["steiner_points"].get<int>());
+  const auto & perCube = s["steiner_points_per_cube"];
+  EXPECT_EQ(perCube["cubes"].get<std::size_t>(), cubes.size());
+  EXPECT_EQ(perCube["most_in_one_cube"].get<int>(), most);
+  using Cube = std::array<long long, 3>;
+  EXPECT_EQ(perCube["cube_with_most"].get<Cube>(), cubeWithMost);
 }

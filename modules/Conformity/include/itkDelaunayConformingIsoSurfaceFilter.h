@@ -95,7 +95,8 @@ public:
    * resort); patches subdivided, with points on their own triangles, where no merge found one
    * (the resort after it); loops still not conforming after the refinement (0 unless refinement
    * gave up); and how many output triangles are Delaunay facets (equal to the number of cells
-   * when the surface conforms). */
+   * when the surface conforms). The Steiner points are the output's last NumberOfSteinerPoints
+   * points, after the C-vertices. */
   itkGetConstMacro(NumberOfConformingLoops, SizeValueType);
   itkGetConstMacro(NumberOfSteinerPoints, SizeValueType);
   itkGetConstMacro(NumberOfMergedPatches, SizeValueType);
