@@ -439,9 +439,9 @@ public:
 
   /** Subdivide with midpoint splits; where they need more than
    * RefinementLimits::MidpointSubdivisionPoints points, they are taken back, and the concentric
-   * shells, then the shells across flat neighbours, get a try with fewer points than they needed.
-   * The first that makes every piece a facet is kept; if neither does, the midpoint splits again
-   * (the triangulation is as it was, so they give the same points). */
+   * shells, then the shells across flat neighbours, each get a try with fewer points than the
+   * best before them. The one that makes every piece a facet with the fewest points is kept, run
+   * again if it was taken back (the triangulation is as it was, so it gives the same points). */
   bool SubdivideWithFewerPoints(std::size_t i, std::size_t maximumPoints);
 
   /** Where a subdivision puts its next point for piece t (index coordinates); `edge` is the edge

@@ -271,17 +271,27 @@ bool Refinement::SubdivideWithFewerPoints(std::size_t i, std::size_t maximumPoin
       return false;
     }
   }
+  // Each rule gets fewer points than the best so far; the last to succeed is the best, and a
+  // subdivision taken back leaves the triangulation as it was, so the best one runs again the same.
+  std::size_t fewest = midpointPoints;
+  SubdivisionRule best = SubdivisionRule::Midpoints;
   for (const SubdivisionRule rule : { SubdivisionRule::Shells, SubdivisionRule::ShellsAndFlatNeighbours })
   {
     Subdivision shells(*this, rule);
-    if (shells.Run(i, midpointPoints - 1))
+    const bool ok = shells.Run(i, fewest - 1);
+    if (ok && rule == SubdivisionRule::ShellsAndFlatNeighbours)
     {
       shells.Keep();
       return true;
     }
+    if (ok)
+    {
+      fewest = shells.PointsAdded();
+      best = rule;
+    }
     shells.TakeBack();
   }
-  return Subdivide(i, maximumPoints, SubdivisionRule::Midpoints);
+  return Subdivide(i, maximumPoints, best);
 }
 
 /** Where a subdivision puts its next point for piece t (index coordinates); `edge` is the edge

@@ -409,6 +409,18 @@ TEST(ConformingMode, SubdividesOnConcentricShellsWhereMidpointSplitsRunAway)
   EXPECT_LT(conforming.filter->GetNumberOfSteinerPoints(), 2000u);
 }
 
+TEST(ConformingMode, KeepsTheSubdivisionWithFewestPointsAmongTheShells)
+{
+  // Noise 12^3, seed 2, at 0.7 x 1 x 1.6 mm, (26,6): one loop's midpoint subdivision needs 5,139
+  // points, the concentric shells 3,707 and the shells across flat neighbours fewer still. Each
+  // rule gets fewer points than the best before it, and the fewest are kept: 367 Steiner points
+  // for the surface. Keeping the first rule that conforms (the shells), this test fails (3,985, of
+  // them 2,761 in one cube).
+  const Surface conforming = ExpectConformingNoise(2, ConnectednessPair::Pair26_6, 12, { 0.7, 1.0, 1.6 });
+  EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
+  EXPECT_LT(conforming.filter->GetNumberOfSteinerPoints(), 1000u);
+}
+
 TEST(ConformingMode, MergesWiderRegionsWhereEverySubdivisionLeftALoop)
 {
   // Noise 40^3, seed 6, at 0.7 x 1 x 1.6 mm, (26,6): after the rounds, the merges (regions of up
