@@ -61,22 +61,28 @@ Checked Check(const std::string & file)
     fields[key] = value;
   }
   Checked c;
-  c.triangles = std::stod(fields.at("triangles"));
-  c.facets = std::stod(fields.at("facets"));
-  c.area = std::stod(fields.at("area"));
-  c.volume = std::stod(fields.at("volume"));
-  c.euler = std::stod(fields.at("euler"));
-  c.oriented = std::stod(fields.at("oriented"));
-  c.edgeManifold = std::stod(fields.at("edge_manifold"));
-  c.selfIntersecting = std::stod(fields.at("self_intersecting"));
+  const std::pair<const char *, double Checked::*> numbers[] = {
+    { "triangles", &Checked::triangles },
+    { "facets", &Checked::facets },
+    { "area", &Checked::area },
+    { "volume", &Checked::volume },
+    { "euler", &Checked::euler },
+    { "oriented", &Checked::oriented },
+    { "edge_manifold", &Checked::edgeManifold },
+    { "self_intersecting", &Checked::selfIntersecting },
+    { "shortest_edge", &Checked::shortestEdge },
+    { "longest_edge", &Checked::longestEdge },
+    { "min_angle_deg", &Checked::minAngle },
+    { "max_angle_deg", &Checked::maxAngle },
+    { "tetrahedra", &Checked::tetrahedra },
+    { "min_dihedral_deg", &Checked::minDihedral },
+    { "max_radius_ratio", &Checked::maxRadiusRatio },
+  };
+  for (const auto & [name, member] : numbers)
+  {
+    c.*member = std::stod(fields.at(name));
+  }
   c.pointType = fields.at("point_type");
-  c.shortestEdge = std::stod(fields.at("shortest_edge"));
-  c.longestEdge = std::stod(fields.at("longest_edge"));
-  c.minAngle = std::stod(fields.at("min_angle_deg"));
-  c.maxAngle = std::stod(fields.at("max_angle_deg"));
-  c.tetrahedra = std::stod(fields.at("tetrahedra"));
-  c.minDihedral = std::stod(fields.at("min_dihedral_deg"));
-  c.maxRadiusRatio = std::stod(fields.at("max_radius_ratio"));
   return c;
 }
 
