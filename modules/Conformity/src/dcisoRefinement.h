@@ -437,12 +437,13 @@ public:
    * (the pieces have shrunk to rounding), everything is taken back. */
   bool Subdivide(std::size_t i, std::size_t maximumPoints, SubdivisionRule rule);
 
-  /** Subdivide with midpoint splits; where they need more than
-   * RefinementLimits::MidpointSubdivisionPoints points, they are taken back, and the concentric
-   * shells, then the shells across flat neighbours, each get a try with fewer points than the
-   * best before them. The one that makes every piece a facet with the fewest points is kept, run
-   * again if it was taken back (the triangulation is as it was, so it gives the same points). */
-  bool SubdivideWithFewerPoints(std::size_t i, std::size_t maximumPoints);
+  /** Subdivide with the rule `first`; where it needs more than
+   * RefinementLimits::WeighedSubdivisionPoints points, it is taken back, and the rules after it
+   * (the concentric shells, then the shells across flat neighbours) each get a try with fewer
+   * points than the best before them. The one that makes every piece a facet with the fewest
+   * points is kept, run again if it was taken back (the triangulation is as it was, so it gives
+   * the same points). */
+  bool SubdivideWithFewestPoints(std::size_t i, std::size_t maximumPoints, SubdivisionRule first);
 
   /** Where a subdivision puts its next point for piece t (index coordinates); `edge` is the edge
    * split (t[edge] to t[edge + 1]), or -1 for a point inside t. The longest edge of t that is not

@@ -44,15 +44,16 @@ struct RefinementLimits
    * every stress seed of docs/conformity.md. The patches that hit it were still shrinking their
    * pieces (to 1e-4 mm and below); five times as many did not finish one of them. */
   static constexpr std::size_t SubdivisionPoints = 20000;
-  /** A subdivision with midpoint splits that needs more points than this is taken back, and the
-   * concentric shells get a try with fewer (Refinement::SubdivideWithFewerPoints): many points are
-   * the sign of splits running away between pieces at a small angle, the classic failure of
-   * Delaunay refinement that Ruppert's shells cure. In an 8 x 8 x 7 crop of the anisotropic bone,
-   * (26,6), midpoint splits took 17,739 points, 34,644 triangles in one cube with edges of 1e-4
-   * mm, where the shells across flat neighbours take 435 (docs/conformity.md). Below it the
-   * shells are not tried: no subdivision of the 320 isotropic noise and ties surfaces at 24^3
-   * needs more, and the surfaces stay as they were. */
-  static constexpr std::size_t MidpointSubdivisionPoints = 2000;
+  /** A subdivision that needs more points than this is taken back, and the rules after its own get
+   * a try with fewer (Refinement::SubdivideWithFewestPoints): many points are the sign of splits
+   * running away between pieces at a small angle, the classic failure of Delaunay refinement that
+   * Ruppert's shells cure. In an 8 x 8 x 7 crop of the anisotropic bone, (26,6), midpoint splits
+   * took 17,739 points, 34,644 triangles in one cube with edges of 1e-4 mm, where the shells across
+   * flat neighbours take 435; in noise 24^3 at 0.7 x 1 x 1.6 mm, seed 26, (26,6), the concentric
+   * shells left 16,540 in one cube (docs/conformity.md). Below it no other rule is tried: no
+   * subdivision of the 320 isotropic noise and ties surfaces at 24^3 needs more, and the surfaces
+   * stay as they were. */
+  static constexpr std::size_t WeighedSubdivisionPoints = 2000;
   /** Corner rings stop this far from their corner: under half a voxel, so that they stay in the
    * corner's octant of the cube. */
   static constexpr double CornerRingReach = 0.45;

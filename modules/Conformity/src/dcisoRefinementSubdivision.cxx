@@ -253,43 +253,47 @@ bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints, Subdivision
   return true;
 }
 
-bool Refinement::SubdivideWithFewerPoints(std::size_t i, std::size_t maximumPoints)
+bool Refinement::SubdivideWithFewestPoints(std::size_t i, std::size_t maximumPoints, SubdivisionRule first)
 {
-  std::size_t midpointPoints = 0;
+  std::size_t fewest = 0;
   {
-    Subdivision midpoints(*this, SubdivisionRule::Midpoints);
-    const bool ok = midpoints.Run(i, maximumPoints);
-    midpointPoints = midpoints.PointsAdded();
-    if (ok && midpointPoints <= RefinementLimits::MidpointSubdivisionPoints)
+    Subdivision subdivision(*this, first);
+    const bool ok = subdivision.Run(i, maximumPoints);
+    fewest = subdivision.PointsAdded();
+    if (ok && fewest <= RefinementLimits::WeighedSubdivisionPoints)
     {
-      midpoints.Keep();
+      subdivision.Keep();
       return true;
     }
-    midpoints.TakeBack(); // the triangulation and the loops are as they were
+    subdivision.TakeBack(); // the triangulation and the loops are as they were
     if (!ok)
     {
       return false;
     }
   }
-  // Each rule gets fewer points than the best so far; the last to succeed is the best, and a
-  // subdivision taken back leaves the triangulation as it was, so the best one runs again the same.
-  std::size_t fewest = midpointPoints;
-  SubdivisionRule best = SubdivisionRule::Midpoints;
+  // The rules after `first` (midpoints, shells, shells across flat neighbours) each get fewer
+  // points than the best so far; the last to succeed is the best, and a subdivision taken back
+  // leaves the triangulation as it was, so the best one runs again the same.
+  SubdivisionRule best = first;
   for (const SubdivisionRule rule : { SubdivisionRule::Shells, SubdivisionRule::ShellsAndFlatNeighbours })
   {
-    Subdivision shells(*this, rule);
-    const bool ok = shells.Run(i, fewest - 1);
+    if (rule <= first)
+    {
+      continue;
+    }
+    Subdivision other(*this, rule);
+    const bool ok = other.Run(i, fewest - 1);
     if (ok && rule == SubdivisionRule::ShellsAndFlatNeighbours)
     {
-      shells.Keep();
+      other.Keep();
       return true;
     }
     if (ok)
     {
-      fewest = shells.PointsAdded();
+      fewest = other.PointsAdded();
       best = rule;
     }
-    shells.TakeBack();
+    other.TakeBack();
   }
   return Subdivide(i, maximumPoints, best);
 }

@@ -63,22 +63,29 @@ public:
       {
         ++outcome.mergedPatches;
       }
-      if (!r.settled[i] && r.SubdivideWithFewerPoints(i, RefinementLimits::SubdivisionPoints))
+      if (!r.settled[i] &&
+          r.SubdivideWithFewestPoints(i, RefinementLimits::SubdivisionPoints, Refinement::SubdivisionRule::Midpoints))
       {
         ++outcome.subdividedPatches;
       }
     }
-    // Subdivisions on concentric shells, then across flat neighbours too, for what the first
-    // left: only surfaces that would keep a loop otherwise see them.
-    for (const auto rule :
-         { Refinement::SubdivisionRule::Shells, Refinement::SubdivisionRule::ShellsAndFlatNeighbours })
+    // Subdivisions on concentric shells (weighed against the shells across flat neighbours where
+    // they need many points), then across flat neighbours too, for what the first left: only
+    // surfaces that would keep a loop otherwise see them.
+    for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
     {
-      for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
+      if (!r.settled[i] &&
+          r.SubdivideWithFewestPoints(i, RefinementLimits::SubdivisionPoints, Refinement::SubdivisionRule::Shells))
       {
-        if (!r.settled[i] && r.Subdivide(i, RefinementLimits::SubdivisionPoints, rule))
-        {
-          ++outcome.subdividedPatches;
-        }
+        ++outcome.subdividedPatches;
+      }
+    }
+    for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
+    {
+      if (!r.settled[i] &&
+          r.Subdivide(i, RefinementLimits::SubdivisionPoints, Refinement::SubdivisionRule::ShellsAndFlatNeighbours))
+      {
+        ++outcome.subdividedPatches;
       }
     }
     // The wide merge, for the loops that every subdivision left too: larger regions, larger

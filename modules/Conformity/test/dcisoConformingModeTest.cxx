@@ -389,7 +389,7 @@ TEST(ConformingMode, SubdividesOnConcentricShellsWhereMidpointSplitsRunAway)
   // 9.525 --center 31.75,31.75,7.5`, level 100), (26,6). The merge leaves one loop, and midpoint
   // splits make it conform only after 17,739 points: 34,644 triangles in one cube, with edges of
   // 1e-4 mm. A midpoint subdivision of more than 2,000 points is weighed against the concentric
-  // shells now (RefinementLimits::MidpointSubdivisionPoints): those across flat neighbours need
+  // shells now (RefinementLimits::WeighedSubdivisionPoints): those across flat neighbours need
   // 435 points, 514 for the whole surface. Without the weighing, this test fails (17,818).
   auto bone = itk::TrabecularBoneImageSource<ImageType>::New();
   dciso::TrabecularParameters p;
@@ -419,6 +419,18 @@ TEST(ConformingMode, KeepsTheSubdivisionWithFewestPointsAmongTheShells)
   const Surface conforming = ExpectConformingNoise(2, ConnectednessPair::Pair26_6, 12, { 0.7, 1.0, 1.6 });
   EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
   EXPECT_LT(conforming.filter->GetNumberOfSteinerPoints(), 1000u);
+}
+
+TEST(ConformingMode, WeighsTheShellsWhereMidpointSplitsGaveUp)
+{
+  // Noise 24^3, seed 26, at 0.7 x 1 x 1.6 mm, (26,6): a loop's midpoint subdivision spends its
+  // 20,000 points, and the concentric shells, tried next, conform with 16,540 points in one cube.
+  // Weighed like the midpoint splits, against the shells across flat neighbours with fewer points,
+  // the surface has 2,368 Steiner points, at most 97 in one cube. Without the weighing of the
+  // shells, this test fails (18,817).
+  const Surface conforming = ExpectConformingNoise(26, ConnectednessPair::Pair26_6, 24, { 0.7, 1.0, 1.6 });
+  EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
+  EXPECT_LT(conforming.filter->GetNumberOfSteinerPoints(), 5000u);
 }
 
 TEST(ConformingMode, MergesWiderRegionsWhereEverySubdivisionLeftALoop)
