@@ -94,8 +94,8 @@ SurfaceStage RunSurfaceStage(const Arguments & args, const std::string & command
 /** The surface part of a report: the parameters and the filter's counts. */
 void ReportSurfaceStage(const SurfaceStage & stage, nlohmann::json & report);
 
-/** The shape of a mesh's elements (dciso::MeshQuality) as a report's "mesh_quality": with the
- * shortest edge in voxels too (of the grid's smallest spacing). */
+/** The shape of a mesh's elements (dciso::MeshQuality) as a report's "surface_quality" or
+ * "tetrahedra_quality": with the shortest edge in voxels too (of the grid's smallest spacing). */
 nlohmann::json ReportMeshQuality(const MeshQuality & quality, const VoxelGrid & grid);
 
 /** Where the Steiner points of a conforming surface lie: "steiner_points_per_cube", the grid cubes
