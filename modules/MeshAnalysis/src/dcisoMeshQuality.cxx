@@ -95,7 +95,8 @@ public:
     auto & h = m_Quality.smallestAngleHistogram;
     h[std::min(h.size() - 1, static_cast<std::size_t>(smallest / AngleBinWidthDegrees))] += 1;
   }
-  ~Accumulator()
+  /** After the last element: a mesh without elements has no edges or angles, reported as 0. */
+  void Finish()
   {
     if (m_Quality.elements == 0)
     {
@@ -115,32 +116,31 @@ MeshQuality TriangleQuality(const std::vector<double> & points, const std::vecto
     throw std::invalid_argument("points and triangles must come in triples");
   }
   MeshQuality q;
+  Accumulator add(q, TriangleAngleBins);
+  for (std::size_t t = 0; t < triangles.size(); t += 3)
   {
-    Accumulator add(q, TriangleAngleBins);
-    for (std::size_t t = 0; t < triangles.size(); t += 3)
+    std::array<Vector, 3> p;
+    for (int k = 0; k < 3; ++k)
     {
-      std::array<Vector, 3> p;
-      for (int k = 0; k < 3; ++k)
+      if (triangles[t + k] >= points.size() / 3)
       {
-        if (triangles[t + k] >= points.size() / 3)
-        {
-          throw std::invalid_argument("a triangle refers to a point that does not exist");
-        }
-        p[k] = At(points.data(), triangles[t + k]);
+        throw std::invalid_argument("a triangle refers to a point that does not exist");
       }
-      std::array<Angle, 3> angles;
-      for (int k = 0; k < 3; ++k)
-      {
-        const Vector & a = p[k];
-        const Vector & b = p[(k + 1) % 3];
-        const Vector & c = p[(k + 2) % 3];
-        add.Edge(Minus(b, a));
-        angles[k] = Angle(Minus(b, a), Minus(c, a));
-      }
-      const auto [smallest, largest] = Extremes(angles);
-      add.Element(smallest, largest);
+      p[k] = At(points.data(), triangles[t + k]);
     }
+    std::array<Angle, 3> angles;
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vector & a = p[k];
+      const Vector & b = p[(k + 1) % 3];
+      const Vector & c = p[(k + 2) % 3];
+      add.Edge(Minus(b, a));
+      angles[k] = Angle(Minus(b, a), Minus(c, a));
+    }
+    const auto [smallest, largest] = Extremes(angles);
+    add.Element(smallest, largest);
   }
+  add.Finish();
   return q;
 }
 
@@ -153,52 +153,51 @@ MeshQuality TetrahedronQuality(const double * points,
   constexpr int Edges[6][4] = { { 0, 1, 2, 3 }, { 0, 2, 3, 1 }, { 0, 3, 1, 2 },
                                 { 1, 2, 0, 3 }, { 1, 3, 2, 0 }, { 2, 3, 0, 1 } };
   MeshQuality q;
+  Accumulator add(q, TetrahedronAngleBins);
+  for (std::size_t c = 0; c < n; ++c)
   {
-    Accumulator add(q, TetrahedronAngleBins);
-    for (std::size_t c = 0; c < n; ++c)
+    if (selected != nullptr && selected[c] == 0)
     {
-      if (selected != nullptr && selected[c] == 0)
-      {
-        continue;
-      }
-      std::array<Vector, 4> p;
-      for (int k = 0; k < 4; ++k)
-      {
-        p[k] = At(points, tetrahedra[4 * c + k]);
-      }
-      std::array<Angle, 6> angles;
-      for (int k = 0; k < 6; ++k)
-      {
-        const auto & e = Edges[k];
-        const Vector edge = Minus(p[e[1]], p[e[0]]);
-        add.Edge(edge);
-        // The faces' normals about the edge make the angle that the faces make (a quarter turn
-        // about the edge takes each face's direction away from the edge to its normal).
-        angles[k] = Angle(Cross(edge, Minus(p[e[2]], p[e[0]])), Cross(edge, Minus(p[e[3]], p[e[0]])));
-      }
-      const auto [smallest, largest] = Extremes(angles);
-      add.Element(smallest, largest);
-      // R / (3 r), with r = 3 V / (the faces' area) and the circumcentre from corner 0.
-      const Vector a = Minus(p[1], p[0]), b = Minus(p[2], p[0]), d = Minus(p[3], p[0]);
-      const double sixVolume = std::abs(Dot(a, Cross(b, d)));
-      double faces = 0;
-      for (int k = 0; k < 4; ++k)
-      {
-        faces += 0.5 * Norm(Cross(Minus(p[(k + 2) % 4], p[(k + 1) % 4]), Minus(p[(k + 3) % 4], p[(k + 1) % 4])));
-      }
-      const Vector bd = Cross(b, d), da = Cross(d, a), ab = Cross(a, b);
-      Vector centre;
-      for (int i = 0; i < 3; ++i)
-      {
-        centre[i] = Dot(a, a) * bd[i] + Dot(b, b) * da[i] + Dot(d, d) * ab[i];
-      }
-      // R = |centre| / (2 * 6V) and 3 r = 9 V / faces = 1.5 (6V) / faces, so R / (3 r) =
-      // |centre| * faces / (3 (6V)^2).
-      const double ratio =
-        sixVolume > 0 ? Norm(centre) / sixVolume * faces / (3.0 * sixVolume) : std::numeric_limits<double>::infinity();
-      q.largestRadiusRatio = std::max(q.largestRadiusRatio, ratio);
+      continue;
     }
+    std::array<Vector, 4> p;
+    for (int k = 0; k < 4; ++k)
+    {
+      p[k] = At(points, tetrahedra[4 * c + k]);
+    }
+    std::array<Angle, 6> angles;
+    for (int k = 0; k < 6; ++k)
+    {
+      const auto & e = Edges[k];
+      const Vector edge = Minus(p[e[1]], p[e[0]]);
+      add.Edge(edge);
+      // The faces' normals about the edge make the angle that the faces make (a quarter turn
+      // about the edge takes each face's direction away from the edge to its normal).
+      angles[k] = Angle(Cross(edge, Minus(p[e[2]], p[e[0]])), Cross(edge, Minus(p[e[3]], p[e[0]])));
+    }
+    const auto [smallest, largest] = Extremes(angles);
+    add.Element(smallest, largest);
+    // R / (3 r), with r = 3 V / (the faces' area) and the circumcentre from corner 0.
+    const Vector a = Minus(p[1], p[0]), b = Minus(p[2], p[0]), d = Minus(p[3], p[0]);
+    const double sixVolume = std::abs(Dot(a, Cross(b, d)));
+    double faces = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      faces += 0.5 * Norm(Cross(Minus(p[(k + 2) % 4], p[(k + 1) % 4]), Minus(p[(k + 3) % 4], p[(k + 1) % 4])));
+    }
+    const Vector bd = Cross(b, d), da = Cross(d, a), ab = Cross(a, b);
+    Vector centre;
+    for (int i = 0; i < 3; ++i)
+    {
+      centre[i] = Dot(a, a) * bd[i] + Dot(b, b) * da[i] + Dot(d, d) * ab[i];
+    }
+    // R = |centre| / (2 * 6V) and 3 r = 9 V / faces = 1.5 (6V) / faces, so R / (3 r) =
+    // |centre| * faces / (3 (6V)^2).
+    const double ratio =
+      sixVolume > 0 ? Norm(centre) / sixVolume * faces / (3.0 * sixVolume) : std::numeric_limits<double>::infinity();
+    q.largestRadiusRatio = std::max(q.largestRadiusRatio, ratio);
   }
+  add.Finish();
   return q;
 }
 } // namespace dciso

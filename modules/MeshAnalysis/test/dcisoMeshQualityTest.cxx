@@ -97,3 +97,23 @@ TEST(MeshQuality, ADegenerateTriangleHasAnglesZeroAndOneHundredEighty)
     EXPECT_DOUBLE_EQ(q.largestAngle, 180.0);
   }
 }
+
+// A mesh without elements (an empty surface, or no tetrahedron selected) reports its edges and
+// angles as 0, not as the infinity the minima start from: the reports write them to JSON, which
+// has no infinity.
+TEST(MeshQuality, AMeshWithoutElementsReportsZeroEdgesAndAngles)
+{
+  const auto triangles = dciso::TriangleQuality({}, {});
+  const std::vector<double> p{ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  const std::vector<std::uint32_t> t{ 0, 1, 2, 3 };
+  const std::vector<std::uint8_t> none{ 0 };
+  const auto tetrahedra = dciso::TetrahedronQuality(p.data(), t.data(), 1, none.data());
+  for (const auto & q : { triangles, tetrahedra })
+  {
+    EXPECT_EQ(q.elements, 0u);
+    EXPECT_EQ(q.shortestEdge, 0.0);
+    EXPECT_EQ(q.longestEdge, 0.0);
+    EXPECT_EQ(q.smallestAngle, 0.0);
+    EXPECT_EQ(q.largestAngle, 0.0);
+  }
+}
