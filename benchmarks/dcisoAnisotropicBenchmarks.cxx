@@ -1,9 +1,10 @@
 // The conforming surface on a noisy bone phantom sampled as clinical CT is (0.5 x 0.5 x 1.25 mm
-// voxels) beside the same extent on isotropic 0.5 mm voxels, under each connectedness pair, in the
-// same run. Issue 17's goal: the anisotropic rows within 3 times their isotropic peer. Rows:
-// Anisotropic/<pair>/voxels:<spacing>, one iteration each; the object is the one of
-// `dciso phantom bone --size 128,128,64 --spacing 0.5,0.5,1.25 --noise 2 --blur 0.7` (and
-// `--size 128,128,160 --spacing 0.5,0.5,0.5`), level 100.
+// voxels, and 2.5 mm slices) beside the same extent on isotropic 0.5 mm voxels, under each
+// connectedness pair, in the same run. Issue 17's goal: the anisotropic rows within 3 times their
+// isotropic peer. Rows: Anisotropic/<pair>/voxels:<spacing>, one iteration each; the object is the
+// one of `dciso phantom bone --size 128,128,64 --spacing 0.5,0.5,1.25 --noise 2 --blur 0.7` (and
+// `--size 128,128,160 --spacing 0.5,0.5,0.5`, `--size 128,128,32 --spacing 0.5,0.5,2.5`), level
+// 100.
 #include "dcisoBenchmarkSupport.h"
 
 #include "dcisoConformingIsoSurface.h"
@@ -27,6 +28,9 @@ struct Sampling
 
 constexpr Sampling Clinical{ "0.5x0.5x1.25", { 128, 128, 64 }, { 0.5, 0.5, 1.25 } };
 constexpr Sampling Isotropic{ "0.5x0.5x0.5", { 128, 128, 160 }, { 0.5, 0.5, 0.5 } };
+/** Thick slices, as CT reconstructed at 2.5 mm is. Not run under (26,6): one surface takes about
+ * 17 minutes there (docs/conformity.md), longer than the rest of the suite. */
+constexpr Sampling ThickSlices{ "0.5x0.5x2.5", { 128, 128, 32 }, { 0.5, 0.5, 2.5 } };
 
 /** The bone phantom as `dciso phantom bone` renders it on this grid: a cylinder of radius 0.45
  * times the smallest extent (centre to centre), gyroid period a third of it, porosity 0.7. */
@@ -97,8 +101,12 @@ void RegisterAnisotropicBenchmarks()
                                                                { "26,6", ConnectednessPair::Pair26_6 } };
   for (const auto & [name, pair] : pairs)
   {
-    for (const Sampling * sampling : { &Clinical, &Isotropic })
+    for (const Sampling * sampling : { &Clinical, &Isotropic, &ThickSlices })
     {
+      if (sampling == &ThickSlices && pair == ConnectednessPair::Pair26_6)
+      {
+        continue;
+      }
       benchmark::RegisterBenchmark(
         ("Anisotropic/" + std::string(name) + "/voxels:" + sampling->name).c_str(), BM_Anisotropic, pair, sampling)
         ->Unit(benchmark::kMillisecond)
