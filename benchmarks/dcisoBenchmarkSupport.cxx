@@ -16,7 +16,7 @@ namespace dciso::bench
 {
 std::string PhantomName(Phantom phantom)
 {
-  return phantom == Ellipsoid ? "ellipsoid" : "bone";
+  return phantom == Ellipsoid ? "ellipsoid" : phantom == Bone ? "bone" : "ellipsoid-off-centre";
 }
 
 const ImageType * PhantomImage(Phantom phantom, unsigned n)
@@ -28,10 +28,15 @@ const ImageType * PhantomImage(Phantom phantom, unsigned n)
     ImageType::SizeType size;
     size.Fill(n);
     itk::ImplicitShapeImageSource<ImageType>::Pointer source;
-    if (phantom == Ellipsoid)
+    if (phantom != Bone)
     {
       auto s = itk::EllipsoidImageSource<ImageType>::New();
       s->SetSemiAxes({ 0.45 * n, 0.35 * n, 0.25 * n });
+      if (phantom == OffCentreEllipsoid)
+      {
+        const double c = (n - 1) / 2.0;
+        s->SetCenter({ c + 0.3, c - 0.2, c + 0.15 });
+      }
       source = s;
     }
     else

@@ -22,14 +22,17 @@ constexpr double Level = 100.0;
 enum Phantom
 {
   Ellipsoid = 0,
-  Bone = 1
+  Bone = 1,
+  /** The ellipsoid moved off the grid's centre by (0.3, -0.2, 0.15) voxel: the centred one is
+   * mirror-symmetric, with many exactly cospherical points, which makes its skeleton smaller. */
+  OffCentreEllipsoid = 2
 };
 
-/** "ellipsoid" or "bone". */
+/** "ellipsoid", "bone" or "ellipsoid-off-centre". */
 std::string PhantomName(Phantom phantom);
 
-/** A grey ellipsoid (semi-axes 0.45, 0.35, 0.25 n) or the noisy, blurred bone phantom (porosity
- * 0.7, period n / 8) on an n^3 grid, rendered once per run. */
+/** A grey ellipsoid (semi-axes 0.45, 0.35, 0.25 n; centred, or not) or the noisy, blurred bone
+ * phantom (porosity 0.7, period n / 8) on an n^3 grid, rendered once per run. */
 const ImageType * PhantomImage(Phantom phantom, unsigned n);
 
 /** The same voxels for VTK, sharing the buffer. */

@@ -4,7 +4,8 @@
 // (the default, capped by the mean thickness) and the union-of-balls reconstruction. The stages
 // run as `dciso run` runs them: the tetrahedra as flat cells (no ITK cells), the pruning in the
 // skeleton's own arrays, the reconstruction from the thickness's raster.
-// Rows: Pipeline/<phantom>/n:<size>.
+// Rows: Pipeline/<phantom>/n:<size>; the off-centre ellipsoid is the centred one in general
+// position (docs/skeleton.md, "The benchmark's ellipsoid flatters the raster").
 #include "dcisoBenchmarkSupport.h"
 
 #include "dcisoDelaunayTriangulation.h"
@@ -98,7 +99,7 @@ void BM_Pipeline(benchmark::State & state, Phantom phantom)
 
 void RegisterPipelineBenchmarks()
 {
-  for (const Phantom phantom : { Ellipsoid, Bone })
+  for (const Phantom phantom : { Ellipsoid, OffCentreEllipsoid, Bone })
   {
     benchmark::RegisterBenchmark(("Pipeline/" + PhantomName(phantom)).c_str(), BM_Pipeline, phantom)
       ->ArgName("n")
