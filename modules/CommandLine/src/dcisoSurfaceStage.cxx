@@ -89,6 +89,7 @@ struct SurfaceJob
     c.edgeSplits = filter->GetNumberOfEdgeSplits();
     c.cornerRingRepairs = filter->GetNumberOfCornerRingRepairs();
     c.mergesWithNewPoints = filter->GetNumberOfMergesWithNewPoints();
+    c.untangledLoops = filter->GetNumberOfUntangledLoops();
     c.subdividedPatches = filter->GetNumberOfSubdividedPatches();
     c.delaunayFacets = filter->GetNumberOfDelaunayFacets();
     c.conformingSeconds = filter->GetConformingSeconds();
@@ -248,6 +249,7 @@ void ReportSurfaceStage(const SurfaceStage & stage, nlohmann::json & j)
     j["corner_ring_repairs"] = c.cornerRingRepairs;
     j["merged_patches"] = c.mergedPatches;
     j["merges_with_new_points"] = c.mergesWithNewPoints;
+    j["untangled_loops"] = c.untangledLoops;
     j["subdivided_patches"] = c.subdividedPatches;
     j["non_conforming_loops"] = c.nonConformingLoops;
     j["conforming_loops"] = c.conformingLoops;

@@ -11,6 +11,7 @@
 #include "itkImplicitShapeImageSource.h"
 
 #include <itkImageFileWriter.h>
+#include <itkRegionOfInterestImageFilter.h>
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -430,29 +431,41 @@ TEST(WrittenConformityOfStl, TheReportMeasuresTheFloatCoordinatesThatStlStores)
 
 TEST(WrittenCrossings, TheReportCountsTheTrianglesThatCrossWhereALoopIsLeftAndTheCheckerAgrees)
 {
-  // Uniform noise 24^3 on 0.7 x 1 x 1.6 mm voxels, seed 34, under (26,6): the refinement leaves a
-  // loop after both its attempts, and near it triangles of one loop pierce another's
-  // (docs/conformity.md). The report counts the pairs on the written doubles; CGAL's
-  // self-intersection test on the file as read back must agree that some cross. (About 30 s: the
-  // refinement's worst case among the small ones.)
-  const std::string image = (Scratch() / "crossing-noise.nrrd").string();
-  const std::string mesh = (Scratch() / "crossing-noise.vtp").string();
-  const std::string report = (Scratch() / "crossing-noise.json").string();
-  ASSERT_EQ(RunDciso("phantom noise --size 24,24,24 --seed 34 --spacing 0.7,1,1.6 -o " + image).exitCode, 0);
-  const Result r = RunDciso("surface " + image + " --level 500 --connectivity 26,6 --threads 1 --quiet -o " + mesh +
+  // Integer ties (`dciso phantom noise --size 40,40,40 --seed 4 --spacing 0.7,1,1.6 --pixel-type
+  // uchar --range 0,5`), its voxels (0..19, 0..19, 0..39), level 2, under (18,6): the refinement
+  // leaves a loop after both its attempts (docs/conformity.md). The report counts the pairs of
+  // triangles that cross on the written doubles, and CGAL's self-intersection test on the file as
+  // read back must agree. Since the untangling no surface of the sweeps crosses itself (this one
+  // neither); the count's positive case is tested on built triangles (CrossingTriangles in
+  // DcisoDelaunayTests). (About 30 s.)
+  using Image = itk::Image<unsigned char, 3>;
+  auto ties = itk::NoiseImageSource<Image>::New();
+  ties->SetSeed(4);
+  ties->SetMinimum(0);
+  ties->SetMaximum(5);
+  auto whole = dciso::RenderPhantom(ties.GetPointer(), { 40, 40, 40 }, { 0.7, 1.0, 1.6 });
+  auto roi = itk::RegionOfInterestImageFilter<Image, Image>::New();
+  roi->SetInput(whole);
+  roi->SetRegionOfInterest(Image::RegionType({ { 0, 0, 0 } }, { { 20, 20, 40 } }));
+  const std::string image = (Scratch() / "loop-ties.nrrd").string();
+  itk::WriteImage(roi->GetOutput(), image);
+  const std::string mesh = (Scratch() / "loop-ties.vtp").string();
+  const std::string report = (Scratch() / "loop-ties.json").string();
+  const Result r = RunDciso("surface " + image + " --level 2 --connectivity 18,6 --threads 1 --quiet -o " + mesh +
                             " --report " + report);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(Slurp(report));
   ASSERT_GT(j["non_conforming_loops"].get<int>(), 0);
-  EXPECT_NE(r.err.find("pair(s) of its triangles cross each other"), std::string::npos) << r.err;
   const Checked c = Check(mesh);
-  EXPECT_EQ(c.selfIntersecting, 1);
-  EXPECT_GT(j["crossing_triangle_pairs"].get<int>(), 0);
-  // A surface left in hull mode has triangles that are not facets too (a third of them here), but
-  // none that cross: the count is made, and the checker agrees.
-  const std::string hull = (Scratch() / "crossing-hull.vtp").string();
-  const std::string hullReport = (Scratch() / "crossing-hull.json").string();
-  ASSERT_EQ(RunDciso("surface " + image + " --level 500 --connectivity 26,6 --triangulation hull --quiet -o " + hull +
+  EXPECT_EQ(c.selfIntersecting, j["crossing_triangle_pairs"].get<int>() > 0 ? 1 : 0);
+  EXPECT_EQ(r.err.find("pair(s) of its triangles cross each other") != std::string::npos,
+            j["crossing_triangle_pairs"].get<int>() > 0)
+    << r.err;
+  // A surface left in hull mode has triangles that are not facets too, but none that cross: the
+  // count is made, and the checker agrees.
+  const std::string hull = (Scratch() / "loop-ties-hull.vtp").string();
+  const std::string hullReport = (Scratch() / "loop-ties-hull.json").string();
+  ASSERT_EQ(RunDciso("surface " + image + " --level 2 --connectivity 18,6 --triangulation hull --quiet -o " + hull +
                      " --report " + hullReport)
               .exitCode,
             0);

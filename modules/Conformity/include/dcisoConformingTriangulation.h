@@ -54,6 +54,9 @@ struct SteinerRefinementOutcome
    * strategies look for. */
   std::uint64_t cornerRingRepairs{ 0 };
   std::uint64_t mergesWithNewPoints{ 0 };
+  /** Loops triangulated again so as not to cross another loop of their cube, in subdivisions
+   * kept (Refinement::Untangle). */
+  std::uint64_t untangledLoops{ 0 };
   /** C-edges split at their midpoint in the rounds (the first strategy). */
   std::uint64_t edgeSplits{ 0 };
   int rounds{ 0 };

@@ -101,10 +101,12 @@ public:
   itkGetConstMacro(NumberOfSteinerPoints, SizeValueType);
   itkGetConstMacro(NumberOfMergedPatches, SizeValueType);
   itkGetConstMacro(NumberOfSubdividedPatches, SizeValueType);
-  /** Two strategies of the refinement at work: loops repaired on rings grown about a tube's corner,
-   * and merges that needed new points (docs/conformity.md). */
+  /** Three strategies of the refinement at work: loops repaired on rings grown about a tube's
+   * corner, merges that needed new points, and loops triangulated again so as not to cross another
+   * loop of their cube before a subdivision (docs/conformity.md). */
   itkGetConstMacro(NumberOfCornerRingRepairs, SizeValueType);
   itkGetConstMacro(NumberOfMergesWithNewPoints, SizeValueType);
+  itkGetConstMacro(NumberOfUntangledLoops, SizeValueType);
   /** C-edges split at their midpoint (the refinement's first strategy). */
   itkGetConstMacro(NumberOfEdgeSplits, SizeValueType);
   itkGetConstMacro(NumberOfNonConformingLoops, SizeValueType);
@@ -150,6 +152,7 @@ private:
   SizeValueType m_NumberOfSubdividedPatches{ 0 };
   SizeValueType m_NumberOfCornerRingRepairs{ 0 };
   SizeValueType m_NumberOfMergesWithNewPoints{ 0 };
+  SizeValueType m_NumberOfUntangledLoops{ 0 };
   SizeValueType m_NumberOfEdgeSplits{ 0 };
   SizeValueType m_NumberOfDelaunayFacets{ 0 };
   double m_ConformingSeconds{ 0.0 };

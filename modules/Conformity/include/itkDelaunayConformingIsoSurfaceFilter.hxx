@@ -96,6 +96,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
   m_NumberOfSubdividedPatches = surface.subdividedPatches;
   m_NumberOfCornerRingRepairs = surface.cornerRingRepairs;
   m_NumberOfMergesWithNewPoints = surface.mergesWithNewPoints;
+  m_NumberOfUntangledLoops = surface.untangledLoops;
   m_NumberOfEdgeSplits = surface.edgeSplits;
   m_NumberOfDelaunayFacets = surface.conformity.facets;
   m_ConformingSeconds = surface.conformingSeconds;
@@ -164,6 +165,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::PrintSelf(std
   os << indent << "NumberOfSubdividedPatches: " << m_NumberOfSubdividedPatches << std::endl;
   os << indent << "NumberOfCornerRingRepairs: " << m_NumberOfCornerRingRepairs << std::endl;
   os << indent << "NumberOfMergesWithNewPoints: " << m_NumberOfMergesWithNewPoints << std::endl;
+  os << indent << "NumberOfUntangledLoops: " << m_NumberOfUntangledLoops << std::endl;
   os << indent << "NumberOfEdgeSplits: " << m_NumberOfEdgeSplits << std::endl;
   os << indent << "NumberOfDelaunayFacets: " << m_NumberOfDelaunayFacets << std::endl;
 }

@@ -162,6 +162,7 @@ private:
     mesh.cornerRingRepairs = refined.cornerRingRepairs;
     mesh.edgeSplits = refined.edgeSplits;
     mesh.mergesWithNewPoints = refined.mergesWithNewPoints;
+    mesh.untangledLoops = refined.untangledLoops;
     mesh.refinementSeconds = SecondsSince(start);
     mesh.conformity.triangles = mesh.NumberOfTriangles();
     mesh.conformity.facets = mesh.NumberOfTriangles() - refined.nonFacetTriangles;

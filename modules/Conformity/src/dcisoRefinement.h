@@ -5,8 +5,9 @@
 // RefineWithSteinerPoints (dcisoSteinerRefinement.cxx) runs in order. The store of loops and the
 // points live here; each strategy has its file: dcisoRefinementRepair.cxx (the repair of one
 // loop), dcisoRefinementMerge.cxx (a patch of neighbouring loops triangulated again),
-// dcisoRefinementSubdivision.cxx (the patch refined with points on its own triangles). Internal
-// (src/).
+// dcisoRefinementSubdivision.cxx (the patch refined with points on its own triangles),
+// dcisoRefinementUntangle.cxx (before a subdivision, the loops of its cube that a loop crosses made
+// again over their boundaries). Internal (src/).
 #include "dcisoConformingTriangulation.h"
 #include "dcisoFacetSurfaceSearch.h"
 #include "dcisoIsoSurfaceExtractor.h"
@@ -110,8 +111,10 @@ public:
   /** Refuse a repair whose surface crosses another loop of its cube (CrossesOtherLoopsOfItsCube):
    * the second attempt's rule, for a surface that keeps loops without it. */
   bool refuseCrossings{ false };
+  /** Loops a subdivision takes in from the start besides its own (set by SubdivideUntangled). */
+  std::vector<std::uint32_t> subdivideAlso;
   /** See SteinerRefinementOutcome. */
-  std::uint64_t cornerRingRepairs{ 0 }, mergesWithNewPoints{ 0 };
+  std::uint64_t cornerRingRepairs{ 0 }, mergesWithNewPoints{ 0 }, untangledLoops{ 0 };
 
   /** FindFacetSurface, through the refinement's memo of large searches (the same outcomes). */
   bool FindSurface(const FacetSurfaceProblem & problem,
@@ -333,6 +336,17 @@ public:
     }
   }
 
+  /** The loops of loop i's cube, i among them. */
+  template<typename TFunction>
+  void ForLoopsOfCube(std::size_t i, TFunction && f) const
+  {
+    const std::uint32_t c = m_CubeOfLoop[i];
+    for (std::uint64_t j = m_LoopStart[c]; j < m_LoopStart[c + 1]; ++j)
+    {
+      f(std::uint32_t(j));
+    }
+  }
+
   /** The loops around vertex `id`'s Delaunay neighbours. */
   template<typename TFunction>
   void ForLoopsAround(std::uint32_t id, TFunction && f) const
@@ -437,6 +451,43 @@ public:
    * (the pieces have shrunk to rounding), everything is taken back. */
   bool Subdivide(std::size_t i, std::size_t maximumPoints, SubdivisionRule rule);
 
+  /** What Untangle did: nothing (the loop crosses no other loop of its cube, or it was merged), a
+   * new triangulation of the loops it crosses, or nothing because none of them has one that avoids
+   * the others (within RefinementLimits::UntangleNodeLimit). */
+  enum class Untangling
+  {
+    NotNeeded,
+    Untangled,
+    Impossible
+  };
+
+  /** A loop Untangle made again, and how to put it back (Tangle). */
+  struct UntangledLoop
+  {
+    std::uint32_t loop{ 0 };
+    bool settled{ false };
+    std::vector<Triangle> before;
+    /** Its Steiner points inside the cube, taken out of the triangulation, and its list of them
+     * (LoopState::interior) before. */
+    std::vector<std::uint32_t> removed, interior;
+  };
+
+  /** Where loop i's triangles cross another loop of its cube (a repair of that loop made its disk
+   * of facets about Steiner points inside the cube, and i's triangles, split along the faces but
+   * never repaired, pass through it), each loop i crosses is made again over its boundary alone,
+   * its Steiner points inside the cube taken out of the triangulation, so that it crosses none of
+   * the others (it is then no longer made of facets, and the subdivision takes it in too). Two
+   * triangles that cross are never both facets, and a subdivision keeps its patch's shape: without
+   * this, every subdivision of such a loop fails after its last point. */
+  Untangling Untangle(std::size_t i, std::vector<UntangledLoop> & undo);
+  bool TriangulateAvoiding(std::uint32_t j, const std::vector<Triangle> & obstacles, UntangledLoop & undo);
+  /** Puts back what Untangle changed, last first, and empties `undo`. */
+  void Tangle(std::vector<UntangledLoop> & undo);
+
+  /** Subdivide (or SubdivideWithFewestPoints if `fewest`) after Untangle: false at once if the loop
+   * cannot be untangled; the old triangles come back if the subdivision fails. */
+  bool SubdivideUntangled(std::size_t i, std::size_t maximumPoints, SubdivisionRule rule, bool fewest);
+
   /** Subdivide with the rule `first`; where it needs more than
    * RefinementLimits::WeighedSubdivisionPoints points, it is taken back, and the rules after it
    * (the concentric shells, then the shells across flat neighbours) each get a try with fewer
@@ -484,7 +535,13 @@ public:
     const auto renamed = Reinsert(removed, near);
     for (const std::uint32_t j : region)
     {
-      Rename(Loop(j).triangles, renamed);
+      LoopState & loop = Loop(j);
+      Rename(loop.triangles, renamed);
+      for (auto & v : loop.interior)
+      {
+        const auto it = renamed.find(v);
+        v = it == renamed.end() ? v : it->second;
+      }
       Register(j);
     }
   }

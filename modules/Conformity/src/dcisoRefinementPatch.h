@@ -54,6 +54,16 @@ struct RefinementLimits
    * subdivision of the 320 isotropic noise and ties surfaces at 24^3 needs more, and the surfaces
    * stay as they were. */
   static constexpr std::size_t WeighedSubdivisionPoints = 2000;
+  /** The search for a triangulation of a loop's boundary that crosses none of the other loops of
+   * its cube (Refinement::Untangle): 50 times a loop's own search. The two loops of the bone with
+   * 2.5 mm slices (seed 4) it made again took 2,426 and 4,049 nodes. It runs only before a
+   * subdivision that would fail otherwise. */
+  static constexpr std::size_t UntangleNodeLimit = 100000;
+  /** An untangled triangle has no corner whose sine is below this (about 6e-5 degrees): a split
+   * point and the ends of the edge it split are collinear but for rounding, and a subdivision
+   * cannot split such a triangle's long edge (its midpoint is the third vertex). The rounds'
+   * needles have corners of 0.01 degrees (sine 1.7e-4) and stay allowed. */
+  static constexpr double UntangleMinimumSine = 1e-6;
   /** Corner rings stop this far from their corner: under half a voxel, so that they stay in the
    * corner's octant of the cube. */
   static constexpr double CornerRingReach = 0.45;

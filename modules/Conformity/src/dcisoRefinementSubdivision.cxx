@@ -101,6 +101,10 @@ public:
   bool Run(std::size_t i, std::size_t maximumPoints)
   {
     Pull(std::uint32_t(i));
+    for (const std::uint32_t j : r.subdivideAlso)
+    {
+      Pull(j);
+    }
     CheckChanged();
     bool ok = true;
     while (Step(maximumPoints, ok))

@@ -46,7 +46,8 @@ public:
 
   /** After the rounds: the loops around the last round's points, checked once more (every other
    * loop's state is known). A loop still not made of facets is triangulated again with its
-   * neighbours (a merge changes no loop outside its patch), else subdivided: with midpoint splits
+   * neighbours (a merge changes no loop outside its patch), else subdivided (each subdivision after
+   * the loops of its cube that the loop crosses are untangled): with midpoint splits
    * (or shells, where those need fewer points), then, for the loops that leaves, on concentric
    * shells, then across flat neighbours too; and what is left, merged again over wider regions. */
   void MergeAndSubdivide(SteinerRefinementOutcome & outcome)
@@ -64,7 +65,8 @@ public:
         ++outcome.mergedPatches;
       }
       if (!r.settled[i] &&
-          r.SubdivideWithFewestPoints(i, RefinementLimits::SubdivisionPoints, Refinement::SubdivisionRule::Midpoints))
+          r.SubdivideUntangled(
+            i, RefinementLimits::SubdivisionPoints, Refinement::SubdivisionRule::Midpoints, /*fewest=*/true))
       {
         ++outcome.subdividedPatches;
       }
@@ -75,15 +77,18 @@ public:
     for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
     {
       if (!r.settled[i] &&
-          r.SubdivideWithFewestPoints(i, RefinementLimits::SubdivisionPoints, Refinement::SubdivisionRule::Shells))
+          r.SubdivideUntangled(
+            i, RefinementLimits::SubdivisionPoints, Refinement::SubdivisionRule::Shells, /*fewest=*/true))
       {
         ++outcome.subdividedPatches;
       }
     }
     for (std::size_t i = 0; i < r.NumberOfLoops(); ++i)
     {
-      if (!r.settled[i] &&
-          r.Subdivide(i, RefinementLimits::SubdivisionPoints, Refinement::SubdivisionRule::ShellsAndFlatNeighbours))
+      if (!r.settled[i] && r.SubdivideUntangled(i,
+                                                RefinementLimits::SubdivisionPoints,
+                                                Refinement::SubdivisionRule::ShellsAndFlatNeighbours,
+                                                /*fewest=*/false))
       {
         ++outcome.subdividedPatches;
       }
@@ -365,6 +370,7 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
   outcome.steinerPoints = points.size() / 3 - surfaceVertices;
   outcome.cornerRingRepairs = kept->cornerRingRepairs;
   outcome.mergesWithNewPoints = kept->mergesWithNewPoints;
+  outcome.untangledLoops = kept->untangledLoops;
   return outcome;
 }
 

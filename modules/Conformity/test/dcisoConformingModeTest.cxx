@@ -409,6 +409,35 @@ TEST(ConformingMode, SubdividesOnConcentricShellsWhereMidpointSplitsRunAway)
   EXPECT_LT(conforming.filter->GetNumberOfSteinerPoints(), 2000u);
 }
 
+TEST(ConformingMode, UntanglesTheDisksOfOneCubeThatCrossBeforeSubdividingThem)
+{
+  // 40 x 40 x 32 voxels, from (64, 64, 0), of the noisy bone with 2.5 mm slices (`dciso phantom
+  // bone --size 128,128,32 --spacing 0.5,0.5,2.5 --noise 2 --blur 0.7 --seed 4`, level 100),
+  // (6,18). Grid cube (19, 18, 22) of the crop holds two disks. The repair of one made its disk of
+  // facets around a Steiner point inside the cube; the other, split along the cube's faces and
+  // never repaired, passes through it (3 pairs of triangles cross). Two triangles that cross are
+  // never both facets, and a subdivision keeps its patch's shape, so every subdivision of that
+  // disk failed, and so did every merge: one loop was left, and the surface crossed itself. The
+  // first disk, made again over its boundary alone (its Steiner point taken out) so that the two
+  // do not cross, is subdivided with the second, and every piece becomes a facet. Without the
+  // untangling, this test fails (1 loop, 22 triangles that are not facets).
+  auto bone = itk::TrabecularBoneImageSource<ImageType>::New();
+  dciso::TrabecularParameters p; // the defaults of `dciso phantom bone` for this extent
+  p.containerRadius = 0.45 * 63.5;
+  p.period = p.containerRadius / 3.0;
+  p.porosity = 0.7;
+  p.noiseAmplitude = 0.3;
+  bone->SetTrabecularParameters(p);
+  bone->SetBlurSigma(0.7);
+  bone->SetNoiseSigma(2.0);
+  bone->SetSeed(4);
+  const auto slices = dciso::RenderPhantom(bone.GetPointer(), { 128, 128, 32 }, { 0.5, 0.5, 2.5 });
+  const Surface conforming = ExpectConforming(
+    { "bone crop", Crop(slices, { { 64, 64, 0 } }, { { 40, 40, 32 } }), 100.0 }, ConnectednessPair::Pair6_18);
+  EXPECT_EQ(conforming.filter->GetNumberOfUntangledLoops(), 1u);
+  EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
+}
+
 TEST(ConformingMode, KeepsTheSubdivisionWithFewestPointsAmongTheShells)
 {
   // Noise 12^3, seed 2, at 0.7 x 1 x 1.6 mm, (26,6): one loop's midpoint subdivision needs 5,139
@@ -445,13 +474,23 @@ TEST(ConformingMode, MergesWiderRegionsWhereEverySubdivisionLeftALoop)
 
 TEST(ConformingMode, RefinesAgainRefusingRepairsWhoseSurfaceCrossesAnotherLoopOfItsCube)
 {
-  // Noise 24^3, seed 15, at 0.7 x 1 x 1.6 mm, (26,6): a repair with points inside a cube of two
-  // loops found a surface of facets that passes through the other loop's triangles; that loop
-  // then had no surface of facets, nor did every merge and subdivision after it, and the surface
-  // crossed itself (4 loops left, 3 pairs of triangles that cross). Where loops are left, the
-  // refinement runs again from the start, refusing such repairs, and there every loop conforms.
-  // Without the second attempt, this test fails.
-  ExpectConformingNoise(15, ConnectednessPair::Pair26_6, 24, { 0.7, 1.0, 1.6 });
+  // Integer ties (uniform noise 0 to 5, rounded: `dciso phantom noise --size 40,40,40 --seed 4
+  // --spacing 0.7,1,1.6 --pixel-type uchar --range 0,5`), its first 24^3 voxels, level 2, (18,6):
+  // after the rounds, the merges, the untangling and the subdivisions, one loop is left. Where
+  // loops are left, the refinement runs again from the start, refusing the repairs whose surface
+  // crosses another loop of its cube, and there every loop conforms. (Its case before the
+  // untangling, noise 24^3 seed 15 under (26,6), conforms at the first attempt now.) Without the
+  // second attempt, this test fails.
+  auto ties = itk::NoiseImageSource<ImageType>::New();
+  ties->SetSeed(4);
+  ties->SetMinimum(0);
+  ties->SetMaximum(5);
+  auto image = dciso::RenderPhantom(ties.GetPointer(), { 40, 40, 40 }, { 0.7, 1.0, 1.6 });
+  for (std::size_t i = 0; i < image->GetBufferedRegion().GetNumberOfPixels(); ++i)
+  {
+    image->GetBufferPointer()[i] = std::round(image->GetBufferPointer()[i]); // as in an integer image
+  }
+  ExpectConforming({ "ties crop", Crop(image, { { 0, 0, 0 } }, { { 24, 24, 24 } }), 2.0 }, ConnectednessPair::Pair18_6);
 }
 
 namespace

@@ -88,9 +88,10 @@ struct IsoSurfaceMesh
   std::uint64_t residualNonConformingLoops{ 0 };
   std::uint64_t mergedPatches{ 0 };
   std::uint64_t subdividedPatches{ 0 };
-  /** Two of the refinement's strategies at work (SteinerRefinementOutcome). */
+  /** Three of the refinement's strategies at work (SteinerRefinementOutcome). */
   std::uint64_t cornerRingRepairs{ 0 };
   std::uint64_t mergesWithNewPoints{ 0 };
+  std::uint64_t untangledLoops{ 0 };
   std::uint64_t edgeSplits{ 0 };
   int refinementRounds{ 0 };
   /** The share of the final triangles that are Delaunay facets (triangles and facets; the edge
