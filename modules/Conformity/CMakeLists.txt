@@ -10,6 +10,7 @@ dciso_add_module(NAME DcisoConformity
     src/dcisoRefinementRepair.cxx
     src/dcisoRefinementMerge.cxx
     src/dcisoRefinementSubdivision.cxx
+    src/dcisoRefinement.cxx
     src/dcisoRefinementUntangle.cxx
     src/dcisoRefinementPatch.cxx
     src/dcisoRepairCandidates.cxx
