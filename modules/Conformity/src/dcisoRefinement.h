@@ -215,17 +215,6 @@ public:
     }
   }
 
-  /** The loops of loop i's cube, i among them. */
-  template<typename TFunction>
-  void ForLoopsOfCube(std::size_t i, TFunction && f) const
-  {
-    const std::uint32_t c = m_CubeOfLoop[i];
-    for (std::uint64_t j = m_LoopStart[c]; j < m_LoopStart[c + 1]; ++j)
-    {
-      f(std::uint32_t(j));
-    }
-  }
-
   /** The loops around vertex `id`'s Delaunay neighbours. */
   template<typename TFunction>
   void ForLoopsAround(std::uint32_t id, TFunction && f) const
@@ -252,6 +241,9 @@ public:
    * cycles on its faces, so they have surfaces that do not cross; a repair whose surface crosses
    * a neighbour's can leave that neighbour no surface of facets at all. */
   bool CrossesOtherLoopsOfItsCube(std::size_t self, const std::vector<Triangle> & triangles) const;
+  /** The loops that hold the triangles of the other loops of loop `self`'s cube (their absorbers),
+   * each once, without the one that holds self's. */
+  std::vector<std::uint32_t> OtherLoopsOfItsCube(std::size_t self) const;
 
   /** Gives loop `i` a surface of facets over its boundary: its interior points are taken out, then
    * the facet programme (disks) or the facet surface search (tubes), then the search around one new

@@ -28,12 +28,7 @@ bool Refinement::MergeWithNeighbours(std::size_t i, std::size_t maximumVertices,
     if (!ok && !inner.empty())
     {
       FacetSurfaceProblem without = problem;
-      without.vertices.erase(std::remove_if(without.vertices.begin(),
-                                            without.vertices.end(),
-                                            [&](std::uint32_t v)
-                                            { return std::find(inner.begin(), inner.end(), v) != inner.end(); }),
-                             without.vertices.end());
-      without.faces.resize(without.vertices.size());
+      RemoveVertices(without, inner);
       for (const std::uint32_t v : inner)
       {
         m_Delaunay.Remove(v);

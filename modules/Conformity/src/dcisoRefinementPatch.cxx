@@ -4,6 +4,7 @@
 #include "dcisoLoopTriangulation.h"
 #include "dcisoPolygonTriangulationDP.h"
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 
@@ -111,4 +112,16 @@ void SplitTriangleAtEdge(LoopState & loop, std::uint32_t u, std::uint32_t v, std
   }
   throw std::logic_error("a boundary edge of a loop is in none of its triangles");
 }
+void RemoveVertices(FacetSurfaceProblem & problem, const std::vector<std::uint32_t> & removed)
+{
+  for (std::size_t n = problem.vertices.size(); n-- > 0;)
+  {
+    if (std::find(removed.begin(), removed.end(), problem.vertices[n]) != removed.end())
+    {
+      problem.vertices.erase(problem.vertices.begin() + std::ptrdiff_t(n));
+      problem.faces.erase(problem.faces.begin() + std::ptrdiff_t(n));
+    }
+  }
+}
+
 } // namespace dciso

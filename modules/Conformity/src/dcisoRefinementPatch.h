@@ -4,6 +4,7 @@
 // The Steiner-point refinement's shared pieces: its limits, and the patch of one loop (LoopState)
 // with the operations every strategy uses. Internal to the conforming mode (src/).
 #include "dcisoDelaunayTriangulation.h"
+#include "dcisoFacetSurfaceSearch.h"
 
 #include <array>
 #include <cstddef>
@@ -99,6 +100,10 @@ struct LoopState
 /** The half-edges (u, v) of `triangles` whose twin (v, u) is in none of them: the patch's
  * boundary, in (u, v) order. */
 std::vector<HalfEdge> BoundaryHalfEdges(const std::vector<Triangle> & triangles);
+
+/** The problem without the vertices `removed` (and their faces): a patch without its inner Steiner
+ * points, which the merge and the untangling take out of the triangulation. */
+void RemoveVertices(FacetSurfaceProblem & problem, const std::vector<std::uint32_t> & removed);
 
 /** Faces of the cube (2 * axis + side) that a cube edge lies on. */
 std::uint8_t FaceMask(int edgeId);

@@ -257,7 +257,7 @@ bool Refinement::Mendable(const std::vector<std::uint32_t> & ids,
   return unmended.empty();
 }
 
-bool Refinement::CrossesOtherLoopsOfItsCube(std::size_t self, const std::vector<Triangle> & triangles) const
+std::vector<std::uint32_t> Refinement::OtherLoopsOfItsCube(std::size_t self) const
 {
   const std::uint32_t cube = m_CubeOfLoop[self], mine = Absorber(std::uint32_t(self));
   std::vector<std::uint32_t> others;
@@ -269,6 +269,12 @@ bool Refinement::CrossesOtherLoopsOfItsCube(std::size_t self, const std::vector<
       others.push_back(k);
     }
   }
+  return others;
+}
+
+bool Refinement::CrossesOtherLoopsOfItsCube(std::size_t self, const std::vector<Triangle> & triangles) const
+{
+  const std::vector<std::uint32_t> others = OtherLoopsOfItsCube(self);
   bool crosses = false;
   for (std::size_t m = 0; !crosses && m < others.size(); ++m)
   {

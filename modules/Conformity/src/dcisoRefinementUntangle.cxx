@@ -92,15 +92,7 @@ bool Refinement::TriangulateAvoiding(std::uint32_t j, const std::vector<Triangle
   {
     return false; // another loop uses one of them
   }
-  const auto isInner = [&](std::uint32_t v) { return std::find(inner.begin(), inner.end(), v) != inner.end(); };
-  for (std::size_t n = problem.vertices.size(); n-- > 0;)
-  {
-    if (isInner(problem.vertices[n]))
-    {
-      problem.vertices.erase(problem.vertices.begin() + std::ptrdiff_t(n));
-      problem.faces.erase(problem.faces.begin() + std::ptrdiff_t(n));
-    }
-  }
+  RemoveVertices(problem, inner);
   std::vector<Triangle> found;
   if (!FindFacetSurface(problem,
                         NonCrossingTriangles(m_Points.data(), problem.vertices, obstacles),
@@ -131,16 +123,7 @@ Refinement::Untangling Refinement::Untangle(std::size_t i, std::vector<Untangled
   {
     return Untangling::NotNeeded;
   }
-  std::vector<std::uint32_t> others;
-  ForLoopsOfCube(i,
-                 [&](std::uint32_t j)
-                 {
-                   j = Absorber(j);
-                   if (j != self && std::find(others.begin(), others.end(), j) == others.end())
-                   {
-                     others.push_back(j);
-                   }
-                 });
+  std::vector<std::uint32_t> others = OtherLoopsOfItsCube(i);
   const auto trianglesOf = [&](const std::vector<std::uint32_t> & loops, std::uint32_t except)
   {
     std::vector<Triangle> all;
