@@ -4,9 +4,11 @@
 
 #include "dcisoVector3.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <queue>
+#include <set>
 
 namespace dciso
 {
@@ -215,14 +217,40 @@ private:
         }
       }
     }
+    // A loop shows up once per cube of each neighbour it has a vertex at: each absorber outside
+    // the patch is asked once. One known to be all facets since an earlier point can only have
+    // lost those between this point's neighbours.
+    std::vector<std::uint32_t> asked;
     r.ForLoopsAround(id,
                      [&](std::uint32_t j)
                      {
-                       if (saved.count(r.Absorber(j)) == 0 && !r.AllFacets(std::size_t(r.Absorber(j))))
+                       const std::uint32_t a = r.Absorber(j);
+                       if (saved.count(a) != 0 || std::find(asked.begin(), asked.end(), a) != asked.end())
                        {
-                         Pull(j);
+                         return;
+                       }
+                       asked.push_back(a);
+                       if (!(whole.count(a) != 0 ? FacetsAmong(a, near) : r.AllFacets(std::size_t(a))))
+                       {
+                         Pull(a);
+                       }
+                       else
+                       {
+                         whole.insert(a);
                        }
                      });
+  }
+
+  /** Are loop a's triangles between vertices that `near` accepts all facets? */
+  template<typename TNear>
+  bool FacetsAmong(std::uint32_t a, TNear && near) const
+  {
+    bool all = true;
+    r.ForTriangles(a,
+                   [&](const Triangle & t) {
+                     all = all && (!(near(t[0]) && near(t[1]) && near(t[2])) || r.m_Delaunay.IsFacet(t[0], t[1], t[2]));
+                   });
+    return all;
   }
 
   Refinement & r;
@@ -231,6 +259,8 @@ private:
   /** The first point id this subdivision adds: vertices below it are old. */
   const std::uint32_t firstNew;
   std::map<std::uint32_t, LoopState> saved;
+  /** The loops outside the patch found all facets after an earlier point of this subdivision. */
+  std::set<std::uint32_t> whole;
   /** Per piece: its circumradius if it is not a facet, else -1; and the pieces that are not
    * facets, largest first (lowest index among equals; entries whose piece changed are skipped). */
   std::vector<double> defect;
