@@ -90,6 +90,7 @@ struct SurfaceJob
     c.cornerRingRepairs = filter->GetNumberOfCornerRingRepairs();
     c.mergesWithNewPoints = filter->GetNumberOfMergesWithNewPoints();
     c.untangledLoops = filter->GetNumberOfUntangledLoops();
+    c.subdivisionPointsTakenBack = filter->GetNumberOfSubdivisionPointsTakenBack();
     c.subdividedPatches = filter->GetNumberOfSubdividedPatches();
     c.delaunayFacets = filter->GetNumberOfDelaunayFacets();
     c.conformingSeconds = filter->GetConformingSeconds();
@@ -250,6 +251,7 @@ void ReportSurfaceStage(const SurfaceStage & stage, nlohmann::json & j)
     j["merged_patches"] = c.mergedPatches;
     j["merges_with_new_points"] = c.mergesWithNewPoints;
     j["untangled_loops"] = c.untangledLoops;
+    j["subdivision_points_taken_back"] = c.subdivisionPointsTakenBack;
     j["subdivided_patches"] = c.subdividedPatches;
     j["non_conforming_loops"] = c.nonConformingLoops;
     j["conforming_loops"] = c.conformingLoops;

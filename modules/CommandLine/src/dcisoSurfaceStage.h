@@ -58,7 +58,7 @@ struct SurfaceCounts
   std::uint64_t surfaceCubes{ 0 }, tubes{ 0 }, tieTriangles{ 0 }, triangulationFailures{ 0 };
   std::uint64_t conformingLoops{ 0 }, nonConformingLoops{ 0 }, steinerPoints{ 0 }, mergedPatches{ 0 },
     subdividedPatches{ 0 }, delaunayFacets{ 0 }, edgeSplits{ 0 }, cornerRingRepairs{ 0 }, mergesWithNewPoints{ 0 },
-    untangledLoops{ 0 };
+    untangledLoops{ 0 }, subdivisionPointsTakenBack{ 0 };
   double conformingSeconds{ 0 }, triangulationSeconds{ 0 }, refinementSeconds{ 0 };
 };
 

@@ -57,6 +57,9 @@ struct SteinerRefinementOutcome
   /** Loops triangulated again so as not to cross another loop of their cube, in subdivisions
    * kept (Refinement::Untangle). */
   std::uint64_t untangledLoops{ 0 };
+  /** Points that subdivisions added and took back (a rule weighed and not kept, a subdivision that
+   * failed), over both attempts: the subdivisions' wasted work. */
+  std::uint64_t subdivisionPointsTakenBack{ 0 };
   /** C-edges split at their midpoint in the rounds (the first strategy). */
   std::uint64_t edgeSplits{ 0 };
   int rounds{ 0 };

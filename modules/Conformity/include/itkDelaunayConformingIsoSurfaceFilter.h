@@ -107,6 +107,9 @@ public:
   itkGetConstMacro(NumberOfCornerRingRepairs, SizeValueType);
   itkGetConstMacro(NumberOfMergesWithNewPoints, SizeValueType);
   itkGetConstMacro(NumberOfUntangledLoops, SizeValueType);
+  /** Points that subdivisions added and took back again (rules weighed and not kept, subdivisions
+   * that failed): the work the subdivisions threw away. */
+  itkGetConstMacro(NumberOfSubdivisionPointsTakenBack, SizeValueType);
   /** C-edges split at their midpoint (the refinement's first strategy). */
   itkGetConstMacro(NumberOfEdgeSplits, SizeValueType);
   itkGetConstMacro(NumberOfNonConformingLoops, SizeValueType);
@@ -153,6 +156,7 @@ private:
   SizeValueType m_NumberOfCornerRingRepairs{ 0 };
   SizeValueType m_NumberOfMergesWithNewPoints{ 0 };
   SizeValueType m_NumberOfUntangledLoops{ 0 };
+  SizeValueType m_NumberOfSubdivisionPointsTakenBack{ 0 };
   SizeValueType m_NumberOfEdgeSplits{ 0 };
   SizeValueType m_NumberOfDelaunayFacets{ 0 };
   double m_ConformingSeconds{ 0.0 };

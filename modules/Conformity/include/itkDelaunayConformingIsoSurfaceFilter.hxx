@@ -97,6 +97,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::GenerateData(
   m_NumberOfCornerRingRepairs = surface.cornerRingRepairs;
   m_NumberOfMergesWithNewPoints = surface.mergesWithNewPoints;
   m_NumberOfUntangledLoops = surface.untangledLoops;
+  m_NumberOfSubdivisionPointsTakenBack = surface.subdivisionPointsTakenBack;
   m_NumberOfEdgeSplits = surface.edgeSplits;
   m_NumberOfDelaunayFacets = surface.conformity.facets;
   m_ConformingSeconds = surface.conformingSeconds;
@@ -166,6 +167,7 @@ void DelaunayConformingIsoSurfaceFilter<TInputImage, TOutputMesh>::PrintSelf(std
   os << indent << "NumberOfCornerRingRepairs: " << m_NumberOfCornerRingRepairs << std::endl;
   os << indent << "NumberOfMergesWithNewPoints: " << m_NumberOfMergesWithNewPoints << std::endl;
   os << indent << "NumberOfUntangledLoops: " << m_NumberOfUntangledLoops << std::endl;
+  os << indent << "NumberOfSubdivisionPointsTakenBack: " << m_NumberOfSubdivisionPointsTakenBack << std::endl;
   os << indent << "NumberOfEdgeSplits: " << m_NumberOfEdgeSplits << std::endl;
   os << indent << "NumberOfDelaunayFacets: " << m_NumberOfDelaunayFacets << std::endl;
 }

@@ -163,6 +163,7 @@ private:
     mesh.edgeSplits = refined.edgeSplits;
     mesh.mergesWithNewPoints = refined.mergesWithNewPoints;
     mesh.untangledLoops = refined.untangledLoops;
+    mesh.subdivisionPointsTakenBack = refined.subdivisionPointsTakenBack;
     mesh.refinementSeconds = SecondsSince(start);
     mesh.conformity.triangles = mesh.NumberOfTriangles();
     mesh.conformity.facets = mesh.NumberOfTriangles() - refined.nonFacetTriangles;

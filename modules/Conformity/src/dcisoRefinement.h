@@ -62,6 +62,8 @@ public:
   std::vector<std::uint32_t> subdivideAlso;
   /** See SteinerRefinementOutcome. */
   std::uint64_t cornerRingRepairs{ 0 }, mergesWithNewPoints{ 0 }, untangledLoops{ 0 };
+  /** Points that subdivisions added and took back again: the work of the subdivisions not kept. */
+  std::uint64_t subdivisionPointsTakenBack{ 0 };
 
   /** FindFacetSurface, through the refinement's memo of large searches (the same outcomes). */
   bool FindSurface(const FacetSurfaceProblem & problem,
@@ -330,11 +332,11 @@ public:
    * cannot be untangled; the old triangles come back if the subdivision fails. */
   bool SubdivideUntangled(std::size_t i, std::size_t maximumPoints, SubdivisionRule rule, bool fewest);
 
-  /** Subdivide with the rule `first`; where it needs more than
-   * RefinementLimits::WeighedSubdivisionPoints points, it is taken back, and the rules after it
-   * (the concentric shells, then the shells across flat neighbours) each get a try with fewer
-   * points than the best before them. The one that makes every piece a facet with the fewest
-   * points is kept, run again if it was taken back (the triangulation is as it was, so it gives
+  /** Subdivide with the rule `first`, within RefinementLimits::WeighedSubdivisionPoints points;
+   * where that is not enough, it is taken back, and the rules from `first` on are weighed, the
+   * last first (the shells across flat neighbours, then the concentric shells, then the midpoint
+   * splits), each with fewer points than the best before it. The one that makes every piece a
+   * facet with the fewest points is kept, run again (the triangulation is as it was, so it gives
    * the same points). */
   bool SubdivideWithFewestPoints(std::size_t i, std::size_t maximumPoints, SubdivisionRule first);
 

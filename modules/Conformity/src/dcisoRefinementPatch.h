@@ -45,8 +45,10 @@ struct RefinementLimits
    * every stress seed of docs/conformity.md. The patches that hit it were still shrinking their
    * pieces (to 1e-4 mm and below); five times as many did not finish one of them. */
   static constexpr std::size_t SubdivisionPoints = 20000;
-  /** A subdivision that needs more points than this is taken back, and the rules after its own get
-   * a try with fewer (Refinement::SubdivideWithFewestPoints): many points are the sign of splits
+  /** A subdivision that needs more points than this is taken back, and the rules are weighed, each
+   * with fewer points than the best so far (Refinement::SubdivideWithFewestPoints), from the shells
+   * across flat neighbours, which on the bone with 2.5 mm slices needed 23 to 243 points where the
+   * midpoint splits needed thousands or gave up after 20,000: many points are the sign of splits
    * running away between pieces at a small angle, the classic failure of Delaunay refinement that
    * Ruppert's shells cure. In an 8 x 8 x 7 crop of the anisotropic bone, (26,6), midpoint splits
    * took 17,739 points, 34,644 triangles in one cube with edges of 1e-4 mm, where the shells across

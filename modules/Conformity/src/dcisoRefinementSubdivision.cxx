@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <queue>
 #include <set>
 
@@ -124,6 +125,7 @@ public:
     {
       r.Loop(j) = std::move(loop);
     }
+    r.subdivisionPointsTakenBack += added.size();
     r.DropLast(added);
   }
 
@@ -289,47 +291,37 @@ bool Refinement::Subdivide(std::size_t i, std::size_t maximumPoints, Subdivision
 
 bool Refinement::SubdivideWithFewestPoints(std::size_t i, std::size_t maximumPoints, SubdivisionRule first)
 {
-  std::size_t fewest = 0;
   {
     Subdivision subdivision(*this, first);
-    const bool ok = subdivision.Run(i, maximumPoints);
-    fewest = subdivision.PointsAdded();
-    if (ok && fewest <= RefinementLimits::WeighedSubdivisionPoints)
+    if (subdivision.Run(i, std::min(maximumPoints, RefinementLimits::WeighedSubdivisionPoints)))
     {
       subdivision.Keep();
       return true;
     }
     subdivision.TakeBack(); // the triangulation and the loops are as they were
-    if (!ok)
-    {
-      return false;
-    }
   }
-  // The rules after `first` (midpoints, shells, shells across flat neighbours) each get fewer
-  // points than the best so far; the last to succeed is the best, and a subdivision taken back
-  // leaves the triangulation as it was, so the best one runs again the same.
-  SubdivisionRule best = first;
-  for (const SubdivisionRule rule : { SubdivisionRule::Shells, SubdivisionRule::ShellsAndFlatNeighbours })
+  // The rules from `first` on, the last first: the shells across flat neighbours, which where the
+  // others need thousands of points or give up, mostly need tens. Each gets fewer points than the
+  // best so far (`first`, more than it had above); the best runs again, the same, since a
+  // subdivision taken back leaves the triangulation as it was.
+  std::optional<SubdivisionRule> best;
+  std::size_t fewest = maximumPoints + 1;
+  for (const SubdivisionRule rule :
+       { SubdivisionRule::ShellsAndFlatNeighbours, SubdivisionRule::Shells, SubdivisionRule::Midpoints })
   {
-    if (rule <= first)
+    if (rule < first || (rule == first && fewest <= RefinementLimits::WeighedSubdivisionPoints + 1))
     {
       continue;
     }
     Subdivision other(*this, rule);
-    const bool ok = other.Run(i, fewest - 1);
-    if (ok && rule == SubdivisionRule::ShellsAndFlatNeighbours)
-    {
-      other.Keep();
-      return true;
-    }
-    if (ok)
+    if (other.Run(i, fewest - 1))
     {
       fewest = other.PointsAdded();
       best = rule;
     }
     other.TakeBack();
   }
-  return Subdivide(i, maximumPoints, best);
+  return best.has_value() && Subdivide(i, maximumPoints, *best);
 }
 
 /** Where a subdivision puts its next point for piece t (index coordinates); `edge` is the edge

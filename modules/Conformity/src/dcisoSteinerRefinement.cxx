@@ -371,6 +371,8 @@ SteinerRefinementOutcome RefineWithSteinerPoints(const CubeConfigurationTable & 
   outcome.cornerRingRepairs = kept->cornerRingRepairs;
   outcome.mergesWithNewPoints = kept->mergesWithNewPoints;
   outcome.untangledLoops = kept->untangledLoops;
+  outcome.subdivisionPointsTakenBack =
+    first.subdivisionPointsTakenBack + (second ? second->subdivisionPointsTakenBack : 0);
   return outcome;
 }
 

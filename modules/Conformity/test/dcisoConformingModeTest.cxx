@@ -438,6 +438,32 @@ TEST(ConformingMode, UntanglesTheDisksOfOneCubeThatCrossBeforeSubdividingThem)
   EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
 }
 
+TEST(ConformingMode, WeighsTheRulesFromTheShellsAcrossFlatNeighboursWhereMidpointSplitsRunOn)
+{
+  // 24 x 24 x 12 voxels, from (48, 64, 5), of the noisy bone with 2.5 mm slices (seed 1, the
+  // Anisotropic benchmark's), (18,6). One loop needs a subdivision: midpoint splits give up there
+  // after their 20,000 points, the concentric shells conform with 13,269 and the shells across
+  // flat neighbours with 47. Once the midpoint splits pass 2,000 points they are taken back and
+  // the rules are weighed from the shells across flat neighbours on, each with fewer points than
+  // the best so far: 2,093 points are taken back in all. Weighing them from the midpoint splits
+  // on, with 20,000 points for each, this test fails (33,269 points taken back, the same surface).
+  auto bone = itk::TrabecularBoneImageSource<ImageType>::New();
+  dciso::TrabecularParameters p; // the defaults of `dciso phantom bone` for this extent
+  p.containerRadius = 0.45 * 63.5;
+  p.period = p.containerRadius / 3.0;
+  p.porosity = 0.7;
+  p.noiseAmplitude = 0.3;
+  bone->SetTrabecularParameters(p);
+  bone->SetBlurSigma(0.7);
+  bone->SetNoiseSigma(2.0);
+  bone->SetSeed(1);
+  const auto slices = dciso::RenderPhantom(bone.GetPointer(), { 128, 128, 32 }, { 0.5, 0.5, 2.5 });
+  const Surface conforming = ExpectConforming(
+    { "bone crop", Crop(slices, { { 48, 64, 5 } }, { { 24, 24, 12 } }), 100.0 }, ConnectednessPair::Pair18_6);
+  EXPECT_EQ(conforming.filter->GetNumberOfSubdividedPatches(), 1u);
+  EXPECT_LT(conforming.filter->GetNumberOfSubdivisionPointsTakenBack(), 20000u);
+}
+
 TEST(ConformingMode, KeepsTheSubdivisionWithFewestPointsAmongTheShells)
 {
   // Noise 12^3, seed 2, at 0.7 x 1 x 1.6 mm, (26,6): one loop's midpoint subdivision needs 5,139

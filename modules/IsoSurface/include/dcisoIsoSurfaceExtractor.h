@@ -92,6 +92,7 @@ struct IsoSurfaceMesh
   std::uint64_t cornerRingRepairs{ 0 };
   std::uint64_t mergesWithNewPoints{ 0 };
   std::uint64_t untangledLoops{ 0 };
+  std::uint64_t subdivisionPointsTakenBack{ 0 };
   std::uint64_t edgeSplits{ 0 };
   int refinementRounds{ 0 };
   /** The share of the final triangles that are Delaunay facets (triangles and facets; the edge
