@@ -18,6 +18,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <unordered_map>
@@ -459,8 +460,10 @@ private:
     LoopState & loop;
     FacetSurfaceProblem problem;
     std::vector<Point> candidates;
-    /** How many single candidates make a facet with each boundary edge. */
+    /** How many single candidates make a facet with each boundary edge, and the cells around
+     * those edges, walked once for all the candidates tried on their conflict zones. */
     std::vector<std::size_t> reach;
+    std::optional<EdgeRings> rings;
     /** The loops the last kept try broke: mended ones with their new triangles, the others. */
     std::vector<std::pair<std::size_t, std::vector<Triangle>>> mended;
     std::vector<std::uint32_t> unmended;
@@ -472,6 +475,7 @@ private:
   bool TryRepairs(RepairState & st);
   bool TryRepairPoints(RepairState & st, const std::vector<Point> & points);
   void AskForSplits(const RepairState & st);
+  void CountReach(RepairState & st, const ConflictZone & zone) const;
 
   /** The loop's boundary, oriented as its triangles traverse it, and its vertices. */
   FacetSurfaceProblem BoundaryProblem(const LoopState & loop) const

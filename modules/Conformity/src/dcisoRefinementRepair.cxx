@@ -137,7 +137,11 @@ bool Refinement::TryRepairPoints(RepairState & st, const std::vector<Point> & po
   bool kept = false;
   if (ids.size() == points.size())
   {
-    for (std::size_t e = 0; ids.size() == 1 && e < st.problem.boundary.size(); ++e)
+    if (onTrial)
+    {
+      CountReach(st, *zone);
+    }
+    for (std::size_t e = 0; ids.size() == 1 && !onTrial && e < st.problem.boundary.size(); ++e)
     {
       st.reach[e] += facets.IsFacet(st.problem.boundary[e].first, st.problem.boundary[e].second, ids[0]) ? 1 : 0;
     }
@@ -185,6 +189,24 @@ bool Refinement::TryRepairPoints(RepairState & st, const std::vector<Point> & po
     DropLast(ids);
   }
   return kept;
+}
+
+/** Adds to st.reach the boundary edges that make a facet with the point of `zone`. The cells
+ * around each edge are walked once for all the candidates (the tries on a conflict zone leave the
+ * triangulation as it is): one walk per candidate and edge was 18 % of the time on the bone with
+ * 2.5 mm slices under (18,6). */
+void Refinement::CountReach(RepairState & st, const ConflictZone & zone) const
+{
+  if (!st.rings.has_value())
+  {
+    std::vector<std::array<std::uint32_t, 2>> edges;
+    for (const auto & [a, b] : st.problem.boundary)
+    {
+      edges.push_back({ a, b });
+    }
+    st.rings.emplace(m_Delaunay, std::move(edges));
+  }
+  st.rings->CountFacetsWithPoint(zone, st.reach);
 }
 
 /** If no try gave a surface at all, the boundary edges that the fewest single candidates reach are

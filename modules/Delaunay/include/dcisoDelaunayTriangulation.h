@@ -23,6 +23,7 @@ public:
 };
 
 class ConflictZone;
+class EdgeRings;
 
 /** \brief The 3D Delaunay triangulation of a set of surface vertices (CGAL, exact predicates).
  *
@@ -156,6 +157,28 @@ private:
   mutable bool m_ZoneFound{ false };
   /** Edges of the zone's boundary facets, as sorted ids; sorted: each makes a facet with the point. */
   mutable std::vector<std::array<std::uint32_t, 2>> m_BoundaryEdges;
+  friend class EdgeRings;
+};
+
+/** The cells around some edges of a DelaunayTriangulation, walked once, so that many conflict
+ * zones can be asked which of the edges would make a facet with their point: what
+ * ConflictZone::IsFacet(a, b, PointId()) answers, with the walk around each edge shared by all
+ * the zones instead of one per zone. Walked again when the triangulation has changed since. */
+class EdgeRings
+{
+public:
+  EdgeRings(const DelaunayTriangulation & base, std::vector<std::array<std::uint32_t, 2>> edges);
+  ~EdgeRings();
+  EdgeRings(EdgeRings &&) noexcept;
+  /** Adds 1 to count[e] for each edge e that would make a facet with the zone's point (the zone
+   * of a point that is not a vertex, on `base` as it is now). */
+  void CountFacetsWithPoint(const ConflictZone & zone, std::vector<std::size_t> & count) const;
+
+private:
+  struct Rings;
+  const DelaunayTriangulation & m_Base;
+  std::vector<std::array<std::uint32_t, 2>> m_Edges;
+  mutable std::unique_ptr<Rings> m_Rings;
 };
 
 /** Share of the triangles (three vertex ids each) that are facets, and of their edges that are

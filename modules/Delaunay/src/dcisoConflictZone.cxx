@@ -19,6 +19,12 @@ struct ConflictZone::Located
 
 namespace
 {
+/** Is cell h in conflict with the zone's point (RingAround's test)? */
+bool InConflict(const CgalDelaunay & t, const ConflictZone::Located & at, CgalDelaunay::Cell_handle h)
+{
+  return h == at.cell || t.side_of_sphere(h, at.point, true) == CGAL::ON_BOUNDED_SIDE;
+}
+
 /** The cells around the edge (u, v) of a 3D triangulation, in order, into at.ring, and whether
  * each is in conflict with the point: CGAL's own test in find_conflicts (the point inside the
  * circumsphere, under its symbolic perturbation; the cell that holds the point always is). The
@@ -42,10 +48,68 @@ void RingAround(const CgalDelaunay & t,
   {
     const CgalDelaunay::Cell_handle h = c;
     at.ring.push_back(h);
-    at.inConflict.push_back(h == at.cell || t.side_of_sphere(h, at.point, true) == CGAL::ON_BOUNDED_SIDE);
+    at.inConflict.push_back(InConflict(t, at, h));
   } while (++c != first);
 }
 } // namespace
+
+/** The rings, one after another, and where each starts (one more at the end); the generation of
+ * the triangulation they were walked on. */
+struct EdgeRings::Rings
+{
+  std::vector<CgalDelaunay::Cell_handle> cells;
+  std::vector<std::size_t> start;
+  std::uint64_t generation{ 0 };
+};
+
+EdgeRings::EdgeRings(const DelaunayTriangulation & base, std::vector<std::array<std::uint32_t, 2>> edges)
+  : m_Base(base)
+  , m_Edges(std::move(edges))
+{
+}
+
+EdgeRings::~EdgeRings() = default;
+EdgeRings::EdgeRings(EdgeRings &&) noexcept = default;
+
+void EdgeRings::CountFacetsWithPoint(const ConflictZone & zone, std::vector<std::size_t> & count) const
+{
+  const DelaunayTriangulation::Impl & impl = m_Base.Implementation();
+  const CgalDelaunay & t = impl.triangulation;
+  if (m_Rings == nullptr || m_Rings->generation != impl.generation)
+  {
+    auto & rings = m_Rings;
+    rings = std::make_unique<Rings>();
+    rings->generation = impl.generation;
+    rings->start.push_back(0);
+    for (const auto & [a, b] : m_Edges)
+    {
+      if (a != b)
+      {
+        RingAround(t, *zone.m_Located, impl.vertex[std::min(a, b)], impl.vertex[std::max(a, b)]);
+        rings->cells.insert(rings->cells.end(), zone.m_Located->ring.begin(), zone.m_Located->ring.end());
+      }
+      rings->start.push_back(rings->cells.size());
+    }
+  }
+  for (std::size_t e = 0; e < m_Edges.size(); ++e)
+  {
+    // A facet through the edge between a cell in conflict and one that is not.
+    const std::size_t first = m_Rings->start[e], end = m_Rings->start[e + 1];
+    if (first == end)
+    {
+      continue;
+    }
+    const bool front = InConflict(t, *zone.m_Located, m_Rings->cells[first]);
+    for (std::size_t k = first + 1; k < end; ++k)
+    {
+      if (InConflict(t, *zone.m_Located, m_Rings->cells[k]) != front)
+      {
+        ++count[e];
+        break;
+      }
+    }
+  }
+}
 
 ConflictZone DelaunayTriangulation::Conflicts(double x, double y, double z, std::uint32_t near) const
 {

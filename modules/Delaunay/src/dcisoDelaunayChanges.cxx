@@ -199,6 +199,7 @@ std::uint32_t DelaunayTriangulation::Insert(double x, double y, double z, std::u
   v->info() = id;
   impl.vertex.push_back(v);
   impl.MarkChangedAround(v);
+  ++impl.generation;
   return id;
 }
 
@@ -207,6 +208,7 @@ void DelaunayTriangulation::RemoveLast()
   Impl & impl = *m_Impl;
   const CgalDelaunay::Vertex_handle v = impl.vertex.back();
   impl.MarkChangedAround(v);
+  ++impl.generation;
   const bool kept = !impl.undo.empty() && impl.undo.back().vertex == v;
   const bool undone = kept && PutTheZoneBack(impl.triangulation, impl.undo.back());
   if (kept)
@@ -230,6 +232,7 @@ void DelaunayTriangulation::Remove(std::uint32_t id)
   }
   impl.undo.clear();
   impl.MarkChangedAround(impl.vertex[id]);
+  ++impl.generation;
   impl.triangulation.remove(impl.vertex[id]);
   impl.vertex[id] = CgalDelaunay::Vertex_handle();
 }
@@ -237,6 +240,7 @@ void DelaunayTriangulation::Remove(std::uint32_t id)
 void DelaunayTriangulation::Renumber(const std::vector<std::uint32_t> & newId)
 {
   Impl & impl = *m_Impl;
+  ++impl.generation;
   // In place: the ids only move down. The vertices that keep theirs are not touched (3 M of them
   // are scattered in memory).
   std::size_t present = 0;

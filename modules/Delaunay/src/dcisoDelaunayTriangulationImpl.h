@@ -61,6 +61,9 @@ struct DelaunayTriangulation::Impl
    * removal among the removed vertex's neighbours only. So the index still answers for a triangle
    * of unchanged vertices; the others, and the vertices added later, go to CGAL. */
   LargeArray<char> changed;
+  /** Counts the changes to the cells (insertions, removals) and to the ids: what was read from
+   * them before is stale once it moves (EdgeRings). */
+  std::uint64_t generation{ 0 };
 
   void MarkChangedAround(CgalDelaunay::Vertex_handle v)
   {

@@ -294,6 +294,58 @@ TEST(DelaunayTriangulation, AConflictZoneHasTheFacetsOfTheInsertion)
   EXPECT_THROW(dciso::DelaunayTriangulation::Build(flat.data(), 4)->Conflicts(0.5, 0.5, 1), std::logic_error);
 }
 
+TEST(DelaunayTriangulation, EdgeRingsCountTheFacetsThatAConflictZoneWouldMake)
+{
+  // EdgeRings walks the cells around each edge once and asks each zone about them: it must count
+  // what ConflictZone::IsFacet answers (tested above against a fresh triangulation), for edges and
+  // for pairs that are no edge, and again after the triangulation changed under it (an insertion,
+  // then its removal), when the cells it walked are gone.
+  const std::size_t n = 400;
+  const std::vector<double> points = RandomPoints(n, 99);
+  const auto dt = dciso::DelaunayTriangulation::Build(points.data(), n);
+  std::vector<std::array<std::uint32_t, 2>> edges;
+  for (std::uint32_t a = 0; a < 40; ++a)
+  {
+    for (const std::uint32_t b : dt->Neighbours(a))
+    {
+      edges.push_back({ a, b });
+    }
+    edges.push_back({ a, a + 200 }); // mostly no edge
+  }
+  const dciso::EdgeRings rings(*dt, edges);
+  // Points anywhere, and points beside vertex 0 (where the insertion below changes the cells).
+  std::vector<double> queries = RandomPoints(20, 5);
+  const std::vector<double> offsets = RandomPoints(7, 7);
+  for (std::size_t k = 0; k < offsets.size(); ++k)
+  {
+    queries.push_back(points[k % 3] + 0.05 * (offsets[k] - 0.5));
+  }
+  std::size_t facets = 0;
+  auto compare = [&](const char * when)
+  {
+    for (std::size_t q = 0; q < queries.size() / 3; ++q)
+    {
+      const dciso::ConflictZone zone = dt->Conflicts(queries[3 * q], queries[3 * q + 1], queries[3 * q + 2], 0);
+      ASSERT_FALSE(zone.OnVertex());
+      std::vector<std::size_t> expected(edges.size(), 0), counted(edges.size(), 0);
+      for (std::size_t e = 0; e < edges.size(); ++e)
+      {
+        expected[e] = zone.IsFacet(edges[e][0], edges[e][1], zone.PointId()) ? 1 : 0;
+        facets += expected[e];
+      }
+      rings.CountFacetsWithPoint(zone, counted);
+      EXPECT_EQ(counted, expected) << when << ", query " << q;
+    }
+  };
+  compare("as built");
+  // Beside vertex 0, whose edges are all on the list: the insertion destroys cells around them.
+  dt->Insert(points[0] + 0.01, points[1] + 0.01, points[2] + 0.01, 0);
+  compare("after an insertion");
+  dt->RemoveLast();
+  compare("after its removal");
+  EXPECT_GT(facets, 100u);
+}
+
 TEST(DelaunayTriangulation, ConcurrentFacetQueriesAnswerLikeSequentialOnes)
 {
   // Without a facet index every IsFacet walks CGAL's cells around a vertex. CGAL's own walk marks
