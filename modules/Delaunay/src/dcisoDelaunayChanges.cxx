@@ -14,10 +14,11 @@ namespace dciso
 namespace
 {
 /** Insertions whose cells are kept for RemoveLast: a try inserts a few points (one, a pair, a ring
- * or a stack of rings) and takes them back in reverse order. On the noisy anisotropic bone under
- * (26,6), 186,981 removals found their insertion kept, and 20,815 found none: they followed a
- * removal of another vertex (Remove), after which CGAL's removal takes over. */
-constexpr std::size_t UndoableInsertions = 64;
+ * or a stack of rings) and takes them back in reverse order. Enough for the largest stack of rings
+ * seen, 282 points on the noisy bone with 1.25 mm slices under (26,6): with 64, the 415 stacks of
+ * more left 17,824 removals to CGAL's removal, 7 % of the time. (Each kept insertion holds its
+ * zone's cells, about 2 kB.) A removal of another vertex (Remove) empties the list. */
+constexpr std::size_t UndoableInsertions = 512;
 
 using CellVertices = std::array<CgalDelaunay::Vertex_handle, 4>;
 
