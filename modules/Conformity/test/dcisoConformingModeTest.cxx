@@ -307,6 +307,23 @@ ImageType::Pointer Crop(const ImageType * image, const ImageType::IndexType & fi
   return crop;
 }
 
+/** The noisy bone with 2.5 mm slices: `dciso phantom bone --size 128,128,32 --spacing 0.5,0.5,2.5
+ * --noise 2 --blur 0.7 --seed S` (level 100). */
+ImageType::Pointer ThickSliceBone(std::uint64_t seed)
+{
+  auto bone = itk::TrabecularBoneImageSource<ImageType>::New();
+  dciso::TrabecularParameters p; // the defaults of `dciso phantom bone` for this extent
+  p.containerRadius = 0.45 * 63.5;
+  p.period = p.containerRadius / 3.0;
+  p.porosity = 0.7;
+  p.noiseAmplitude = 0.3;
+  bone->SetTrabecularParameters(p);
+  bone->SetBlurSigma(0.7);
+  bone->SetNoiseSigma(2.0);
+  bone->SetSeed(seed);
+  return dciso::RenderPhantom(bone.GetPointer(), { 128, 128, 32 }, { 0.5, 0.5, 2.5 });
+}
+
 TEST(ConformingMode, ConformsNoiseInItsRoundsOfEdgeSplitsAndRepairsWithoutALastResort)
 {
   // Seed 1, (6,18): the rounds' two strategies alone make every triangle a facet. The C-edges that
@@ -421,17 +438,7 @@ TEST(ConformingMode, UntanglesTheDisksOfOneCubeThatCrossBeforeSubdividingThem)
   // first disk, made again over its boundary alone (its Steiner point taken out) so that the two
   // do not cross, is subdivided with the second, and every piece becomes a facet. Without the
   // untangling, this test fails (1 loop, 22 triangles that are not facets).
-  auto bone = itk::TrabecularBoneImageSource<ImageType>::New();
-  dciso::TrabecularParameters p; // the defaults of `dciso phantom bone` for this extent
-  p.containerRadius = 0.45 * 63.5;
-  p.period = p.containerRadius / 3.0;
-  p.porosity = 0.7;
-  p.noiseAmplitude = 0.3;
-  bone->SetTrabecularParameters(p);
-  bone->SetBlurSigma(0.7);
-  bone->SetNoiseSigma(2.0);
-  bone->SetSeed(4);
-  const auto slices = dciso::RenderPhantom(bone.GetPointer(), { 128, 128, 32 }, { 0.5, 0.5, 2.5 });
+  const auto slices = ThickSliceBone(4);
   const Surface conforming = ExpectConforming(
     { "bone crop", Crop(slices, { { 64, 64, 0 } }, { { 40, 40, 32 } }), 100.0 }, ConnectednessPair::Pair6_18);
   EXPECT_EQ(conforming.filter->GetNumberOfUntangledLoops(), 1u);
@@ -447,17 +454,7 @@ TEST(ConformingMode, WeighsTheRulesFromTheShellsAcrossFlatNeighboursWhereMidpoin
   // the rules are weighed from the shells across flat neighbours on, each with fewer points than
   // the best so far: 2,093 points are taken back in all. Weighing them from the midpoint splits
   // on, with 20,000 points for each, this test fails (33,269 points taken back, the same surface).
-  auto bone = itk::TrabecularBoneImageSource<ImageType>::New();
-  dciso::TrabecularParameters p; // the defaults of `dciso phantom bone` for this extent
-  p.containerRadius = 0.45 * 63.5;
-  p.period = p.containerRadius / 3.0;
-  p.porosity = 0.7;
-  p.noiseAmplitude = 0.3;
-  bone->SetTrabecularParameters(p);
-  bone->SetBlurSigma(0.7);
-  bone->SetNoiseSigma(2.0);
-  bone->SetSeed(1);
-  const auto slices = dciso::RenderPhantom(bone.GetPointer(), { 128, 128, 32 }, { 0.5, 0.5, 2.5 });
+  const auto slices = ThickSliceBone(1);
   const Surface conforming = ExpectConforming(
     { "bone crop", Crop(slices, { { 48, 64, 5 } }, { { 24, 24, 12 } }), 100.0 }, ConnectednessPair::Pair18_6);
   EXPECT_EQ(conforming.filter->GetNumberOfSubdividedPatches(), 1u);
