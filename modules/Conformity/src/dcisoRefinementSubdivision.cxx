@@ -100,20 +100,28 @@ public:
   }
 
   /** Subdivides loop i's patch until every piece is a facet (true), or until a point cannot be
-   * placed (false: see Step). */
+   * placed (false: see Step), or a loop to take in has a half-edge the patch has already (false:
+   * SubdividedPatch::Add refuses it; TakeBack puts everything back). */
   bool Run(std::size_t i, std::size_t maximumPoints)
   {
-    Pull(std::uint32_t(i));
-    for (const std::uint32_t j : r.subdivideAlso)
+    try
     {
-      Pull(j);
+      Pull(std::uint32_t(i));
+      for (const std::uint32_t j : r.subdivideAlso)
+      {
+        Pull(j);
+      }
+      CheckChanged();
+      bool ok = true;
+      while (Step(maximumPoints, ok))
+      {
+      }
+      return ok;
     }
-    CheckChanged();
-    bool ok = true;
-    while (Step(maximumPoints, ok))
+    catch (const SubdividedPatch::SharedHalfEdge &)
     {
+      return false;
     }
-    return ok;
   }
 
   std::size_t PointsAdded() const { return added.size(); }

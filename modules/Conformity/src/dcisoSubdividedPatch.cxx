@@ -52,7 +52,7 @@ void SubdividedPatch::Add(const Triangle & t, std::uint32_t owner)
   {
     if (m_HalfEdges.count(Key(t[k], t[(k + 1) % 3])) != 0)
     {
-      throw std::invalid_argument("a half-edge is twice in the patch");
+      throw SharedHalfEdge();
     }
   }
   const auto f = std::uint32_t(m_Parent.size());

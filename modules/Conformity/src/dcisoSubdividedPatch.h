@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
@@ -40,8 +41,17 @@ public:
    * any bend of the surface. */
   static constexpr double CoplanarSine = 1e-9;
 
-  /** Adds a triangle of the surface, with the tag of its owner (a loop). Throws
-   * std::invalid_argument if one of its half-edges is in the patch already (not a manifold). */
+  /** What Add throws for a triangle with a half-edge that the patch has already. */
+  struct SharedHalfEdge : std::invalid_argument
+  {
+    SharedHalfEdge()
+      : std::invalid_argument("a half-edge is twice in the patch")
+    {
+    }
+  };
+
+  /** Adds a triangle of the surface, with the tag of its owner (a loop). Throws SharedHalfEdge if
+   * one of its half-edges is in the patch already (not a manifold); the patch is then as before. */
   void Add(const Triangle & t, std::uint32_t owner);
 
   std::size_t Size() const { return m_Triangles.size(); }

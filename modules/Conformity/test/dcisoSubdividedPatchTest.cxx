@@ -230,7 +230,9 @@ TEST(SubdividedPatch, RefusesAHalfEdgeTwice)
   Surface s;
   const std::uint32_t a = s.Add({ 0, 0, 0 }), b = s.Add({ 1, 0, 0 }), c = s.Add({ 0, 1, 0 }), d = s.Add({ 1, 1, 0 });
   s.patch.Add({ a, b, c }, 0);
-  EXPECT_THROW(s.patch.Add({ a, b, d }, 0), std::invalid_argument);
+  // Its own type: a subdivision that meets it is taken back (the refinement catches just this).
+  EXPECT_THROW(s.patch.Add({ a, b, d }, 0), SubdividedPatch::SharedHalfEdge);
+  EXPECT_EQ(s.patch.Size(), 1u);                              // the patch as before
   EXPECT_THROW(s.patch.SplitEdge(a, b, d), std::logic_error); // no triangle across a-b
 }
 TEST(SubdividedPatch, JoinsNeighboursInOnePlaneSoThatItsFlipsUndoAFanOfNeedles)
