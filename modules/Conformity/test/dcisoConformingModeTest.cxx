@@ -475,11 +475,12 @@ TEST(ConformingMode, KeepsTheSubdivisionWithFewestPointsAmongTheShells)
 
 TEST(ConformingMode, WeighsTheShellsWhereMidpointSplitsGaveUp)
 {
-  // Noise 24^3, seed 26, at 0.7 x 1 x 1.6 mm, (26,6): a loop's midpoint subdivision spends its
-  // 20,000 points, and the concentric shells, tried next, conform with 16,540 points in one cube.
-  // Weighed like the midpoint splits, against the shells across flat neighbours with fewer points,
-  // the surface has 2,368 Steiner points, at most 97 in one cube. Without the weighing of the
-  // shells, this test fails (18,817).
+  // Noise 24^3, seed 26, at 0.7 x 1 x 1.6 mm, (26,6): a loop's midpoint subdivision gives up after
+  // its 20,000 points, and the concentric shells conform with 16,540 points in one cube. With the
+  // rules weighed (the midpoint splits stopped at 2,000 points, then the shells across flat
+  // neighbours and the shells, each with fewer points than the best so far), the surface has 2,368
+  // Steiner points, at most 97 in one cube. When the shells were not weighed, this test failed
+  // (18,817).
   const Surface conforming = ExpectConformingNoise(26, ConnectednessPair::Pair26_6, 24, { 0.7, 1.0, 1.6 });
   EXPECT_GT(conforming.filter->GetNumberOfSubdividedPatches(), 0u);
   EXPECT_LT(conforming.filter->GetNumberOfSteinerPoints(), 5000u);
