@@ -25,6 +25,26 @@ bool InConflict(const CgalDelaunay & t, const ConflictZone::Located & at, CgalDe
   return h == at.cell || t.side_of_sphere(h, at.point, true) == CGAL::ON_BOUNDED_SIDE;
 }
 
+/** Appends the cells around the edge (u, v) of a 3D triangulation to `out`, in order; none if
+ * (u, v) is no edge. */
+void AppendCellsAround(const CgalDelaunay & t,
+                       CgalDelaunay::Vertex_handle u,
+                       CgalDelaunay::Vertex_handle v,
+                       std::vector<CgalDelaunay::Cell_handle> & out)
+{
+  const CgalDelaunay::Cell_handle cell = CellAroundHolding(u, v, CgalDelaunay::Vertex_handle());
+  if (cell == CgalDelaunay::Cell_handle())
+  {
+    return;
+  }
+  const auto first = t.incident_cells(cell, cell->index(u), cell->index(v));
+  auto c = first;
+  do
+  {
+    out.push_back(c);
+  } while (++c != first);
+}
+
 /** The cells around the edge (u, v) of a 3D triangulation, in order, into at.ring, and whether
  * each is in conflict with the point: CGAL's own test in find_conflicts (the point inside the
  * circumsphere, under its symbolic perturbation; the cell that holds the point always is). The
@@ -37,19 +57,11 @@ void RingAround(const CgalDelaunay & t,
 {
   at.ring.clear();
   at.inConflict.clear();
-  const CgalDelaunay::Cell_handle cell = CellAroundHolding(u, v, CgalDelaunay::Vertex_handle());
-  if (cell == CgalDelaunay::Cell_handle())
+  AppendCellsAround(t, u, v, at.ring);
+  for (const auto & h : at.ring)
   {
-    return;
-  }
-  const auto first = t.incident_cells(cell, cell->index(u), cell->index(v));
-  auto c = first;
-  do
-  {
-    const CgalDelaunay::Cell_handle h = c;
-    at.ring.push_back(h);
     at.inConflict.push_back(InConflict(t, at, h));
-  } while (++c != first);
+  }
 }
 } // namespace
 
@@ -77,18 +89,16 @@ void EdgeRings::CountFacetsWithPoint(const ConflictZone & zone, std::vector<std:
   const CgalDelaunay & t = impl.triangulation;
   if (m_Rings == nullptr || m_Rings->generation != impl.generation)
   {
-    auto & rings = m_Rings;
-    rings = std::make_unique<Rings>();
-    rings->generation = impl.generation;
-    rings->start.push_back(0);
+    m_Rings = std::make_unique<Rings>();
+    m_Rings->generation = impl.generation;
+    m_Rings->start.push_back(0);
     for (const auto & [a, b] : m_Edges)
     {
       if (a != b)
       {
-        RingAround(t, *zone.m_Located, impl.vertex[std::min(a, b)], impl.vertex[std::max(a, b)]);
-        rings->cells.insert(rings->cells.end(), zone.m_Located->ring.begin(), zone.m_Located->ring.end());
+        AppendCellsAround(t, impl.vertex[a], impl.vertex[b], m_Rings->cells);
       }
-      rings->start.push_back(rings->cells.size());
+      m_Rings->start.push_back(m_Rings->cells.size());
     }
   }
   for (std::size_t e = 0; e < m_Edges.size(); ++e)
