@@ -244,6 +244,8 @@ public:
    * cycles on its faces, so they have surfaces that do not cross; a repair whose surface crosses
    * a neighbour's can leave that neighbour no surface of facets at all. */
   bool CrossesOtherLoopsOfItsCube(std::size_t self, const std::vector<Triangle> & triangles) const;
+  /** The same, for a surface with the point `trial` (not added yet, the next id) if not null. */
+  bool CrossesOtherLoopsOfItsCube(std::size_t self, const std::vector<Triangle> & triangles, const Point * trial);
   /** The loops that hold the triangles of the other loops of loop `self`'s cube (their absorbers),
    * each once, without the one that holds self's. */
   std::vector<std::uint32_t> OtherLoopsOfItsCube(std::size_t self) const;

@@ -157,7 +157,8 @@ bool Refinement::TryRepairPoints(RepairState & st, const std::vector<Point> & po
     st.surfaces += found ? 1 : 0;
     // Under refuseCrossings, a surface that crosses another loop of the cube counts as found (no
     // splits are asked for), but is not kept.
-    const bool surface = found && !(refuseCrossings && CrossesOtherLoopsOfItsCube(st.i, st.found));
+    const bool surface =
+      found && !(refuseCrossings && CrossesOtherLoopsOfItsCube(st.i, st.found, onTrial ? &points[0] : nullptr));
     if (onTrial && !surface)
     {
       return false; // nothing was inserted
@@ -294,8 +295,33 @@ std::vector<std::uint32_t> Refinement::OtherLoopsOfItsCube(std::size_t self) con
   return others;
 }
 
+bool Refinement::CrossesOtherLoopsOfItsCube(std::size_t self,
+                                            const std::vector<Triangle> & triangles,
+                                            const Point * trial)
+{
+  if (trial == nullptr)
+  {
+    return CrossesOtherLoopsOfItsCube(self, triangles);
+  }
+  // The point on trial is not in m_Points yet: its id is the next one. Before, its place in the
+  // array held whatever point was dropped there last, so that the test, and the second attempt
+  // of a surface, depended on the candidates tried and taken back before it.
+  m_Points.insert(m_Points.end(), trial->begin(), trial->end());
+  const bool crosses = CrossesOtherLoopsOfItsCube(self, triangles);
+  m_Points.resize(m_Points.size() - 3);
+  return crosses;
+}
+
 bool Refinement::CrossesOtherLoopsOfItsCube(std::size_t self, const std::vector<Triangle> & triangles) const
 {
+  const std::size_t known = m_Points.size() / 3;
+  for (const Triangle & t : triangles)
+  {
+    if (std::max({ t[0], t[1], t[2] }) >= known)
+    {
+      throw std::logic_error("a crossing test on a point that is not in the refinement's points");
+    }
+  }
   const std::vector<std::uint32_t> others = OtherLoopsOfItsCube(self);
   bool crosses = false;
   for (std::size_t m = 0; !crosses && m < others.size(); ++m)

@@ -498,23 +498,24 @@ TEST(ConformingMode, MergesWiderRegionsWhereEverySubdivisionLeftALoop)
 
 TEST(ConformingMode, RefinesAgainRefusingRepairsWhoseSurfaceCrossesAnotherLoopOfItsCube)
 {
-  // Integer ties (uniform noise 0 to 5, rounded: `dciso phantom noise --size 40,40,40 --seed 4
-  // --spacing 0.7,1,1.6 --pixel-type uchar --range 0,5`), its first 24^3 voxels, level 2, (18,6):
-  // after the rounds, the merges, the untangling and the subdivisions, one loop is left. Where
-  // loops are left, the refinement runs again from the start, refusing the repairs whose surface
-  // crosses another loop of its cube, and there every loop conforms. (Its case before the
-  // untangling, noise 24^3 seed 15 under (26,6), conforms at the first attempt now.) Without the
-  // second attempt, this test fails.
+  // Integer ties (uniform noise 0 to 5, rounded: `dciso phantom noise --size 24,24,24 --seed 20
+  // --spacing 0.7,1,1.6 --pixel-type uchar --range 0,5`), level 2, (18,6): after the rounds, the
+  // merges, the untangling and the subdivisions, one loop is left. Where loops are left, the
+  // refinement runs again from the start, refusing the repairs whose surface crosses another loop
+  // of its cube, and there every loop conforms. Without the second attempt, this test fails. (Its
+  // case until 2026-12-22, the first 24^3 voxels of seed 4 at 40^3, conformed only because the
+  // crossing test read the position of a point on trial from the slot of the last point taken back;
+  // with the point's own position both attempts leave a loop there.)
   auto ties = itk::NoiseImageSource<ImageType>::New();
-  ties->SetSeed(4);
+  ties->SetSeed(20);
   ties->SetMinimum(0);
   ties->SetMaximum(5);
-  auto image = dciso::RenderPhantom(ties.GetPointer(), { 40, 40, 40 }, { 0.7, 1.0, 1.6 });
+  auto image = dciso::RenderPhantom(ties.GetPointer(), { 24, 24, 24 }, { 0.7, 1.0, 1.6 });
   for (std::size_t i = 0; i < image->GetBufferedRegion().GetNumberOfPixels(); ++i)
   {
     image->GetBufferPointer()[i] = std::round(image->GetBufferPointer()[i]); // as in an integer image
   }
-  ExpectConforming({ "ties crop", Crop(image, { { 0, 0, 0 } }, { { 24, 24, 24 } }), 2.0 }, ConnectednessPair::Pair18_6);
+  ExpectConforming({ "ties", image, 2.0 }, ConnectednessPair::Pair18_6);
 }
 
 namespace
