@@ -466,6 +466,9 @@ private:
      * those edges, walked once for all the candidates tried on their conflict zones. */
     std::vector<std::size_t> reach;
     std::optional<EdgeRings> rings;
+    /** Per single candidate tried on its conflict zone, in order: how many boundary edges it would
+     * leave no edge of the triangulation (-1: the candidate is a vertex already). */
+    std::vector<std::ptrdiff_t> losses;
     /** The loops the last kept try broke: mended ones with their new triangles, the others. */
     std::vector<std::pair<std::size_t, std::vector<Triangle>>> mended;
     std::vector<std::uint32_t> unmended;
@@ -477,7 +480,10 @@ private:
   bool TryRepairs(RepairState & st);
   bool TryRepairPoints(RepairState & st, const std::vector<Point> & points);
   void AskForSplits(const RepairState & st);
-  void CountReach(RepairState & st, const ConflictZone & zone) const;
+  std::size_t CountReach(RepairState & st, const ConflictZone & zone) const;
+  bool PairMayGiveASurface(RepairState & st, std::size_t a, std::size_t b) const;
+  bool BoundaryHasAnEdgeThatIsNotDelaunay(const FacetSurfaceProblem & problem) const;
+  void CountReachOfCandidates(RepairState & st) const;
 
   /** The loop's boundary, oriented as its triangles traverse it, and its vertices. */
   FacetSurfaceProblem BoundaryProblem(const LoopState & loop) const

@@ -34,7 +34,11 @@ bool Refinement::Repair(std::size_t i)
     return true;
   }
   st.reach.assign(st.problem.boundary.size(), 0);
-  if (TryRepairs(st))
+  if (BoundaryHasAnEdgeThatIsNotDelaunay(st.problem) && m_Delaunay.Dimension() == 3)
+  {
+    CountReachOfCandidates(st);
+  }
+  else if (TryRepairs(st))
   {
     return true;
   }
@@ -95,7 +99,7 @@ bool Refinement::TryRepairs(RepairState & st)
     {
       for (std::size_t b = a + 1; b < first; ++b)
       {
-        if (TryRepairPoints(st, { st.candidates[a], st.candidates[b] }))
+        if (PairMayGiveASurface(st, a, b) && TryRepairPoints(st, { st.candidates[a], st.candidates[b] }))
         {
           return true;
         }
@@ -103,6 +107,29 @@ bool Refinement::TryRepairs(RepairState & st)
     }
   }
   return false;
+}
+
+/** A pair of candidates of which one leaves some boundary edge no edge gives no surface: points
+ * added only destroy edges, so its search would fail at its first node, which is charged to the
+ * budget as that search would be. A pair with a candidate on a vertex already is not tried
+ * (AddPoints stops there). On uniform noise with 2.5 mm slices under (6,26), 1,297 repairs went on
+ * to pairs, 76 found one, and their tries took 16.4 s, each inserting both points. */
+bool Refinement::PairMayGiveASurface(RepairState & st, std::size_t a, std::size_t b) const
+{
+  if (std::max(a, b) >= st.losses.size())
+  {
+    return true; // not tried on a conflict zone
+  }
+  if (st.losses[a] < 0 || st.losses[b] < 0)
+  {
+    return false;
+  }
+  if (st.losses[a] > 0 || st.losses[b] > 0)
+  {
+    st.budget -= std::min<std::size_t>(st.budget, 1);
+    return false;
+  }
+  return true;
 }
 
 /** Inserts the points, looks for a surface over the boundary and them (under refuseCrossings, one
@@ -123,9 +150,14 @@ bool Refinement::TryRepairPoints(RepairState & st, const std::vector<Point> & po
     zone.emplace(m_Delaunay.Conflicts(q[0], q[1], q[2], near));
     if (zone->OnVertex())
     {
+      st.losses.push_back(-1);
       return false;
     }
     ids.push_back(zone->PointId());
+  }
+  else if (st.budget == 0)
+  {
+    return false; // no search: nothing could be kept
   }
   else
   {
@@ -139,7 +171,13 @@ bool Refinement::TryRepairPoints(RepairState & st, const std::vector<Point> & po
   {
     if (onTrial)
     {
-      CountReach(st, *zone);
+      st.losses.push_back(std::ptrdiff_t(CountReach(st, *zone)));
+      if (st.losses.back() > 0)
+      {
+        // Its search would fail at its first node, on an edge with no facet.
+        st.budget -= std::min<std::size_t>(st.budget, 1);
+        return false;
+      }
     }
     for (std::size_t e = 0; ids.size() == 1 && !onTrial && e < st.problem.boundary.size(); ++e)
     {
@@ -195,8 +233,9 @@ bool Refinement::TryRepairPoints(RepairState & st, const std::vector<Point> & po
 /** Adds to st.reach the boundary edges that make a facet with the point of `zone`. The cells
  * around each edge are walked once for all the candidates (the tries on a conflict zone leave the
  * triangulation as it is): one walk per candidate and edge was 18 % of the time on the bone with
- * 2.5 mm slices under (18,6). */
-void Refinement::CountReach(RepairState & st, const ConflictZone & zone) const
+ * 2.5 mm slices under (18,6). Returns how many boundary edges the point would leave no edge of the
+ * triangulation. */
+std::size_t Refinement::CountReach(RepairState & st, const ConflictZone & zone) const
 {
   if (!st.rings.has_value())
   {
@@ -207,7 +246,50 @@ void Refinement::CountReach(RepairState & st, const ConflictZone & zone) const
     }
     st.rings.emplace(m_Delaunay, std::move(edges));
   }
-  st.rings->CountFacetsWithPoint(zone, st.reach);
+  return st.rings->CountFacetsWithPoint(zone, st.reach);
+}
+
+/** A boundary edge that is not a Delaunay edge is the edge of no facet, and points added cannot
+ * make it one (an insertion only destroys Delaunay edges): no try of the repair can succeed. On the
+ * noise with 2.5 mm slices under (6,18), 45 k of 65 k repairs were such, and took 26 s of their
+ * 35 s of tries: the split points of a round destroy their neighbours' boundary edges. */
+bool Refinement::BoundaryHasAnEdgeThatIsNotDelaunay(const FacetSurfaceProblem & problem) const
+{
+  for (const auto & [a, b] : problem.boundary)
+  {
+    if (!m_Delaunay.IsEdge(a, b))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/** What the failed tries of a repair tell AskForSplits, without the tries: which boundary edges no
+ * single candidate reaches. Those that are not Delaunay edges have no reach, so AskForSplits splits
+ * the edges with none; the candidates are counted on their conflict zones (no search, no
+ * insertion) until every other edge has some. */
+void Refinement::CountReachOfCandidates(RepairState & st) const
+{
+  std::size_t notDelaunay = 0;
+  for (const auto & [a, b] : st.problem.boundary)
+  {
+    notDelaunay += m_Delaunay.IsEdge(a, b) ? 0 : 1;
+  }
+  const std::uint32_t near = st.loop.cycles[0][0];
+  for (const Point & p : st.candidates)
+  {
+    const Point q = ToPhysical(p);
+    const ConflictZone zone = m_Delaunay.Conflicts(q[0], q[1], q[2], near);
+    if (!zone.OnVertex())
+    {
+      CountReach(st, zone);
+    }
+    if (std::size_t(std::count(st.reach.begin(), st.reach.end(), std::size_t(0))) == notDelaunay)
+    {
+      return;
+    }
+  }
 }
 
 /** If no try gave a surface at all, the boundary edges that the fewest single candidates reach are

@@ -171,8 +171,10 @@ public:
   ~EdgeRings();
   EdgeRings(EdgeRings &&) noexcept;
   /** Adds 1 to count[e] for each edge e that would make a facet with the zone's point (the zone
-   * of a point that is not a vertex, on `base` as it is now). */
-  void CountFacetsWithPoint(const ConflictZone & zone, std::vector<std::size_t> & count) const;
+   * of a point that is not a vertex, on `base` as it is now). Returns how many of the edges would
+   * be no edge of the triangulation with the point (every cell around them in conflict), or are
+   * none already. */
+  std::size_t CountFacetsWithPoint(const ConflictZone & zone, std::vector<std::size_t> & count) const;
 
 private:
   struct Rings;

@@ -83,7 +83,7 @@ EdgeRings::EdgeRings(const DelaunayTriangulation & base, std::vector<std::array<
 EdgeRings::~EdgeRings() = default;
 EdgeRings::EdgeRings(EdgeRings &&) noexcept = default;
 
-void EdgeRings::CountFacetsWithPoint(const ConflictZone & zone, std::vector<std::size_t> & count) const
+std::size_t EdgeRings::CountFacetsWithPoint(const ConflictZone & zone, std::vector<std::size_t> & count) const
 {
   const DelaunayTriangulation::Impl & impl = m_Base.Implementation();
   const CgalDelaunay & t = impl.triangulation;
@@ -101,24 +101,27 @@ void EdgeRings::CountFacetsWithPoint(const ConflictZone & zone, std::vector<std:
       m_Rings->start.push_back(m_Rings->cells.size());
     }
   }
+  std::size_t lost = 0;
   for (std::size_t e = 0; e < m_Edges.size(); ++e)
   {
-    // A facet through the edge between a cell in conflict and one that is not.
+    // A facet through the edge between a cell in conflict and one that is not; no edge left when
+    // every cell around it is in conflict.
     const std::size_t first = m_Rings->start[e], end = m_Rings->start[e + 1];
     if (first == end)
     {
+      ++lost;
       continue;
     }
     const bool front = InConflict(t, *zone.m_Located, m_Rings->cells[first]);
-    for (std::size_t k = first + 1; k < end; ++k)
+    bool mixed = false;
+    for (std::size_t k = first + 1; k < end && !mixed; ++k)
     {
-      if (InConflict(t, *zone.m_Located, m_Rings->cells[k]) != front)
-      {
-        ++count[e];
-        break;
-      }
+      mixed = InConflict(t, *zone.m_Located, m_Rings->cells[k]) != front;
     }
+    count[e] += mixed ? 1 : 0;
+    lost += !mixed && front ? 1 : 0;
   }
+  return lost;
 }
 
 ConflictZone DelaunayTriangulation::Conflicts(double x, double y, double z, std::uint32_t near) const

@@ -294,10 +294,11 @@ TEST(DelaunayTriangulation, AConflictZoneHasTheFacetsOfTheInsertion)
   EXPECT_THROW(dciso::DelaunayTriangulation::Build(flat.data(), 4)->Conflicts(0.5, 0.5, 1), std::logic_error);
 }
 
-TEST(DelaunayTriangulation, EdgeRingsCountTheFacetsThatAConflictZoneWouldMake)
+TEST(DelaunayTriangulation, EdgeRingsCountTheFacetsThatAConflictZoneWouldMakeAndTheEdgesItWouldDestroy)
 {
   // EdgeRings walks the cells around each edge once and asks each zone about them: it must count
-  // what ConflictZone::IsFacet answers (tested above against a fresh triangulation), for edges and
+  // what ConflictZone::IsFacet answers (tested above against a fresh triangulation), and the edges
+  // on which ConflictZone::FacetsOnEdge finds no facet (those a repair's try cannot use), for edges and
   // for pairs that are no edge, and again after the triangulation changed under it (an insertion,
   // then its removal), when the cells it walked are gone.
   const std::size_t n = 400;
@@ -313,14 +314,22 @@ TEST(DelaunayTriangulation, EdgeRingsCountTheFacetsThatAConflictZoneWouldMake)
     edges.push_back({ a, a + 200 }); // mostly no edge
   }
   const dciso::EdgeRings rings(*dt, edges);
-  // Points anywhere, and points beside vertex 0 (where the insertion below changes the cells).
+  // Points anywhere, points beside vertex 0 (where the insertion below changes the cells), and
+  // points at the middle of edges on the list (which destroy them).
   std::vector<double> queries = RandomPoints(20, 5);
   const std::vector<double> offsets = RandomPoints(7, 7);
   for (std::size_t k = 0; k < offsets.size(); ++k)
   {
     queries.push_back(points[k % 3] + 0.05 * (offsets[k] - 0.5));
   }
-  std::size_t facets = 0;
+  for (std::size_t e = 0; e < edges.size(); e += 37)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      queries.push_back(0.5 * (points[3 * edges[e][0] + k] + points[3 * edges[e][1] + k]) + 1e-4 * k);
+    }
+  }
+  std::size_t facets = 0, edgesLost = 0;
   auto compare = [&](const char * when)
   {
     for (std::size_t q = 0; q < queries.size() / 3; ++q)
@@ -328,12 +337,18 @@ TEST(DelaunayTriangulation, EdgeRingsCountTheFacetsThatAConflictZoneWouldMake)
       const dciso::ConflictZone zone = dt->Conflicts(queries[3 * q], queries[3 * q + 1], queries[3 * q + 2], 0);
       ASSERT_FALSE(zone.OnVertex());
       std::vector<std::size_t> expected(edges.size(), 0), counted(edges.size(), 0);
+      // The edges that are no edge of the triangulation with the point: no facet on them.
+      std::size_t lost = 0;
+      std::vector<std::uint32_t> thirds;
       for (std::size_t e = 0; e < edges.size(); ++e)
       {
         expected[e] = zone.IsFacet(edges[e][0], edges[e][1], zone.PointId()) ? 1 : 0;
         facets += expected[e];
+        zone.FacetsOnEdge(edges[e][0], edges[e][1], thirds);
+        lost += thirds.empty() ? 1 : 0;
+        edgesLost += thirds.empty() && dt->IsEdge(edges[e][0], edges[e][1]) ? 1 : 0;
       }
-      rings.CountFacetsWithPoint(zone, counted);
+      EXPECT_EQ(rings.CountFacetsWithPoint(zone, counted), lost) << when << ", query " << q;
       EXPECT_EQ(counted, expected) << when << ", query " << q;
     }
   };
@@ -344,6 +359,7 @@ TEST(DelaunayTriangulation, EdgeRingsCountTheFacetsThatAConflictZoneWouldMake)
   dt->RemoveLast();
   compare("after its removal");
   EXPECT_GT(facets, 100u);
+  EXPECT_GT(edgesLost, 5u);
 }
 
 TEST(DelaunayTriangulation, ConcurrentFacetQueriesAnswerLikeSequentialOnes)
