@@ -61,7 +61,7 @@ public:
   std::uint32_t Insert(double x, double y, double z, std::uint32_t near = UINT32_MAX);
 
   /** Removes the vertex inserted last (a rejected Steiner candidate). When nothing but insertions
-   * and their removals came since (up to 64 of them), the cells the insertion replaced are put
+   * and their removals came since (up to 20,000 of them), the cells the insertion replaced are put
    * back, in the time of the vertex's star; otherwise CGAL's removal triangulates its hole again.
    * Either way the triangulation is the one before the insertion. Not thread-safe. */
   void RemoveLast();

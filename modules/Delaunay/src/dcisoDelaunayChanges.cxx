@@ -14,11 +14,14 @@ namespace dciso
 namespace
 {
 /** Insertions whose cells are kept for RemoveLast: a try inserts a few points (one, a pair, a ring
- * or a stack of rings) and takes them back in reverse order. Enough for the largest stack of rings
- * seen, 282 points on the noisy bone with 1.25 mm slices under (26,6): with 64, the 415 stacks of
- * more left 17,824 removals to CGAL's removal, 7 % of the time. (Each kept insertion holds its
- * zone's cells, about 2 kB.) A removal of another vertex (Remove) empties the list. */
-constexpr std::size_t UndoableInsertions = 512;
+ * or a stack of rings) and takes them back in reverse order, and a subdivision of the conforming
+ * refinement that fails takes back all of its points, up to 20,000. With 64, the 415 stacks of
+ * rings of more than 64 points (up to 282) on the noisy bone with 1.25 mm slices under (26,6) left
+ * 17,824 removals to CGAL's removal, 7 % of the time. With 512, on uniform noise with 2.5 mm
+ * slices the subdivisions taken back (271 k points) were 9 % of the time: 20,000 took that surface
+ * from 55.4 to 52.5 s, and its peak from 349 to 375 MB (each kept insertion holds its zone's cells,
+ * about 2 kB). A removal of another vertex (Remove) empties the list. */
+constexpr std::size_t UndoableInsertions = 20000;
 
 using CellVertices = std::array<CgalDelaunay::Vertex_handle, 4>;
 
