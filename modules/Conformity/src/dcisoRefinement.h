@@ -482,8 +482,8 @@ private:
   void AskForSplits(const RepairState & st);
   std::size_t CountReach(RepairState & st, const ConflictZone & zone) const;
   bool PairMayGiveASurface(RepairState & st, std::size_t a, std::size_t b) const;
-  bool BoundaryHasAnEdgeThatIsNotDelaunay(const FacetSurfaceProblem & problem) const;
-  void CountReachOfCandidates(RepairState & st) const;
+  std::size_t BoundaryEdgesThatAreNotDelaunay(const FacetSurfaceProblem & problem) const;
+  void CountReachOfCandidates(RepairState & st, std::size_t notDelaunay) const;
 
   /** The loop's boundary, oriented as its triangles traverse it, and its vertices. */
   FacetSurfaceProblem BoundaryProblem(const LoopState & loop) const

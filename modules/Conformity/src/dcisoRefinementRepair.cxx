@@ -34,9 +34,10 @@ bool Refinement::Repair(std::size_t i)
     return true;
   }
   st.reach.assign(st.problem.boundary.size(), 0);
-  if (BoundaryHasAnEdgeThatIsNotDelaunay(st.problem) && m_Delaunay.Dimension() == 3)
+  const std::size_t notDelaunay = BoundaryEdgesThatAreNotDelaunay(st.problem);
+  if (notDelaunay > 0 && m_Delaunay.Dimension() == 3)
   {
-    CountReachOfCandidates(st);
+    CountReachOfCandidates(st, notDelaunay);
   }
   else if (TryRepairs(st))
   {
@@ -112,8 +113,8 @@ bool Refinement::TryRepairs(RepairState & st)
 /** A pair of candidates of which one leaves some boundary edge no edge gives no surface: points
  * added only destroy edges, so its search would fail at its first node, which is charged to the
  * budget as that search would be. A pair with a candidate on a vertex already is not tried
- * (AddPoints stops there). On uniform noise with 2.5 mm slices under (6,26), 1,297 repairs went on
- * to pairs, 76 found one, and their tries took 16.4 s, each inserting both points. */
+ * (AddPoints stops there). On uniform noise with 2.5 mm slices under (6,26), 4,266 repairs went on
+ * to pairs, 205 found one, and their tries took 53 s, each inserting both points. */
 bool Refinement::PairMayGiveASurface(RepairState & st, std::size_t a, std::size_t b) const
 {
   if (std::max(a, b) >= st.losses.size())
@@ -249,33 +250,27 @@ std::size_t Refinement::CountReach(RepairState & st, const ConflictZone & zone) 
   return st.rings->CountFacetsWithPoint(zone, st.reach);
 }
 
-/** A boundary edge that is not a Delaunay edge is the edge of no facet, and points added cannot
- * make it one (an insertion only destroys Delaunay edges): no try of the repair can succeed. On the
- * noise with 2.5 mm slices under (6,18), 45 k of 65 k repairs were such, and took 26 s of their
- * 35 s of tries: the split points of a round destroy their neighbours' boundary edges. */
-bool Refinement::BoundaryHasAnEdgeThatIsNotDelaunay(const FacetSurfaceProblem & problem) const
+/** How many boundary edges are not Delaunay edges. Such an edge is the edge of no facet, and points
+ * added cannot make it one (an insertion only destroys Delaunay edges): no try of the repair can
+ * succeed. On the noise with 2.5 mm slices under (6,18), 45 k of 65 k repairs had one, and took
+ * 26 s of their 35 s of tries: the split points of a round destroy their neighbours' boundary
+ * edges. */
+std::size_t Refinement::BoundaryEdgesThatAreNotDelaunay(const FacetSurfaceProblem & problem) const
 {
+  std::size_t count = 0;
   for (const auto & [a, b] : problem.boundary)
   {
-    if (!m_Delaunay.IsEdge(a, b))
-    {
-      return true;
-    }
+    count += m_Delaunay.IsEdge(a, b) ? 0 : 1;
   }
-  return false;
+  return count;
 }
 
 /** What the failed tries of a repair tell AskForSplits, without the tries: which boundary edges no
  * single candidate reaches. Those that are not Delaunay edges have no reach, so AskForSplits splits
  * the edges with none; the candidates are counted on their conflict zones (no search, no
- * insertion) until every other edge has some. */
-void Refinement::CountReachOfCandidates(RepairState & st) const
+ * insertion) until every other edge has some (`notDelaunay`: how many are not). */
+void Refinement::CountReachOfCandidates(RepairState & st, std::size_t notDelaunay) const
 {
-  std::size_t notDelaunay = 0;
-  for (const auto & [a, b] : st.problem.boundary)
-  {
-    notDelaunay += m_Delaunay.IsEdge(a, b) ? 0 : 1;
-  }
   const std::uint32_t near = st.loop.cycles[0][0];
   for (const Point & p : st.candidates)
   {
